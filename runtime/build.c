@@ -24,7 +24,7 @@
 #include "suggest.h"
 #include "value.h"
 
-#define MAX_DEPTH 64
+#define MAX_DEPTH  64
 #define MAX_BLOCKS 100000
 /* Block and subsystem instances together: nesting multiplies them. */
 #define MAX_INSTANCES MAX_BLOCKS
@@ -39,10 +39,10 @@ typedef struct endpoint {
   int kind;
   int owner; /* block index (PRIM_*) or scope index (SUB_*) */
   int port;
-  int src;              /* endpoint that drives this one, or -1 */
-  const xmlNode *via;   /* the <connect> that set src */
-  const xmlNode *decl;  /* SUB_*: the <inport>/<outport> element */
-  int width;            /* SUB_*: declared width, or 0 */
+  int src;             /* endpoint that drives this one, or -1 */
+  const xmlNode *via;  /* the <connect> that set src */
+  const xmlNode *decl; /* SUB_*: the <inport>/<outport> element */
+  int width;           /* SUB_*: declared width, or 0 */
 } endpoint;
 
 typedef struct child {
@@ -54,7 +54,7 @@ typedef struct child {
 
 typedef struct sparam {
   char *name;
-  char *text;          /* NULL when not set */
+  char *text;           /* NULL when not set */
   const xmlNode *where; /* element the text came from */
 } sparam;
 
@@ -99,8 +99,10 @@ static char *dup_str(const char *s) {
 static char *join_path(const char *a, const char *b) {
   size_t n = strlen(a) + strlen(b) + 2;
   char *p = malloc(n);
-  if (*a) snprintf(p, n, "%s.%s", a, b);
-  else snprintf(p, n, "%s", b);
+  if (*a)
+    snprintf(p, n, "%s.%s", a, b);
+  else
+    snprintf(p, n, "%s", b);
   return p;
 }
 
@@ -108,7 +110,8 @@ static int is_el(const xmlNode *n, const char *name) {
   return n->type == XML_ELEMENT_NODE && xmlStrcmp(n->name, (const xmlChar *)name) == 0;
 }
 
-#define ERR(node, ...) fdc_error_at(bd->diag, fdc_node_file(node), fdc_node_line(node), __VA_ARGS__)
+#define ERR(node, ...)                                                                   \
+  fdc_error_at(bd->diag, fdc_node_file(node), fdc_node_line(node), __VA_ARGS__)
 
 /* Building stops at a limit or after many errors: a hostile file could
    otherwise keep it busy (and suggesting names) for hours. */
@@ -243,12 +246,15 @@ static const char *ref_name_at(int i, const void *ctx) {
 /* The name in scope nearest to a ref= that names nothing. */
 static const char *nearest_ref(builder *bd, int s, const char *ref) {
   int cap = bd->l->ndata;
-  for (int k = s; k >= 0; k = bd->scopes[k].parent) cap += bd->scopes[k].nparams;
+  for (int k = s; k >= 0; k = bd->scopes[k].parent)
+    cap += bd->scopes[k].nparams;
   ref_names r = {malloc(((size_t)cap + 1) * sizeof(char *)), 0};
   if (!r.names) return NULL;
   for (int k = s; k >= 0; k = bd->scopes[k].parent)
-    for (int i = 0; i < bd->scopes[k].nparams; i++) r.names[r.n++] = bd->scopes[k].params[i].name;
-  for (int i = 0; i < bd->l->ndata; i++) r.names[r.n++] = bd->l->data[i].name;
+    for (int i = 0; i < bd->scopes[k].nparams; i++)
+      r.names[r.n++] = bd->scopes[k].params[i].name;
+  for (int i = 0; i < bd->l->ndata; i++)
+    r.names[r.n++] = bd->l->data[i].name;
   const char *best = fdc_nearest_name(ref, r.n, ref_name_at, &r);
   free(r.names);
   return best;
@@ -288,8 +294,10 @@ static char *param_text(builder *bd, int s, const xmlNode *p, const xmlNode **wh
       const char *best = nearest_ref(bd, s, ref);
       if (best) snprintf(near, sizeof near, " (did you mean '%s'?)", best);
       if (bd->scopes[s].use)
-        ERR(p, "%sparameter '%s': ref '%s' names no parameter of subsystem '%s' (or above) and "
-               "no data entry%s",
+        ERR(p,
+            "%sparameter '%s': ref '%s' names no parameter of subsystem '%s' (or above) "
+            "and "
+            "no data entry%s",
             owner, name, ref, bd->scopes[s].path, near);
       else
         ERR(p, "%sparameter '%s': ref '%s' names no data entry%s", owner, name, ref,
@@ -334,8 +342,8 @@ static const char *type_candidate(int i, const void *ctx) {
   return bd->l->defs[i - n].name;
 }
 
-static int make_primitive(builder *bd, int s, const xmlNode *el, const fdc_block_type *type,
-                          const char *name) {
+static int make_primitive(builder *bd, int s, const xmlNode *el,
+                          const fdc_block_type *type, const char *name) {
   scope *sc = &bd->scopes[s];
   int bi = bd->m->nblocks + bd->nscopes < MAX_INSTANCES ? new_block(bd) : -1;
   if (bi < 0) {
@@ -380,11 +388,13 @@ static int make_primitive(builder *bd, int s, const xmlNode *el, const fdc_block
         rc = -1;
       } else if (fdc_value_parse(text, type->params[k].kind, &mb->values[k], err,
                                  sizeof err) != 0) {
-        if (ov) ERR(el, "block '%s': --set %s: %s", mb->path, ov->key, err);
+        if (ov)
+          ERR(el, "block '%s': --set %s: %s", mb->path, ov->key, err);
         else if (where != p)
           ERR(p, "block '%s': parameter '%s' (value from %s:%ld): %s", mb->path, pname,
               fdc_node_file(where), fdc_node_line(where), err);
-        else ERR(p, "block '%s': parameter '%s': %s", mb->path, pname, err);
+        else
+          ERR(p, "block '%s': parameter '%s': %s", mb->path, pname, err);
         rc = -1;
       } else if (type->params[k].kind == FDC_FILE &&
                  resolve_file(bd, p, mb->path, pname, ov ? NULL : fdc_node_file(where),
@@ -404,8 +414,8 @@ static int make_primitive(builder *bd, int s, const xmlNode *el, const fdc_block
     if (!ov) continue;
     char err[300];
     ov->used = 1;
-    if (fdc_value_parse(ov->value, type->params[k].kind, &mb->values[k], err, sizeof err) !=
-        0) {
+    if (fdc_value_parse(ov->value, type->params[k].kind, &mb->values[k], err,
+                        sizeof err) != 0) {
       ERR(el, "block '%s': --set %s: %s", mb->path, ov->key, err);
       rc = -1;
     } else if (type->params[k].kind == FDC_FILE &&
@@ -440,9 +450,11 @@ static int make_primitive(builder *bd, int s, const xmlNode *el, const fdc_block
     rc = -1;
   }
   bd->in_base[bi] = bd->neps;
-  for (int i = 0; rc == 0 && i < mb->b.nin; i++) new_endpoint(bd, EP_PRIM_IN, bi, i);
+  for (int i = 0; rc == 0 && i < mb->b.nin; i++)
+    new_endpoint(bd, EP_PRIM_IN, bi, i);
   bd->out_base[bi] = bd->neps;
-  for (int i = 0; rc == 0 && i < mb->b.nout; i++) new_endpoint(bd, EP_PRIM_OUT, bi, i);
+  for (int i = 0; rc == 0 && i < mb->b.nout; i++)
+    new_endpoint(bd, EP_PRIM_OUT, bi, i);
   if (rc != 0) mb->b.nin = mb->b.nout = 0;
   return rc == 0 ? bi : -1;
 }
@@ -583,9 +595,10 @@ static int make_subsystem(builder *bd, int s, const xmlNode *el, const xmlNode *
     if (k < 0) {
       const char *near = fdc_nearest_name(pname, cs->nparams, sparam_name_at, cs);
       if (near)
-        ERR(p, "block '%s': subsystem %s has no parameter '%s' (did you mean '%s'?)", cs->path,
-            type, pname, near);
-      else ERR(p, "block '%s': subsystem %s has no parameter '%s'", cs->path, type, pname);
+        ERR(p, "block '%s': subsystem %s has no parameter '%s' (did you mean '%s'?)",
+            cs->path, type, pname, near);
+      else
+        ERR(p, "block '%s': subsystem %s has no parameter '%s'", cs->path, type, pname);
       rc = -1;
     } else {
       const xmlNode *where;
@@ -652,11 +665,13 @@ static const char *name_list_at(int i, const void *ctx) {
  * The endpoint a connect reference names. want_input: the `to` side.
  * -1 after reporting.
  */
-static int endpoint_of(builder *bd, int s, const xmlNode *conn, const char *ref, int want_input) {
+static int endpoint_of(builder *bd, int s, const xmlNode *conn, const char *ref,
+                       int want_input) {
   scope *sc = &bd->scopes[s];
   const char *attr = want_input ? "to" : "from";
   if (strchr(ref, '[')) {
-    ERR(conn, "%s='%s': connections join whole ports; use a Selector for elements", attr, ref);
+    ERR(conn, "%s='%s': connections join whole ports; use a Selector for elements", attr,
+        ref);
     return -1;
   }
   const char *dot = strchr(ref, '.');
@@ -672,12 +687,13 @@ static int endpoint_of(builder *bd, int s, const xmlNode *conn, const char *ref,
     }
     const char *near = fdc_nearest_name(ref, n, name_list_at, names);
     ERR(conn, "%s='%s': subsystem '%s' has no %s '%s'%s%s%s", attr, ref, sc->path,
-        want_input ? "outport" : "inport", ref, near ? " (did you mean '" : "", near ? near : "",
-        near ? "'?)" : "");
+        want_input ? "outport" : "inport", ref, near ? " (did you mean '" : "",
+        near ? near : "", near ? "'?)" : "");
     return -1;
   }
   if (strchr(dot + 1, '.')) {
-    ERR(conn, "%s='%s': a connection names block.port of a block at this level", attr, ref);
+    ERR(conn, "%s='%s': a connection names block.port of a block at this level", attr,
+        ref);
     return -1;
   }
   char block[128];
@@ -686,8 +702,11 @@ static int endpoint_of(builder *bd, int s, const xmlNode *conn, const char *ref,
   int ci = find_child(sc, block);
   if (ci < 0) {
     const char *near = fdc_nearest_name(block, sc->nchildren, child_name_at, sc);
-    if (near) ERR(conn, "%s='%s': no block '%s' here (did you mean '%s'?)", attr, ref, block, near);
-    else ERR(conn, "%s='%s': no block '%s' here", attr, ref, block);
+    if (near)
+      ERR(conn, "%s='%s': no block '%s' here (did you mean '%s'?)", attr, ref, block,
+          near);
+    else
+      ERR(conn, "%s='%s': no block '%s' here", attr, ref, block);
     return -1;
   }
   child *ch = &sc->children[ci];
@@ -699,14 +718,15 @@ static int endpoint_of(builder *bd, int s, const xmlNode *conn, const char *ref,
     for (int i = 0; i < n; i++) {
       const char *pn = want_input ? fdc_input_name(&mb->b, i, buf, sizeof buf)
                                   : fdc_output_name(&mb->b, i, buf, sizeof buf);
-      if (strcmp(pn, port) == 0) return (want_input ? bd->in_base : bd->out_base)[ch->index] + i;
+      if (strcmp(pn, port) == 0)
+        return (want_input ? bd->in_base : bd->out_base)[ch->index] + i;
     }
     port_names ctx = {bd, ch->index, want_input, ""};
     const char *near = fdc_nearest_name(port, n, prim_port_at, &ctx);
     char suggestion[100] = "";
     if (near) snprintf(suggestion, sizeof suggestion, " (did you mean '%s'?)", near);
-    ERR(conn, "%s='%s': %s block '%s' has no %s '%s'%s", attr, ref, mb->b.type->name, block,
-        want_input ? "input" : "output", port, suggestion);
+    ERR(conn, "%s='%s': %s block '%s' has no %s '%s'%s", attr, ref, mb->b.type->name,
+        block, want_input ? "input" : "output", port, suggestion);
     return -1;
   }
   scope *cs = &bd->scopes[ch->index];
@@ -717,8 +737,8 @@ static int endpoint_of(builder *bd, int s, const xmlNode *conn, const char *ref,
   const char *near = fdc_nearest_name(port, n, name_list_at, names);
   char *type = fdc_attr(cs->def, "type");
   ERR(conn, "%s='%s': subsystem %s '%s' has no %s '%s'%s%s%s", attr, ref, type, block,
-      want_input ? "inport" : "outport", port, near ? " (did you mean '" : "", near ? near : "",
-      near ? "'?)" : "");
+      want_input ? "inport" : "outport", port, near ? " (did you mean '" : "",
+      near ? near : "", near ? "'?)" : "");
   xmlFree(type);
   return -1;
 }
@@ -728,12 +748,14 @@ static void describe_endpoint(builder *bd, int e, char *buf, size_t len) {
   char pb[64];
   if (ep->kind == EP_PRIM_IN || ep->kind == EP_PRIM_OUT) {
     fdc_model_block *mb = &bd->m->blocks[ep->owner];
-    const char *pn = ep->kind == EP_PRIM_IN ? fdc_input_name(&mb->b, ep->port, pb, sizeof pb)
-                                            : fdc_output_name(&mb->b, ep->port, pb, sizeof pb);
+    const char *pn = ep->kind == EP_PRIM_IN
+                         ? fdc_input_name(&mb->b, ep->port, pb, sizeof pb)
+                         : fdc_output_name(&mb->b, ep->port, pb, sizeof pb);
     snprintf(buf, len, "%s.%s", mb->path, pn);
   } else {
     scope *sc = &bd->scopes[ep->owner];
-    const char *pn = ep->kind == EP_SUB_IN ? sc->in_names[ep->port] : sc->out_names[ep->port];
+    const char *pn =
+        ep->kind == EP_SUB_IN ? sc->in_names[ep->port] : sc->out_names[ep->port];
     snprintf(buf, len, "%s%s%s", sc->path, *sc->path ? "." : "", pn);
   }
 }
@@ -766,8 +788,11 @@ static int instantiate(builder *bd, int s, int depth) {
       int n;
       fdc_block_types(&n);
       const char *near = fdc_nearest_name(type, n + bd->l->ndefs, type_candidate, bd);
-      if (near) ERR(el, "block '%s': unknown block type '%s' (did you mean '%s'?)", name, type, near);
-      else ERR(el, "block '%s': unknown block type '%s'", name, type);
+      if (near)
+        ERR(el, "block '%s': unknown block type '%s' (did you mean '%s'?)", name, type,
+            near);
+      else
+        ERR(el, "block '%s': unknown block type '%s'", name, type);
     }
     if (index < 0) rc = -1;
     sc = &bd->scopes[s];
@@ -858,7 +883,8 @@ static int wire(builder *bd) {
     bd->drv_memo[e] = -3;
   /* Signals: one per primitive output, in block order. */
   int nsig = 0;
-  for (int b = 0; b < m->nblocks; b++) nsig += m->blocks[b].b.nout;
+  for (int b = 0; b < m->nblocks; b++)
+    nsig += m->blocks[b].b.nout;
   m->signals = calloc((size_t)nsig + 1, sizeof *m->signals);
   m->nsignals = nsig;
   int k = 0;
@@ -901,10 +927,12 @@ static int wire(builder *bd) {
           const xmlNode *at = use ? use : lp->decl ? lp->decl : bd->eps[e].via;
           fdc_error_at(bd->diag, fdc_node_file(at), fdc_node_line(at),
                        "input '%s' has no driver: %s '%s' is not connected", name,
-                       lp->kind == EP_SUB_IN ? "subsystem input" : "subsystem output", port);
+                       lp->kind == EP_SUB_IN ? "subsystem input" : "subsystem output",
+                       port);
           if (use && lp->decl)
             fdc_note_at(bd->diag, fdc_node_file(lp->decl), fdc_node_line(lp->decl),
-                        "inport '%s' is declared here", bd->scopes[lp->owner].in_names[lp->port]);
+                        "inport '%s' is declared here",
+                        bd->scopes[lp->owner].in_names[lp->port]);
         }
         rc = -1;
         mb->driver[i] = -1;
@@ -975,10 +1003,11 @@ static int resolve_widths(builder *bd) {
     char pb[64];
     for (int o = 0; o < blk->nout; o++) {
       if (blk->out_width[o] <= 0) {
-        fdc_error_at(bd->diag, mb->file, mb->line,
-                     "block '%s': the width of output '%s' cannot be determined (it follows an "
-                     "input whose width follows it in a loop)",
-                     mb->path, fdc_output_name(blk, o, pb, sizeof pb));
+        fdc_error_at(
+            bd->diag, mb->file, mb->line,
+            "block '%s': the width of output '%s' cannot be determined (it follows an "
+            "input whose width follows it in a loop)",
+            mb->path, fdc_output_name(blk, o, pb, sizeof pb));
         rc = -1;
       }
       m->signals[mb->signal0 + o].width = blk->out_width[o];
@@ -1004,14 +1033,15 @@ static int check_input_widths(builder *bd) {
       if (s < 0) continue;
       int have = m->signals[s].width;
       if (blk->in_width[i] == FDC_WIDTH_ANY) {
-        fdc_error_at(bd->diag, mb->file, mb->line, "block '%s': width of input %d unresolved",
-                     mb->path, i + 1);
+        fdc_error_at(bd->diag, mb->file, mb->line,
+                     "block '%s': width of input %d unresolved", mb->path, i + 1);
         rc = -1;
       } else if (blk->in_width[i] != have) {
         char name[300];
         describe_endpoint(bd, bd->in_base[b] + i, name, sizeof name);
         const xmlNode *at = bd->eps[bd->in_base[b] + i].via;
-        fdc_error_at(bd->diag, at ? fdc_node_file(at) : mb->file, at ? fdc_node_line(at) : mb->line,
+        fdc_error_at(bd->diag, at ? fdc_node_file(at) : mb->file,
+                     at ? fdc_node_line(at) : mb->line,
                      "width mismatch: '%s' has width %d but '%s' takes width %d",
                      m->signals[s].name, have, name, blk->in_width[i]);
         rc = -1;
@@ -1023,7 +1053,8 @@ static int check_input_widths(builder *bd) {
 
 static int count_dots(const char *s) {
   int n = 0;
-  for (; *s; s++) n += *s == '.';
+  for (; *s; s++)
+    n += *s == '.';
   return n;
 }
 
@@ -1032,10 +1063,12 @@ static int split_elements(const char *text, char ***out) {
   char **list = malloc((size_t)cap * sizeof *list);
   const char *c = text;
   while (*c) {
-    while (*c == ' ' || *c == '\t' || *c == '\n' || *c == '\r') c++;
+    while (*c == ' ' || *c == '\t' || *c == '\n' || *c == '\r')
+      c++;
     if (!*c) break;
     const char *start = c;
-    while (*c && *c != ' ' && *c != '\t' && *c != '\n' && *c != '\r') c++;
+    while (*c && *c != ' ' && *c != '\t' && *c != '\n' && *c != '\r')
+      c++;
     if (n == cap) {
       cap *= 2;
       list = realloc(list, (size_t)cap * sizeof *list);
@@ -1050,7 +1083,8 @@ static int split_elements(const char *text, char ***out) {
 }
 
 static void free_list(char **list, int n) {
-  for (int i = 0; i < n; i++) free(list[i]);
+  for (int i = 0; i < n; i++)
+    free(list[i]);
   free(list);
 }
 
@@ -1087,10 +1121,11 @@ static int make_aliases(builder *bd) {
       /* An inport is given the wrong width by the connection that feeds it
          (where the subsystem is used); an outport by its definition. */
       const xmlNode *at = ep->kind == EP_SUB_IN && ep->via ? ep->via : ep->decl;
-      fdc_error_at(bd->diag, fdc_node_file(at), fdc_node_line(at),
-                   "width mismatch: port '%s' is declared with width %d but carries '%s' of "
-                   "width %d",
-                   name, ep->width, sg->name, sg->width);
+      fdc_error_at(
+          bd->diag, fdc_node_file(at), fdc_node_line(at),
+          "width mismatch: port '%s' is declared with width %d but carries '%s' of "
+          "width %d",
+          name, ep->width, sg->name, sg->width);
       if (at != ep->decl)
         fdc_note_at(bd->diag, fdc_node_file(ep->decl), fdc_node_line(ep->decl),
                     "'%s' is declared here", name);
@@ -1103,7 +1138,8 @@ static int make_aliases(builder *bd) {
       int n = split_elements(el, &names);
       if (n != sg->width) {
         fdc_error_at(bd->diag, fdc_node_file(ep->decl), fdc_node_line(ep->decl),
-                     "port '%s' names %d elements but carries width %d", name, n, sg->width);
+                     "port '%s' names %d elements but carries width %d", name, n,
+                     sg->width);
         free_list(names, n);
         rc = -1;
       } else if (!sg->elements) {
@@ -1172,7 +1208,8 @@ static int sort_blocks(builder *bd) {
       if (m->blocks[b].b.direct[i] && m->blocks[b].driver[i] >= 0) nedges++;
   int *edge_to = malloc(((size_t)nedges + 1) * sizeof(int));
   int *edge_next = malloc(((size_t)nedges + 1) * sizeof(int));
-  for (int b = 0; b < n; b++) first_reader[b] = -1;
+  for (int b = 0; b < n; b++)
+    first_reader[b] = -1;
   int e = 0;
   for (int b = 0; b < n; b++) {
     for (int i = 0; i < m->blocks[b].b.nin; i++) {
@@ -1282,9 +1319,10 @@ static void place_mux_inputs(fdc_model *m) {
     for (int i = 0; i < mb->b.nin && ok; i++) {
       int s = mb->driver[i];
       const fdc_signal *sg = &m->signals[s];
-      ok = !placed[s] && s != mb->signal0 && sg->data >= m->sig && sg->data < m->sig + m->nsig &&
-           sg->width == mb->b.in_width[i];
-      for (int j = 0; j < i && ok; j++) ok = mb->driver[j] != s;
+      ok = !placed[s] && s != mb->signal0 && sg->data >= m->sig &&
+           sg->data < m->sig + m->nsig && sg->width == mb->b.in_width[i];
+      for (int j = 0; j < i && ok; j++)
+        ok = mb->driver[j] != s;
     }
     if (!ok) continue;
     double *out = m->signals[mb->signal0].data;
@@ -1301,14 +1339,15 @@ static void place_mux_inputs(fdc_model *m) {
 static int allocate(builder *bd) {
   fdc_model *m = bd->m;
   long nsig = 0, nx = 0;
-  for (int s = 0; s < m->nsignals; s++) nsig += m->signals[s].width;
+  for (int s = 0; s < m->nsignals; s++)
+    nsig += m->signals[s].width;
   for (int b = 0; b < m->nblocks; b++) {
     m->blocks[b].x_offset = (int)nx;
     nx += m->blocks[b].b.nx;
   }
   if (nsig > 50000000L || nx > 10000000L) {
-    fdc_error_at(bd->diag, m->diagram_path, 0, "the diagram is too large (%ld signal values, %ld states)",
-                 nsig, nx);
+    fdc_error_at(bd->diag, m->diagram_path, 0,
+                 "the diagram is too large (%ld signal values, %ld states)", nsig, nx);
     return -1;
   }
   m->nsig = (int)nsig;
@@ -1334,8 +1373,10 @@ static int allocate(builder *bd) {
   place_mux_inputs(m);
   for (int b = 0; b < m->nblocks; b++) {
     fdc_model_block *mb = &m->blocks[b];
-    for (int o = 0; o < mb->b.nout; o++) mb->b.y[o] = m->signals[mb->signal0 + o].data;
-    for (int i = 0; i < mb->b.nin; i++) mb->b.u[i] = m->signals[mb->driver[i]].data;
+    for (int o = 0; o < mb->b.nout; o++)
+      mb->b.y[o] = m->signals[mb->signal0 + o].data;
+    for (int i = 0; i < mb->b.nin; i++)
+      mb->b.u[i] = m->signals[mb->driver[i]].data;
     mb->b.x = m->x0 + mb->x_offset;
     mb->b.dx = m->work_dx + mb->x_offset;
   }
@@ -1348,7 +1389,8 @@ static int allocate(builder *bd) {
     fdc_model_block *mb = &m->blocks[b];
     if (mb->b.type->init && mb->b.type->init(&mb->b, m->x0 + mb->x_offset) != 0) {
       fdc_error_at(bd->diag, mb->file, mb->line, "block '%s' (%s): %s", mb->path,
-                   mb->b.type->name, mb->b.message[0] ? mb->b.message : "refused to start");
+                   mb->b.type->name,
+                   mb->b.message[0] ? mb->b.message : "refused to start");
       rc = -1;
     }
     if (mb->b.nx > 0) m->stateful[nstateful++] = b;
@@ -1358,7 +1400,8 @@ static int allocate(builder *bd) {
       const fdc_signal *out = mb->b.nout > 0 ? &m->signals[mb->signal0] : NULL;
       if ((mb->b.type->flags & FDC_STATES_ARE_OUTPUT) && out && out->width == mb->b.nx)
         fdc_element_name(out, i, name, sizeof name);
-      else snprintf(name, sizeof name, "%s.x[%d]", mb->path, i + 1);
+      else
+        snprintf(name, sizeof name, "%s.x[%d]", mb->path, i + 1);
       m->state_names[mb->x_offset + i] = dup_str(name);
     }
   }
@@ -1420,7 +1463,8 @@ static int number_attr(builder *bd, const xmlNode *el, const char *name, double 
   char *end;
   double d = strtod(v, &end);
   int rc = 0;
-  while (*end == ' ') end++;
+  while (*end == ' ')
+    end++;
   if (end == v || *end || !isfinite(d)) {
     ERR(el, "%s='%s' is not a finite number", name, v);
     rc = -1;
@@ -1496,8 +1540,10 @@ static int add_log(builder *bd, const char *ref, const xmlNode *where) {
   int s, e;
   char err[600];
   if (fdc_model_find_signal(m, ref, &s, &e, err, sizeof err) != 0) {
-    if (where) ERR(where, "log: %s", err);
-    else fdc_error_at(bd->diag, NULL, 0, "--log %s: %s", ref, err);
+    if (where)
+      ERR(where, "log: %s", err);
+    else
+      fdc_error_at(bd->diag, NULL, 0, "--log %s: %s", ref, err);
     return -1;
   }
   /* The header names the signal as written: "q.y" stays "q.y" even where
@@ -1563,8 +1609,8 @@ static int read_stops(builder *bd, const xmlNode *top) {
     char err[600];
     int s, e;
     double below = NAN, above = NAN, code = 0;
-    int bad = number_attr(bd, el, "below", &below) | number_attr(bd, el, "above", &above) |
-              number_attr(bd, el, "exit", &code);
+    int bad = number_attr(bd, el, "below", &below) |
+              number_attr(bd, el, "above", &above) | number_attr(bd, el, "exit", &code);
     if (bad) {
       rc = -1;
     } else if (fdc_model_find_signal(m, ref, &s, &e, err, sizeof err) != 0) {
@@ -1589,7 +1635,8 @@ static int read_stops(builder *bd, const xmlNode *top) {
       c->threshold = c->above ? above : below;
       c->exit_code = (int)code;
       char text[600];
-      snprintf(text, sizeof text, "%s %s %g", ref, c->above ? "above" : "below", c->threshold);
+      snprintf(text, sizeof text, "%s %s %g", ref, c->above ? "above" : "below",
+               c->threshold);
       c->text = dup_str(text);
     }
     xmlFree(ref);
@@ -1608,11 +1655,14 @@ static void free_builder(builder *bd) {
       free(sc->params[i].text);
     }
     free(sc->params);
-    for (int i = 0; i < sc->nin; i++) free(sc->in_names[i]);
+    for (int i = 0; i < sc->nin; i++)
+      free(sc->in_names[i]);
     free(sc->in_names);
-    for (int i = 0; i < sc->nout; i++) free(sc->out_names[i]);
+    for (int i = 0; i < sc->nout; i++)
+      free(sc->out_names[i]);
     free(sc->out_names);
-    for (int i = 0; i < sc->nchildren; i++) free(sc->children[i].name);
+    for (int i = 0; i < sc->nchildren; i++)
+      free(sc->children[i].name);
     free(sc->children);
     fdc_name_index_free(&sc->child_ix);
     fdc_name_index_free(&sc->in_ix);
@@ -1644,7 +1694,8 @@ fdc_model *fdc_build(const fdc_loader *l, const fdc_build_options *opt, fdc_diag
   int rc = instantiate(bd, top, 0);
   for (int i = 0; rc == 0 && i < bd->opt->noverrides; i++) {
     if (!bd->opt->overrides[i].used) {
-      fdc_error_at(diag, NULL, 0, "--set %s: no block or subsystem parameter of that name",
+      fdc_error_at(diag, NULL, 0,
+                   "--set %s: no block or subsystem parameter of that name",
                    bd->opt->overrides[i].key);
       rc = -1;
     }
@@ -1674,7 +1725,8 @@ fdc_model *fdc_model_load(const char *path, const char *const *lib_dirs, int nli
                           const fdc_build_options *opt, fdc_diag *diag) {
   fdc_loader l;
   fdc_model *m = NULL;
-  if (fdc_loader_load(&l, path, lib_dirs, nlib_dirs, diag) == 0) m = fdc_build(&l, opt, diag);
+  if (fdc_loader_load(&l, path, lib_dirs, nlib_dirs, diag) == 0)
+    m = fdc_build(&l, opt, diag);
   fdc_loader_free(&l);
   return m;
 }

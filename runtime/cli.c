@@ -57,13 +57,13 @@ int fdc_cli_parse_more(fdc_cli *cli, int argc, char **argv) {
     const char *a = argv[i];
     const char *next = i + 1 < argc ? argv[i + 1] : NULL;
     int needs = 0;
-#define VALUE()                                                              \
-  do {                                                                       \
-    if (!next) {                                                             \
-      fprintf(stderr, "fdcrun: %s needs a value\n", a);                      \
-      return -1;                                                             \
-    }                                                                        \
-    needs = 1;                                                               \
+#define VALUE()                                                                          \
+  do {                                                                                   \
+    if (!next) {                                                                         \
+      fprintf(stderr, "fdcrun: %s needs a value\n", a);                                  \
+      return -1;                                                                         \
+    }                                                                                    \
+    needs = 1;                                                                           \
   } while (0)
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
       return 1;
@@ -117,7 +117,8 @@ int fdc_cli_parse_more(fdc_cli *cli, int argc, char **argv) {
       cli->logs[cli->nlogs++] = next;
     } else if (strcmp(a, "-I") == 0) {
       VALUE();
-      cli->lib_dirs = realloc(cli->lib_dirs, (size_t)(cli->nlib_dirs + 1) * sizeof *cli->lib_dirs);
+      cli->lib_dirs =
+          realloc(cli->lib_dirs, (size_t)(cli->nlib_dirs + 1) * sizeof *cli->lib_dirs);
       cli->lib_dirs[cli->nlib_dirs++] = next;
     } else if (strcmp(a, "-v") == 0 || strcmp(a, "--verbose") == 0) {
       cli->verbose = 1;
@@ -132,7 +133,8 @@ int fdc_cli_parse_more(fdc_cli *cli, int argc, char **argv) {
     } else if (!cli->diagram) {
       cli->diagram = a;
     } else {
-      fprintf(stderr, "fdcrun: more than one diagram given ('%s' and '%s')\n", cli->diagram, a);
+      fprintf(stderr, "fdcrun: more than one diagram given ('%s' and '%s')\n",
+              cli->diagram, a);
       return -1;
     }
     i += needs;
@@ -157,8 +159,10 @@ fdc_model *fdc_cli_load(fdc_cli *cli, fdc_diag *diag) {
   if (cli->has_rtol) x->rtol = cli->rtol;
   if (cli->has_atol) x->atol = cli->atol;
   if (cli->has_step) x->step = cli->step;
-  if (cli->has_dt_out) x->dt_out = cli->dt_out;
-  else if (dt_was_default && (cli->has_start || cli->has_stop)) x->dt_out = (x->stop - x->start) / 100.0;
+  if (cli->has_dt_out)
+    x->dt_out = cli->dt_out;
+  else if (dt_was_default && (cli->has_start || cli->has_stop))
+    x->dt_out = (x->stop - x->start) / 100.0;
   char err[300];
   if (cli->method && fdc_method_parse(cli->method, x, err, sizeof err) != 0) {
     fdc_error_at(diag, NULL, 0, "--method '%s': %s", cli->method, err);
@@ -166,7 +170,8 @@ fdc_model *fdc_cli_load(fdc_cli *cli, fdc_diag *diag) {
     return NULL;
   }
   if (!(x->stop > x->start)) {
-    fdc_error_at(diag, NULL, 0, "stop time %g is not after start time %g", x->stop, x->start);
+    fdc_error_at(diag, NULL, 0, "stop time %g is not after start time %g", x->stop,
+                 x->start);
     fdc_model_free(m);
     return NULL;
   }
@@ -174,7 +179,8 @@ fdc_model *fdc_cli_load(fdc_cli *cli, fdc_diag *diag) {
 }
 
 void fdc_cli_free(fdc_cli *cli) {
-  for (int i = 0; i < cli->nsets; i++) free((char *)cli->sets[i].key);
+  for (int i = 0; i < cli->nsets; i++)
+    free((char *)cli->sets[i].key);
   free(cli->sets);
   free(cli->logs);
   free(cli->lib_dirs);

@@ -24,9 +24,12 @@ static void emit(fdc_diag *d, const char *kind, const char *file, long line,
       *c = ' ';
     else if ((unsigned char)*c < 0x20 || *c == 0x7f)
       *c = '?';
-  if (file && line > 0) snprintf(d->last, sizeof d->last, "%s:%ld: %s: %s", file, line, kind, msg);
-  else if (file) snprintf(d->last, sizeof d->last, "%s: %s: %s", file, kind, msg);
-  else snprintf(d->last, sizeof d->last, "fdcrun: %s: %s", kind, msg);
+  if (file && line > 0)
+    snprintf(d->last, sizeof d->last, "%s:%ld: %s: %s", file, line, kind, msg);
+  else if (file)
+    snprintf(d->last, sizeof d->last, "%s: %s: %s", file, kind, msg);
+  else
+    snprintf(d->last, sizeof d->last, "fdcrun: %s: %s", kind, msg);
   if (d->stream && d->errors <= d->limit) fprintf(d->stream, "%s\n", d->last);
 }
 
@@ -53,14 +56,23 @@ void fdc_note_at(fdc_diag *d, const char *file, long line, const char *fmt, ...)
 
 const char *fdc_status_text(int status) {
   switch (status) {
-  case FDC_OK: return "success";
-  case FDC_ERR_USAGE: return "bad command line";
-  case FDC_ERR_DIAGRAM: return "invalid diagram";
-  case FDC_ERR_SOLVER: return "simulation failed";
-  case FDC_ERR_IO: return "input/output error";
-  case FDC_ERR_NO_TRIM: return "no steady state found";
-  case FDC_ERR_INTERRUPT: return "interrupted";
-  case FDC_ERR_MEMORY: return "out of memory";
-  default: return "unknown status";
+  case FDC_OK:
+    return "success";
+  case FDC_ERR_USAGE:
+    return "bad command line";
+  case FDC_ERR_DIAGRAM:
+    return "invalid diagram";
+  case FDC_ERR_SOLVER:
+    return "simulation failed";
+  case FDC_ERR_IO:
+    return "input/output error";
+  case FDC_ERR_NO_TRIM:
+    return "no steady state found";
+  case FDC_ERR_INTERRUPT:
+    return "interrupted";
+  case FDC_ERR_MEMORY:
+    return "out of memory";
+  default:
+    return "unknown status";
   }
 }

@@ -10,11 +10,11 @@
 #include <stdio.h>
 
 typedef struct fdc_diag {
-  FILE *stream;      /* where lines go; NULL keeps them silent */
+  FILE *stream; /* where lines go; NULL keeps them silent */
   int errors;
-  int limit;         /* stop printing after this many errors (0: 20) */
-  char last[1024];   /* the most recent message, as printed */
-  char first[1024];  /* the first message */
+  int limit;        /* stop printing after this many errors (0: 20) */
+  char last[1024];  /* the most recent message, as printed */
+  char first[1024]; /* the first message */
 } fdc_diag;
 
 void fdc_diag_init(fdc_diag *d, FILE *stream);

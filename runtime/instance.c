@@ -46,8 +46,8 @@ int fdc_params_complete(const fdc_block_type *type, fdc_value *values,
         return i;
       }
       char sub[200];
-      if (fdc_value_parse(spec->default_value, spec->kind, &values[i], sub,
-                          sizeof sub) != 0) {
+      if (fdc_value_parse(spec->default_value, spec->kind, &values[i], sub, sizeof sub) !=
+          0) {
         snprintf(err, errlen, "default of parameter '%s': %s", spec->name, sub);
         return i;
       }
@@ -69,7 +69,8 @@ int fdc_block_setup(fdc_block *b) {
     }
   }
   if ((t->flags & FDC_VARIADIC_OUTPUTS) && b->nout > 0)
-    for (int i = 0; i < FDC_MAX_PORTS; i++) b->out_width[i] = t->outputs[0].width;
+    for (int i = 0; i < FDC_MAX_PORTS; i++)
+      b->out_width[i] = t->outputs[0].width;
   if (t->setup && t->setup(b) != 0) {
     if (!b->message[0]) fdc_block_fail(b, "parameters refused");
     return -1;
@@ -103,8 +104,8 @@ int fdc_block_setup(fdc_block *b) {
   return 0;
 }
 
-static const char *port_name(const fdc_port_spec *specs, int n, int variadic,
-                             int i, char *buf, size_t len) {
+static const char *port_name(const fdc_port_spec *specs, int n, int variadic, int i,
+                             char *buf, size_t len) {
   if (variadic && n > 0) {
     snprintf(buf, len, "%s%d", specs[0].name, i + 1);
     return buf;

@@ -58,7 +58,8 @@ static void report_xml_error(void *ctx, xmlErrorPtr e) {
   if (sscanf(msg, "Excessive depth in document: %d", &depth) == 1)
     snprintf(msg, sizeof msg, "elements nested more than %d deep", depth);
   size_t n = strlen(msg);
-  while (n > 0 && (msg[n - 1] == '\n' || msg[n - 1] == ' ')) msg[--n] = '\0';
+  while (n > 0 && (msg[n - 1] == '\n' || msg[n - 1] == ' '))
+    msg[--n] = '\0';
   const char *file = e->file ? e->file : c->file;
   fdc_error_at(c->diag, file, e->line, "%s", msg);
 }
@@ -155,8 +156,8 @@ static xmlDoc *parse_file(const char *path, const char *const *roots, fdc_diag *
   p->sax->internalSubset = reject_dtd;
   xmlSetStructuredErrorFunc(&cap, report_xml_error);
   xmlDoc *doc = xmlCtxtReadMemory(p, buf, (int)len, path, NULL,
-                                  XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING |
-                                      XML_PARSE_BIG_LINES);
+                                  XML_PARSE_NONET | XML_PARSE_NOERROR |
+                                      XML_PARSE_NOWARNING | XML_PARSE_BIG_LINES);
   int ok = p->wellFormed && doc && cap.reported == 0;
   xmlFreeParserCtxt(p);
   free(buf);
@@ -170,7 +171,8 @@ static xmlDoc *parse_file(const char *path, const char *const *roots, fdc_diag *
   if (!root || !root_is(root, roots)) {
     char want[200] = "";
     for (int i = 0; roots[i]; i++) {
-      strncat(want, i ? (roots[i + 1] ? ", <" : " or <") : "<", sizeof want - strlen(want) - 1);
+      strncat(want, i ? (roots[i + 1] ? ", <" : " or <") : "<",
+              sizeof want - strlen(want) - 1);
       strncat(want, roots[i], sizeof want - strlen(want) - 1);
       strncat(want, ">", sizeof want - strlen(want) - 1);
     }
@@ -264,44 +266,49 @@ static char *resolve(fdc_loader *l, const xmlNode *el) {
   char *path = NULL;
   const char *what = (const char *)el->name;
   if ((href != NULL) == (lib != NULL)) {
-    fdc_error_at(l->diag, fdc_node_file(el), fdc_node_line(el),
-                 "<%s> needs exactly one of href= (relative to this file) or lib= (on the "
-                 "library path)",
-                 what);
+    fdc_error_at(
+        l->diag, fdc_node_file(el), fdc_node_line(el),
+        "<%s> needs exactly one of href= (relative to this file) or lib= (on the "
+        "library path)",
+        what);
   } else if (href) {
     char *dir = dir_of(fdc_node_file(el));
     path = join(dir, href);
     free(dir);
     if (!file_exists(path)) {
-      fdc_error_at(l->diag, fdc_node_file(el), fdc_node_line(el), "%s '%s': file not found",
-                   what, href);
+      fdc_error_at(l->diag, fdc_node_file(el), fdc_node_line(el),
+                   "%s '%s': file not found", what, href);
       free(path);
       path = NULL;
     }
   } else {
     for (int i = 0; i < l->nlib_dirs && !path; i++) {
       char *p = join(l->lib_dirs[i], lib);
-      if (file_exists(p)) path = p;
-      else free(p);
+      if (file_exists(p))
+        path = p;
+      else
+        free(p);
     }
     if (!path)
-      fdc_error_at(l->diag, fdc_node_file(el), fdc_node_line(el),
-                   "%s lib='%s': not found on the library path (%d director%s; add one with "
-                   "-I DIR)",
-                   what, lib, l->nlib_dirs, l->nlib_dirs == 1 ? "y" : "ies");
+      fdc_error_at(
+          l->diag, fdc_node_file(el), fdc_node_line(el),
+          "%s lib='%s': not found on the library path (%d director%s; add one with "
+          "-I DIR)",
+          what, lib, l->nlib_dirs, l->nlib_dirs == 1 ? "y" : "ies");
   }
   if (path) {
     char real[PATH_MAX];
     if (!realpath(path, real)) {
-      fdc_error_at(l->diag, fdc_node_file(el), fdc_node_line(el), "%s '%s': %s", what, path,
-                   strerror(errno));
+      fdc_error_at(l->diag, fdc_node_file(el), fdc_node_line(el), "%s '%s': %s", what,
+                   path, strerror(errno));
       free(path);
       path = NULL;
     } else if (!allowed(l, real)) {
-      fdc_error_at(l->diag, fdc_node_file(el), fdc_node_line(el),
-                   "%s '%s' lies outside the diagram's directory and the library path; pass "
-                   "-I DIR to allow its directory",
-                   what, href ? href : lib);
+      fdc_error_at(
+          l->diag, fdc_node_file(el), fdc_node_line(el),
+          "%s '%s' lies outside the diagram's directory and the library path; pass "
+          "-I DIR to allow its directory",
+          what, href ? href : lib);
       free(path);
       path = NULL;
     }
@@ -436,8 +443,10 @@ static int register_contents(fdc_loader *l, xmlNode *root, const char *prefix) {
     } else if (is_element(n, "param") && is_element(root, "parameters")) {
       char *name = fdc_attr(n, "name");
       char full[256];
-      if (prefix) snprintf(full, sizeof full, "%s.%s", prefix, name);
-      else snprintf(full, sizeof full, "%s", name);
+      if (prefix)
+        snprintf(full, sizeof full, "%s.%s", prefix, name);
+      else
+        snprintf(full, sizeof full, "%s", name);
       xmlNode *before = fdc_loader_find_data(l, full);
       if (before) {
         fdc_error_at(l->diag, fdc_node_file(n), fdc_node_line(n),
@@ -530,8 +539,8 @@ int fdc_default_lib_dirs(const char **dirs, int max) {
   return n;
 }
 
-int fdc_loader_load(fdc_loader *l, const char *diagram_path, const char *const *extra_lib_dirs,
-                    int nextra, fdc_diag *diag) {
+int fdc_loader_load(fdc_loader *l, const char *diagram_path,
+                    const char *const *extra_lib_dirs, int nextra, fdc_diag *diag) {
   memset(l, 0, sizeof *l);
   l->diag = diag;
   l->stack = calloc(FDC_MAX_INCLUDE_DEPTH + 1, sizeof *l->stack);
@@ -553,7 +562,8 @@ int fdc_loader_load(fdc_loader *l, const char *diagram_path, const char *const *
   int ok = add_root(l, dir);
   free(dir);
   if (ok != 0 || !file_exists(diagram_path)) {
-    fdc_error_at(diag, diagram_path, 0, "cannot open: %s", strerror(errno ? errno : ENOENT));
+    fdc_error_at(diag, diagram_path, 0, "cannot open: %s",
+                 strerror(errno ? errno : ENOENT));
     return -1;
   }
   static const char *const top_roots[] = {"diagram", NULL};
@@ -568,13 +578,17 @@ void fdc_loader_free(fdc_loader *l) {
   }
   free(l->docs);
   free(l->doc_real);
-  for (int i = 0; i < l->nroots; i++) free(l->roots[i]);
+  for (int i = 0; i < l->nroots; i++)
+    free(l->roots[i]);
   free(l->roots);
-  for (int i = 0; i < l->nlib_dirs; i++) free(l->lib_dirs[i]);
+  for (int i = 0; i < l->nlib_dirs; i++)
+    free(l->lib_dirs[i]);
   free(l->lib_dirs);
-  for (int i = 0; i < l->ndefs; i++) free(l->defs[i].name);
+  for (int i = 0; i < l->ndefs; i++)
+    free(l->defs[i].name);
   free(l->defs);
-  for (int i = 0; i < l->ndata; i++) free(l->data[i].name);
+  for (int i = 0; i < l->ndata; i++)
+    free(l->data[i].name);
   free(l->data);
   fdc_name_index_free(&l->def_ix);
   fdc_name_index_free(&l->data_ix);

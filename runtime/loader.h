@@ -23,7 +23,7 @@
 /* All the files one diagram reads, together. */
 #define FDC_MAX_TOTAL_BYTES   (64L * 1024 * 1024)
 #define FDC_MAX_INCLUDE_DEPTH 16
-#define FDC_MAX_FILES 256
+#define FDC_MAX_FILES         256
 
 typedef struct fdc_named_node {
   char *name;
@@ -54,8 +54,8 @@ typedef struct fdc_loader {
  * extra_lib_dirs: directories from -I (searched first, and allowed as roots).
  * Returns 0, or -1 after reporting to diag.
  */
-int fdc_loader_load(fdc_loader *l, const char *diagram_path, const char *const *extra_lib_dirs,
-                    int nextra, fdc_diag *diag);
+int fdc_loader_load(fdc_loader *l, const char *diagram_path,
+                    const char *const *extra_lib_dirs, int nextra, fdc_diag *diag);
 
 /* Parses and validates one stand-alone file (an operating point, say)
    whose root must be `root`. NULL after reporting. Free with xmlFreeDoc. */

@@ -37,9 +37,11 @@ static const char usage[] =
     "usage: fdcrun DIAGRAM.xml [options]      run a diagram, write its signals as CSV\n"
     "       fdcrun check DIAGRAM.xml [-I DIR]  validate; print the evaluation order\n"
     "       fdcrun trim DIAGRAM.xml [options]  find a steady state (fdcrun trim --help)\n"
-    "       fdcrun lin DIAGRAM.xml [options]   linear model and modes (fdcrun lin --help)\n"
+    "       fdcrun lin DIAGRAM.xml [options]   linear model and modes (fdcrun lin "
+    "--help)\n"
     "       fdcrun blocks                      list the block types\n"
-    "       fdcrun help TYPE                   describe a block type (or: help trim, help lin)\n"
+    "       fdcrun help TYPE                   describe a block type (or: help trim, "
+    "help lin)\n"
     "       fdcrun --help | --version\n"
     "\n"
     "options for a run:\n"
@@ -61,7 +63,8 @@ static const char usage[] =
 static int cmd_blocks(void) {
   int n;
   const fdc_block_type *const *types = fdc_block_types(&n);
-  for (int i = 0; i < n; i++) printf("%-12s %s\n", types[i]->name, types[i]->summary);
+  for (int i = 0; i < n; i++)
+    printf("%-12s %s\n", types[i]->name, types[i]->summary);
   return FDC_OK;
 }
 
@@ -78,8 +81,10 @@ static int cmd_help(int argc, char **argv) {
   const fdc_block_type *t = fdc_find_block_type(argv[2]);
   if (!t) {
     const char *near = fdc_nearest_block_type(argv[2]);
-    if (near) fprintf(stderr, "fdcrun: no block type '%s' (did you mean '%s'?)\n", argv[2], near);
-    else fprintf(stderr, "fdcrun: no block type '%s' (see fdcrun blocks)\n", argv[2]);
+    if (near)
+      fprintf(stderr, "fdcrun: no block type '%s' (did you mean '%s'?)\n", argv[2], near);
+    else
+      fprintf(stderr, "fdcrun: no block type '%s' (see fdcrun blocks)\n", argv[2]);
     return FDC_ERR_USAGE;
   }
   fdc_print_block_help(t, stdout);
@@ -91,8 +96,8 @@ static int cmd_check(fdc_cli *cli) {
   fdc_diag_init(&diag, stderr);
   fdc_model *m = fdc_cli_load(cli, &diag);
   if (!m) return FDC_ERR_DIAGRAM;
-  printf("%s: %d blocks, %d states, %d signals; no algebraic loop\n", cli->diagram, m->nblocks,
-         m->nx, m->nsignals);
+  printf("%s: %d blocks, %d states, %d signals; no algebraic loop\n", cli->diagram,
+         m->nblocks, m->nx, m->nsignals);
   printf("evaluation order:\n");
   for (int k = 0; k < m->nblocks; k++) {
     const fdc_model_block *mb = &m->blocks[m->order[k]];
@@ -100,7 +105,8 @@ static int cmd_check(fdc_cli *cli) {
   }
   if (m->nx > 0) {
     printf("states:\n");
-    for (int i = 0; i < m->nx; i++) printf("  %3d  %s\n", i + 1, m->state_names[i]);
+    for (int i = 0; i < m->nx; i++)
+      printf("  %3d  %s\n", i + 1, m->state_names[i]);
   }
   fdc_model_free(m);
   return FDC_OK;
@@ -158,8 +164,8 @@ static int cmd_run(fdc_cli *cli) {
     code = FDC_ERR_IO;
   }
   if (cli->verbose)
-    fprintf(stderr, "fdcrun: %ld rows, %ld steps, %ld right-hand-side evaluations\n", res.rows,
-            res.steps, res.rhs_evals);
+    fprintf(stderr, "fdcrun: %ld rows, %ld steps, %ld right-hand-side evaluations\n",
+            res.rows, res.steps, res.rhs_evals);
   fdc_model_free(m);
   return code;
 }

@@ -22,13 +22,15 @@ static void bind_states(fdc_model *m, const double *x, double *dx) {
 void fdc_model_outputs(fdc_model *m, double t, const double *x) {
   bind_states(m, x, NULL);
   const fdc_call *c = m->out_calls, *end = c + m->nout_calls;
-  for (; c < end; c++) c->fn(c->b, t);
+  for (; c < end; c++)
+    c->fn(c->b, t);
 }
 
 void fdc_model_derivatives(fdc_model *m, double t, const double *x, double *dx) {
   bind_states(m, x, dx);
   const fdc_call *c = m->rhs_calls, *end = c + m->nrhs_calls;
-  for (; c < end; c++) c->fn(c->b, t);
+  for (; c < end; c++)
+    c->fn(c->b, t);
 }
 
 double fdc_model_next_event(const fdc_model *m, double t) {
@@ -84,10 +86,14 @@ const fdc_model_block *fdc_model_find_nonfinite(fdc_model *m, double t, const do
   return NULL;
 }
 
-void fdc_element_name_as(const fdc_signal *s, const char *name, int k, char *buf, size_t len) {
-  if (s->width == 1 && (!s->elements || !s->elements[0])) snprintf(buf, len, "%s", name);
-  else if (s->elements && s->elements[k]) snprintf(buf, len, "%s.%s", name, s->elements[k]);
-  else snprintf(buf, len, "%s[%d]", name, k + 1);
+void fdc_element_name_as(const fdc_signal *s, const char *name, int k, char *buf,
+                         size_t len) {
+  if (s->width == 1 && (!s->elements || !s->elements[0]))
+    snprintf(buf, len, "%s", name);
+  else if (s->elements && s->elements[k])
+    snprintf(buf, len, "%s.%s", name, s->elements[k]);
+  else
+    snprintf(buf, len, "%s[%d]", name, k + 1);
 }
 
 void fdc_element_name(const fdc_signal *s, int k, char *buf, size_t len) {
@@ -174,8 +180,10 @@ int fdc_model_find_signal(const fdc_model *m, const char *ref, int *signal, int 
     *dot = '.';
   }
   const char *near = fdc_nearest_name(ref, m->naliases + m->nsignals, candidate, m);
-  if (near) snprintf(err, len, "no signal '%s' (did you mean '%s'?)", ref, near);
-  else snprintf(err, len, "no signal '%s'", ref);
+  if (near)
+    snprintf(err, len, "no signal '%s' (did you mean '%s'?)", ref, near);
+  else
+    snprintf(err, len, "no signal '%s'", ref);
   return -1;
 }
 
@@ -185,7 +193,8 @@ void fdc_model_free(fdc_model *m) {
     fdc_model_block *mb = &m->blocks[i];
     if (mb->b.type && mb->b.type->release) mb->b.type->release(&mb->b);
     if (mb->values)
-      for (int k = 0; k < mb->b.type->nparams; k++) fdc_value_free(&mb->values[k]);
+      for (int k = 0; k < mb->b.type->nparams; k++)
+        fdc_value_free(&mb->values[k]);
     free(mb->values);
     free(mb->path);
     free(mb->file);
@@ -194,11 +203,13 @@ void fdc_model_free(fdc_model *m) {
   for (int i = 0; i < m->nsignals; i++) {
     free(m->signals[i].name);
     if (m->signals[i].elements)
-      for (int k = 0; k < m->signals[i].width; k++) free(m->signals[i].elements[k]);
+      for (int k = 0; k < m->signals[i].width; k++)
+        free(m->signals[i].elements[k]);
     free(m->signals[i].elements);
   }
   free(m->signals);
-  for (int i = 0; i < m->naliases; i++) free(m->aliases[i].name);
+  for (int i = 0; i < m->naliases; i++)
+    free(m->aliases[i].name);
   free(m->aliases);
   free(m->sig);
   free(m->order);
@@ -208,13 +219,16 @@ void fdc_model_free(fdc_model *m) {
   free(m->stateful);
   free(m->evented);
   free(m->x0);
-  for (int i = 0; i < m->nx; i++) free(m->state_names ? m->state_names[i] : NULL);
+  for (int i = 0; i < m->nx; i++)
+    free(m->state_names ? m->state_names[i] : NULL);
   free(m->state_names);
   free(m->work_x);
   free(m->work_dx);
-  for (int i = 0; i < m->nlog; i++) free(m->log[i].name);
+  for (int i = 0; i < m->nlog; i++)
+    free(m->log[i].name);
   free(m->log);
-  for (int i = 0; i < m->nstops; i++) free(m->stops[i].text);
+  for (int i = 0; i < m->nstops; i++)
+    free(m->stops[i].text);
   free(m->stops);
   free(m->diagram_path);
   fdc_name_index_free(&m->signal_ix);

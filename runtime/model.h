@@ -16,9 +16,9 @@
 #include "fdc/block.h"
 
 typedef struct fdc_signal {
-  char *name;      /* display name: the top-most alias, e.g. "ac.x" */
-  int block;       /* index in model->blocks of the block that drives it */
-  int port;        /* output index there */
+  char *name; /* display name: the top-most alias, e.g. "ac.x" */
+  int block;  /* index in model->blocks of the block that drives it */
+  int port;   /* output index there */
   int width;
   double *data;    /* into model->sig */
   char **elements; /* width names (entries may be NULL) */
@@ -30,8 +30,8 @@ typedef struct fdc_model_block {
   char *file; /* where its <block> element is */
   long line;
   fdc_value *values;
-  int x_offset;    /* its states in the state vector */
-  int signal0;     /* index of its first output signal */
+  int x_offset;              /* its states in the state vector */
+  int signal0;               /* index of its first output signal */
   int driver[FDC_MAX_PORTS]; /* signal index of each input */
 } fdc_model_block;
 
@@ -40,8 +40,8 @@ typedef enum fdc_method { FDC_METHOD_ERK = 0, FDC_METHOD_IMPLICIT = 1 } fdc_meth
 typedef struct fdc_experiment {
   double start, stop;
   fdc_method method;
-  char table[64];  /* an ARKODE Butcher table name, or "" for the default */
-  int order;       /* 0: ARKODE's default */
+  char table[64]; /* an ARKODE Butcher table name, or "" for the default */
+  int order;      /* 0: ARKODE's default */
   double rtol, atol;
   double step;     /* > 0: fixed step */
   double max_step; /* 0: unlimited */
@@ -60,9 +60,9 @@ typedef struct fdc_log_item {
 typedef struct fdc_stop_condition {
   int signal, element;
   double threshold;
-  int above;     /* 1: stop when the value rises above; 0: falls below */
+  int above; /* 1: stop when the value rises above; 0: falls below */
   int exit_code;
-  char *text;    /* "ac.x.H below 0", for messages */
+  char *text; /* "ac.x.H below 0", for messages */
 } fdc_stop_condition;
 
 /* One step of an evaluation: a block function and its block, packed so
@@ -81,7 +81,7 @@ typedef struct fdc_alias {
 typedef struct fdc_model {
   fdc_model_block *blocks;
   int nblocks;
-  int *order; /* evaluation order: indices into blocks */
+  int *order;     /* evaluation order: indices into blocks */
   int *rhs_order; /* the blocks the derivatives depend on, in that order */
   int nrhs;
   fdc_call *out_calls; /* every block's output, in evaluation order */
@@ -90,7 +90,7 @@ typedef struct fdc_model {
   int nrhs_calls;
   int *stateful; /* blocks with states, in evaluation order */
   int nstateful;
-  int *evented;  /* blocks with next_event */
+  int *evented; /* blocks with next_event */
   int nevented;
 
   fdc_signal *signals;
@@ -154,7 +154,8 @@ fdc_model_block *fdc_model_find_block(const fdc_model *m, const char *path);
 /* Name of signal element k for headers: "ac.x.V", or "y[3]" (1-based). */
 void fdc_element_name(const fdc_signal *s, int k, char *buf, size_t len);
 /* The same with another name for the whole signal (an alias). */
-void fdc_element_name_as(const fdc_signal *s, const char *name, int k, char *buf, size_t len);
+void fdc_element_name_as(const fdc_signal *s, const char *name, int k, char *buf,
+                         size_t len);
 
 /* Indexes the signal, alias and state names for the lookups above, so a
    diagram with many of them is not searched linearly per lookup. */

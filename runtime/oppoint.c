@@ -7,14 +7,15 @@
 
 #include "loader.h"
 
-int fdc_input_slot(fdc_model *m, const char *name, double **value, char *err, size_t len) {
+int fdc_input_slot(fdc_model *m, const char *name, double **value, char *err,
+                   size_t len) {
   int s, e;
   if (fdc_model_find_signal(m, name, &s, &e, err, len) != 0) return -1;
   const fdc_signal *sg = &m->signals[s];
   fdc_model_block *mb = &m->blocks[sg->block];
   if (strcmp(mb->b.type->name, "Constant") != 0) {
-    snprintf(err, len, "'%s' is an output of %s block '%s'; inputs are Constant elements", name,
-             mb->b.type->name, mb->path);
+    snprintf(err, len, "'%s' is an output of %s block '%s'; inputs are Constant elements",
+             name, mb->b.type->name, mb->path);
     return -1;
   }
   if (e < 0) {
@@ -48,8 +49,8 @@ int fdc_oppoint_apply(fdc_model *m, const char *path, fdc_diag *diag) {
     double v = strtod(text, &end);
     char err[600];
     if (end == text || *end || !isfinite(v)) {
-      fdc_error_at(diag, path, fdc_node_line(n), "'%s': value '%s' is not a finite number",
-                   name, text);
+      fdc_error_at(diag, path, fdc_node_line(n),
+                   "'%s': value '%s' is not a finite number", name, text);
       rc = -1;
     } else if (is_state) {
       int k = fdc_model_find_state(m, name);

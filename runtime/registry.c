@@ -18,8 +18,10 @@ const fdc_block_type *fdc_find_block_type(const char *name) {
     int mid = (lo + hi) / 2;
     int c = strcmp(name, fdc_registry_table[mid].type->name);
     if (c == 0) return fdc_registry_table[mid].type;
-    if (c < 0) hi = mid - 1;
-    else lo = mid + 1;
+    if (c < 0)
+      hi = mid - 1;
+    else
+      lo = mid + 1;
   }
   return NULL;
 }
@@ -27,7 +29,8 @@ const fdc_block_type *fdc_find_block_type(const char *name) {
 const fdc_block_type *const *fdc_block_types(int *count) {
   static const fdc_block_type *list[512];
   int n = fdc_registry_count < 512 ? fdc_registry_count : 512;
-  for (int i = 0; i < n; i++) list[i] = fdc_registry_table[i].type;
+  for (int i = 0; i < n; i++)
+    list[i] = fdc_registry_table[i].type;
   *count = n;
   return list;
 }
@@ -48,21 +51,26 @@ static const char *help_of(const fdc_block_type *type) {
 }
 
 static void print_width(FILE *f, int w) {
-  if (w == FDC_WIDTH_ANY) fprintf(f, "any");
-  else if (FDC_IS_SAME_AS_INPUT(w)) fprintf(f, "as input %d", FDC_SAME_AS_INPUT_INDEX(w) + 1);
-  else if (w <= 0) fprintf(f, "set by parameters");
-  else fprintf(f, "%d", w);
+  if (w == FDC_WIDTH_ANY)
+    fprintf(f, "any");
+  else if (FDC_IS_SAME_AS_INPUT(w))
+    fprintf(f, "as input %d", FDC_SAME_AS_INPUT_INDEX(w) + 1);
+  else if (w <= 0)
+    fprintf(f, "set by parameters");
+  else
+    fprintf(f, "%d", w);
 }
 
-static void print_ports(FILE *f, const char *title, const fdc_port_spec *ports,
-                        int n, int variadic, int inputs) {
+static void print_ports(FILE *f, const char *title, const fdc_port_spec *ports, int n,
+                        int variadic, int inputs) {
   fprintf(f, "%s:\n", title);
   if (n == 0) fprintf(f, "  (none)\n");
   for (int i = 0; i < n; i++) {
     const fdc_port_spec *p = &ports[i];
     fprintf(f, "  %s%s  width ", p->name, variadic ? "1..N" : "");
     print_width(f, p->width);
-    if (inputs) fprintf(f, "%s", p->direct ? ", direct feedthrough" : ", no direct feedthrough");
+    if (inputs)
+      fprintf(f, "%s", p->direct ? ", direct feedthrough" : ", no direct feedthrough");
     fprintf(f, "\n");
     if (p->elements) fprintf(f, "      elements: %s\n", p->elements);
     if (p->doc) fprintf(f, "      %s\n", p->doc);
@@ -83,19 +91,28 @@ void fdc_print_block_help(const fdc_block_type *type, void *stdio_file) {
     char shape[32];
     if (p->kind != FDC_NUMBER)
       snprintf(shape, sizeof shape, "%s", p->kind == FDC_FILE ? "file" : "text");
-    else if (p->rows == 1 && p->cols == 1) snprintf(shape, sizeof shape, "scalar");
-    else if (p->rows == 1 && p->cols == FDC_ANY_SIZE) snprintf(shape, sizeof shape, "vector");
-    else if (p->rows == 1) snprintf(shape, sizeof shape, "vector of %d", p->cols);
-    else fdc_shape_text(p->rows, p->cols, shape, sizeof shape);
+    else if (p->rows == 1 && p->cols == 1)
+      snprintf(shape, sizeof shape, "scalar");
+    else if (p->rows == 1 && p->cols == FDC_ANY_SIZE)
+      snprintf(shape, sizeof shape, "vector");
+    else if (p->rows == 1)
+      snprintf(shape, sizeof shape, "vector of %d", p->cols);
+    else
+      fdc_shape_text(p->rows, p->cols, shape, sizeof shape);
     fprintf(f, "  %s  %s", p->name, shape);
     if (p->unit && *p->unit) fprintf(f, " [%s]", p->unit);
-    if (p->default_value) fprintf(f, ", default %s", p->default_value);
-    else fprintf(f, ", required");
+    if (p->default_value)
+      fprintf(f, ", default %s", p->default_value);
+    else
+      fprintf(f, ", required");
     fprintf(f, "\n");
     if (p->doc) fprintf(f, "      %s\n", p->doc);
   }
   fprintf(f, "States: ");
-  if (type->nstates > 0) fprintf(f, "%d\n", type->nstates);
-  else if (type->derivative) fprintf(f, "set by parameters\n");
-  else fprintf(f, "none\n");
+  if (type->nstates > 0)
+    fprintf(f, "%d\n", type->nstates);
+  else if (type->derivative)
+    fprintf(f, "set by parameters\n");
+  else
+    fprintf(f, "none\n");
 }

@@ -54,12 +54,14 @@ static int roots(realtype t, N_Vector y, realtype *g, void *user) {
   run *r = user;
   fdc_model *m = r->m;
   fdc_model_outputs(m, t, N_VGetArrayPointer(y));
-  for (int i = 0; i < m->nstops; i++) g[i] = stop_value(m, &m->stops[i]) - m->stops[i].threshold;
+  for (int i = 0; i < m->nstops; i++)
+    g[i] = stop_value(m, &m->stops[i]) - m->stops[i].threshold;
   return 0;
 }
 
 /* ARKODE prints its own messages by default; fdcrun words its own. */
-static void quiet(int code, const char *module, const char *function, char *msg, void *data) {
+static void quiet(int code, const char *module, const char *function, char *msg,
+                  void *data) {
   (void)code, (void)module, (void)function;
   run *r = data;
   (void)r;
@@ -80,15 +82,18 @@ static int create(run *r, double t0, const fdc_experiment *x) {
     rc |= ERKStepSetUserData(r->mem, r);
     rc |= ERKStepSetErrHandlerFn(r->mem, quiet, r);
     rc |= ERKStepSStolerances(r->mem, x->rtol, x->atol);
-    if (x->table[0]) rc |= ERKStepSetTableName(r->mem, x->table);
-    else if (x->order > 0) rc |= ERKStepSetOrder(r->mem, x->order);
+    if (x->table[0])
+      rc |= ERKStepSetTableName(r->mem, x->table);
+    else if (x->order > 0)
+      rc |= ERKStepSetOrder(r->mem, x->order);
     if (x->step > 0) rc |= ERKStepSetFixedStep(r->mem, x->step);
     if (x->max_step > 0) rc |= ERKStepSetMaxStep(r->mem, x->max_step);
     rc |= ERKStepSetMaxNumSteps(r->mem, x->max_steps);
     if (m->nstops > 0) {
       rc |= ERKStepRootInit(r->mem, m->nstops, roots);
       int *dir = malloc((size_t)m->nstops * sizeof *dir);
-      for (int i = 0; i < m->nstops; i++) dir[i] = m->stops[i].above ? 1 : -1;
+      for (int i = 0; i < m->nstops; i++)
+        dir[i] = m->stops[i].above ? 1 : -1;
       rc |= ERKStepSetRootDirection(r->mem, dir);
       rc |= ERKStepSetNoInactiveRootWarn(r->mem);
       free(dir);
@@ -108,15 +113,18 @@ static int create(run *r, double t0, const fdc_experiment *x) {
        more than the tolerances asked for (a linear oscillator at rtol
        1e-6 came out 1.7e-4 wrong; every step: 2.4e-7). */
     rc |= ARKStepSetLSetupFrequency(r->mem, 1);
-    if (x->table[0]) rc |= ARKStepSetTableName(r->mem, x->table, "ARKODE_ERK_NONE");
-    else if (x->order > 0) rc |= ARKStepSetOrder(r->mem, x->order);
+    if (x->table[0])
+      rc |= ARKStepSetTableName(r->mem, x->table, "ARKODE_ERK_NONE");
+    else if (x->order > 0)
+      rc |= ARKStepSetOrder(r->mem, x->order);
     if (x->step > 0) rc |= ARKStepSetFixedStep(r->mem, x->step);
     if (x->max_step > 0) rc |= ARKStepSetMaxStep(r->mem, x->max_step);
     rc |= ARKStepSetMaxNumSteps(r->mem, x->max_steps);
     if (m->nstops > 0) {
       rc |= ARKStepRootInit(r->mem, m->nstops, roots);
       int *dir = malloc((size_t)m->nstops * sizeof *dir);
-      for (int i = 0; i < m->nstops; i++) dir[i] = m->stops[i].above ? 1 : -1;
+      for (int i = 0; i < m->nstops; i++)
+        dir[i] = m->stops[i].above ? 1 : -1;
       rc |= ARKStepSetRootDirection(r->mem, dir);
       rc |= ARKStepSetNoInactiveRootWarn(r->mem);
       free(dir);
@@ -155,8 +163,10 @@ static void counters(run *r, fdc_run_result *res) {
 
 static void destroy(run *r) {
   if (r->mem) {
-    if (r->implicit) ARKStepFree(&r->mem);
-    else ERKStepFree(&r->mem);
+    if (r->implicit)
+      ARKStepFree(&r->mem);
+    else
+      ERKStepFree(&r->mem);
   }
   if (r->LS) SUNLinSolFree(r->LS);
   if (r->A) SUNMatDestroy(r->A);
@@ -182,7 +192,8 @@ static int write_row(const fdc_sink *sink, fdc_model *m, double t, const double 
 static int initial_stop(const fdc_model *m) {
   for (int i = 0; i < m->nstops; i++) {
     double v = stop_value(m, &m->stops[i]);
-    if (m->stops[i].above ? v > m->stops[i].threshold : v < m->stops[i].threshold) return i;
+    if (m->stops[i].above ? v > m->stops[i].threshold : v < m->stops[i].threshold)
+      return i;
   }
   return -1;
 }
@@ -278,23 +289,27 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
       counters(&r, res);
       if (interrupt && *interrupt) {
         res->status = res->exit_code = FDC_ERR_INTERRUPT;
-        snprintf(res->message, sizeof res->message, "interrupted at t = %.10g; output kept up to "
-                 "t = %.10g", tret, res->t_end);
+        snprintf(res->message, sizeof res->message,
+                 "interrupted at t = %.10g; output kept up to "
+                 "t = %.10g",
+                 tret, res->t_end);
       } else if (r.nonfinite) {
         char what[400] = "a value is not finite";
         const fdc_model_block *b =
             fdc_model_find_nonfinite(m, r.nonfinite_t, y, what, sizeof what);
         res->status = res->exit_code = FDC_ERR_SOLVER;
-        snprintf(res->message, sizeof res->message,
-                 "simulation failed at t = %.10g: block '%s': %s; output kept up to t = %.10g",
-                 r.nonfinite_t, b ? b->path : "?", what, res->t_end);
+        snprintf(
+            res->message, sizeof res->message,
+            "simulation failed at t = %.10g: block '%s': %s; output kept up to t = %.10g",
+            r.nonfinite_t, b ? b->path : "?", what, res->t_end);
       } else {
-        const char *why = flag == ARK_TOO_MUCH_WORK ? "too much work (raise max-steps)"
-                          : flag == ARK_TOO_MUCH_ACC ? "the tolerances asked for are too tight"
-                          : flag == ARK_ERR_FAILURE  ? "error test failed repeatedly (step size "
-                                                       "underflow)"
-                          : flag == ARK_CONV_FAILURE ? "the nonlinear solver did not converge"
-                                                     : "the solver failed";
+        const char *why =
+            flag == ARK_TOO_MUCH_WORK  ? "too much work (raise max-steps)"
+            : flag == ARK_TOO_MUCH_ACC ? "the tolerances asked for are too tight"
+            : flag == ARK_ERR_FAILURE  ? "error test failed repeatedly (step size "
+                                         "underflow)"
+            : flag == ARK_CONV_FAILURE ? "the nonlinear solver did not converge"
+                                       : "the solver failed";
         res->status = res->exit_code = FDC_ERR_SOLVER;
         snprintf(res->message, sizeof res->message,
                  "simulation failed at t = %.10g: %s (ARKODE flag %d); output kept up to "
@@ -309,8 +324,10 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
       int info[64] = {0};
       int which = 0;
       if (m->nstops <= 64) {
-        if (r.implicit) ARKStepGetRootInfo(r.mem, info);
-        else ERKStepGetRootInfo(r.mem, info);
+        if (r.implicit)
+          ARKStepGetRootInfo(r.mem, info);
+        else
+          ERKStepGetRootInfo(r.mem, info);
         for (int i = 0; i < m->nstops; i++)
           if (info[i]) {
             which = i;
@@ -351,50 +368,46 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
 
 /* The Butcher tables SUNDIALS 6.4 knows, by the names of its own enums (a
    misspelt entry here does not compile). */
-#define TABLE(id) {#id, id}
+#define TABLE(id)                                                                        \
+  { #id, id }
 static const struct {
   const char *name;
   int id;
-} erk_tables[] = {
-    TABLE(ARKODE_HEUN_EULER_2_1_2),
-    TABLE(ARKODE_BOGACKI_SHAMPINE_4_2_3),
-    TABLE(ARKODE_ARK324L2SA_ERK_4_2_3),
-    TABLE(ARKODE_ZONNEVELD_5_3_4),
-    TABLE(ARKODE_ARK436L2SA_ERK_6_3_4),
-    TABLE(ARKODE_SAYFY_ABURUB_6_3_4),
-    TABLE(ARKODE_CASH_KARP_6_4_5),
-    TABLE(ARKODE_FEHLBERG_6_4_5),
-    TABLE(ARKODE_DORMAND_PRINCE_7_4_5),
-    TABLE(ARKODE_ARK548L2SA_ERK_8_4_5),
-    TABLE(ARKODE_VERNER_8_5_6),
-    TABLE(ARKODE_FEHLBERG_13_7_8),
-    TABLE(ARKODE_KNOTH_WOLKE_3_3),
-    TABLE(ARKODE_ARK437L2SA_ERK_7_3_4),
-    TABLE(ARKODE_ARK548L2SAb_ERK_8_4_5),
-}, dirk_tables[] = {
-    TABLE(ARKODE_SDIRK_2_1_2),
-    TABLE(ARKODE_BILLINGTON_3_3_2),
-    TABLE(ARKODE_TRBDF2_3_3_2),
-    TABLE(ARKODE_KVAERNO_4_2_3),
-    TABLE(ARKODE_ARK324L2SA_DIRK_4_2_3),
-    TABLE(ARKODE_CASH_5_2_4),
-    TABLE(ARKODE_CASH_5_3_4),
-    TABLE(ARKODE_SDIRK_5_3_4),
-    TABLE(ARKODE_KVAERNO_5_3_4),
-    TABLE(ARKODE_ARK436L2SA_DIRK_6_3_4),
-    TABLE(ARKODE_KVAERNO_7_4_5),
-    TABLE(ARKODE_ARK548L2SA_DIRK_8_4_5),
-    TABLE(ARKODE_ARK437L2SA_DIRK_7_3_4),
-    TABLE(ARKODE_ARK548L2SAb_DIRK_8_4_5),
-    TABLE(ARKODE_ESDIRK324L2SA_4_2_3),
-    TABLE(ARKODE_ESDIRK325L2SA_5_2_3),
-    TABLE(ARKODE_ESDIRK32I5L2SA_5_2_3),
-    TABLE(ARKODE_ESDIRK436L2SA_6_3_4),
-    TABLE(ARKODE_ESDIRK43I6L2SA_6_3_4),
-    TABLE(ARKODE_QESDIRK436L2SA_6_3_4),
-    TABLE(ARKODE_ESDIRK437L2SA_7_3_4),
-    TABLE(ARKODE_ESDIRK547L2SA_7_4_5),
-    TABLE(ARKODE_ESDIRK547L2SA2_7_4_5),
+} erk_tables[] =
+    {
+        TABLE(ARKODE_HEUN_EULER_2_1_2),      TABLE(ARKODE_BOGACKI_SHAMPINE_4_2_3),
+        TABLE(ARKODE_ARK324L2SA_ERK_4_2_3),  TABLE(ARKODE_ZONNEVELD_5_3_4),
+        TABLE(ARKODE_ARK436L2SA_ERK_6_3_4),  TABLE(ARKODE_SAYFY_ABURUB_6_3_4),
+        TABLE(ARKODE_CASH_KARP_6_4_5),       TABLE(ARKODE_FEHLBERG_6_4_5),
+        TABLE(ARKODE_DORMAND_PRINCE_7_4_5),  TABLE(ARKODE_ARK548L2SA_ERK_8_4_5),
+        TABLE(ARKODE_VERNER_8_5_6),          TABLE(ARKODE_FEHLBERG_13_7_8),
+        TABLE(ARKODE_KNOTH_WOLKE_3_3),       TABLE(ARKODE_ARK437L2SA_ERK_7_3_4),
+        TABLE(ARKODE_ARK548L2SAb_ERK_8_4_5),
+},
+  dirk_tables[] = {
+      TABLE(ARKODE_SDIRK_2_1_2),
+      TABLE(ARKODE_BILLINGTON_3_3_2),
+      TABLE(ARKODE_TRBDF2_3_3_2),
+      TABLE(ARKODE_KVAERNO_4_2_3),
+      TABLE(ARKODE_ARK324L2SA_DIRK_4_2_3),
+      TABLE(ARKODE_CASH_5_2_4),
+      TABLE(ARKODE_CASH_5_3_4),
+      TABLE(ARKODE_SDIRK_5_3_4),
+      TABLE(ARKODE_KVAERNO_5_3_4),
+      TABLE(ARKODE_ARK436L2SA_DIRK_6_3_4),
+      TABLE(ARKODE_KVAERNO_7_4_5),
+      TABLE(ARKODE_ARK548L2SA_DIRK_8_4_5),
+      TABLE(ARKODE_ARK437L2SA_DIRK_7_3_4),
+      TABLE(ARKODE_ARK548L2SAb_DIRK_8_4_5),
+      TABLE(ARKODE_ESDIRK324L2SA_4_2_3),
+      TABLE(ARKODE_ESDIRK325L2SA_5_2_3),
+      TABLE(ARKODE_ESDIRK32I5L2SA_5_2_3),
+      TABLE(ARKODE_ESDIRK436L2SA_6_3_4),
+      TABLE(ARKODE_ESDIRK43I6L2SA_6_3_4),
+      TABLE(ARKODE_QESDIRK436L2SA_6_3_4),
+      TABLE(ARKODE_ESDIRK437L2SA_7_3_4),
+      TABLE(ARKODE_ESDIRK547L2SA_7_4_5),
+      TABLE(ARKODE_ESDIRK547L2SA2_7_4_5),
 };
 #undef TABLE
 
@@ -424,8 +437,9 @@ int fdc_method_parse(const char *text, fdc_experiment *x, char *err, size_t len)
     }
   }
   (void)text;
-  snprintf(err, len,
-           "use erk, implicit, or an ARKODE table name such as ARKODE_DORMAND_PRINCE_7_4_5 "
-           "(explicit) or ARKODE_SDIRK_5_3_4 (implicit)");
+  snprintf(
+      err, len,
+      "use erk, implicit, or an ARKODE table name such as ARKODE_DORMAND_PRINCE_7_4_5 "
+      "(explicit) or ARKODE_SDIRK_5_3_4 (implicit)");
   return -1;
 }

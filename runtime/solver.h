@@ -27,10 +27,10 @@ typedef struct fdc_sink {
 } fdc_sink;
 
 typedef struct fdc_run_result {
-  int status;      /* FDC_OK, FDC_ERR_SOLVER, FDC_ERR_INTERRUPT, FDC_ERR_IO */
-  int exit_code;   /* what fdcrun should exit with */
-  double t_end;    /* time of the last row written */
-  int stop_fired;  /* index of the stop condition that ended the run, or -1 */
+  int status;     /* FDC_OK, FDC_ERR_SOLVER, FDC_ERR_INTERRUPT, FDC_ERR_IO */
+  int exit_code;  /* what fdcrun should exit with */
+  double t_end;   /* time of the last row written */
+  int stop_fired; /* index of the stop condition that ended the run, or -1 */
   long steps;
   long rhs_evals;
   long rows;

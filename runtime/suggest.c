@@ -11,7 +11,8 @@ int fdc_edit_distance(const char *a, const char *b) {
   if (la > MAX_NAME) la = MAX_NAME;
   if (lb > MAX_NAME) lb = MAX_NAME;
   int row[MAX_NAME + 1];
-  for (size_t j = 0; j <= lb; j++) row[j] = (int)j;
+  for (size_t j = 0; j <= lb; j++)
+    row[j] = (int)j;
   for (size_t i = 1; i <= la; i++) {
     int diag = row[0];
     row[0] = (int)i;

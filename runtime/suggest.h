@@ -13,8 +13,7 @@ int fdc_edit_distance(const char *a, const char *b);
  * candidate i.
  */
 const char *fdc_nearest_name(const char *name, int n,
-                             const char *(*get)(int i, const void *ctx),
-                             const void *ctx);
+                             const char *(*get)(int i, const void *ctx), const void *ctx);
 
 /* fdc_nearest_name suggests nothing among more names than this. */
 #define FDC_SUGGEST_MAX_CANDIDATES 5000

@@ -19,8 +19,8 @@ static char *copy_text(const char *text) {
 
 static int is_separator(char c) { return isspace((unsigned char)c) || c == ','; }
 
-int fdc_value_parse(const char *text, fdc_param_kind kind, fdc_value *out,
-                    char *err, size_t errlen) {
+int fdc_value_parse(const char *text, fdc_param_kind kind, fdc_value *out, char *err,
+                    size_t errlen) {
   memset(out, 0, sizeof *out);
   if (!text) text = "";
   if (kind != FDC_NUMBER) {
@@ -39,12 +39,12 @@ int fdc_value_parse(const char *text, fdc_param_kind kind, fdc_value *out,
     return -1;
   }
   for (;;) {
-    while (*s && is_separator(*s)) s++;
+    while (*s && is_separator(*s))
+      s++;
     if (*s == ';' || *s == '\0') {
       if (in_row > 0) {
         if (cols >= 0 && in_row != cols) {
-          snprintf(err, errlen,
-                   "row %d has %d values but row 1 has %d", rows + 1, in_row,
+          snprintf(err, errlen, "row %d has %d values but row 1 has %d", rows + 1, in_row,
                    cols);
           free(values);
           return -1;
@@ -55,7 +55,8 @@ int fdc_value_parse(const char *text, fdc_param_kind kind, fdc_value *out,
       } else if (*s == ';') {
         /* An empty row between two ';' is an error; one trailing ';' is not. */
         const char *t = s + 1;
-        while (*t && is_separator(*t)) t++;
+        while (*t && is_separator(*t))
+          t++;
         if (*t != '\0' || rows == 0) {
           snprintf(err, errlen, "empty row %d", rows + 1);
           free(values);
@@ -71,13 +72,16 @@ int fdc_value_parse(const char *text, fdc_param_kind kind, fdc_value *out,
     double d = strtod(s, &end);
     if (end == s || (*end && !is_separator(*end) && *end != ';')) {
       const char *stop = s;
-      while (*stop && !is_separator(*stop) && *stop != ';') stop++;
-      snprintf(err, errlen, "'%.*s' is not a number", (int)(stop - s > 40 ? 40 : stop - s), s);
+      while (*stop && !is_separator(*stop) && *stop != ';')
+        stop++;
+      snprintf(err, errlen, "'%.*s' is not a number",
+               (int)(stop - s > 40 ? 40 : stop - s), s);
       free(values);
       return -1;
     }
     if (!isfinite(d)) {
-      snprintf(err, errlen, "'%.*s' is not a finite number", (int)(end - s > 40 ? 40 : end - s), s);
+      snprintf(err, errlen, "'%.*s' is not a finite number",
+               (int)(end - s > 40 ? 40 : end - s), s);
       free(values);
       return -1;
     }
@@ -134,20 +138,23 @@ void fdc_value_free(fdc_value *v) {
 
 void fdc_shape_text(int rows, int cols, char *buf, size_t len) {
   char r[16], c[16];
-  if (rows == FDC_ANY_SIZE) snprintf(r, sizeof r, "n");
-  else snprintf(r, sizeof r, "%d", rows);
-  if (cols == FDC_ANY_SIZE) snprintf(c, sizeof c, "m");
-  else snprintf(c, sizeof c, "%d", cols);
+  if (rows == FDC_ANY_SIZE)
+    snprintf(r, sizeof r, "n");
+  else
+    snprintf(r, sizeof r, "%d", rows);
+  if (cols == FDC_ANY_SIZE)
+    snprintf(c, sizeof c, "m");
+  else
+    snprintf(c, sizeof c, "%d", cols);
   snprintf(buf, len, "%sx%s", r, c);
 }
 
-int fdc_value_check_shape(const fdc_param_spec *spec, const fdc_value *v,
-                          char *err, size_t errlen) {
+int fdc_value_check_shape(const fdc_param_spec *spec, const fdc_value *v, char *err,
+                          size_t errlen) {
   if (spec->kind != FDC_NUMBER) return 0;
   int rows = v->rows, cols = v->cols;
   /* A fixed-length vector spec accepts a row or a column. */
-  if (spec->rows == 1 && spec->cols != FDC_ANY_SIZE && cols == 1 &&
-      rows == spec->cols)
+  if (spec->rows == 1 && spec->cols != FDC_ANY_SIZE && cols == 1 && rows == spec->cols)
     return 0;
   if (spec->rows == 1 && spec->cols == FDC_ANY_SIZE && cols == 1) return 0;
   if ((spec->rows == FDC_ANY_SIZE || spec->rows == rows) &&
@@ -156,17 +163,16 @@ int fdc_value_check_shape(const fdc_param_spec *spec, const fdc_value *v,
   char want[32];
   fdc_shape_text(spec->rows, spec->cols, want, sizeof want);
   if (spec->rows == 1 && spec->cols == 1)
-    snprintf(err, errlen, "parameter '%s' must be a scalar, got %dx%d",
-             spec->name, rows, cols);
+    snprintf(err, errlen, "parameter '%s' must be a scalar, got %dx%d", spec->name, rows,
+             cols);
   else if (spec->rows == 1 && spec->cols != FDC_ANY_SIZE)
-    snprintf(err, errlen,
-             "parameter '%s' must be a vector of %d values, got %dx%d",
+    snprintf(err, errlen, "parameter '%s' must be a vector of %d values, got %dx%d",
              spec->name, spec->cols, rows, cols);
   else if (spec->rows == 1)
-    snprintf(err, errlen, "parameter '%s' must be a vector, got %dx%d",
-             spec->name, rows, cols);
+    snprintf(err, errlen, "parameter '%s' must be a vector, got %dx%d", spec->name, rows,
+             cols);
   else
-    snprintf(err, errlen, "parameter '%s' must be %s, got %dx%d", spec->name,
-             want, rows, cols);
+    snprintf(err, errlen, "parameter '%s' must be %s, got %dx%d", spec->name, want, rows,
+             cols);
   return -1;
 }

@@ -19,8 +19,8 @@
  * Parses text as kind. On success *out owns fresh storage (free with
  * fdc_value_free) and 0 is returned; on failure a message goes to err.
  */
-int fdc_value_parse(const char *text, fdc_param_kind kind, fdc_value *out,
-                    char *err, size_t errlen);
+int fdc_value_parse(const char *text, fdc_param_kind kind, fdc_value *out, char *err,
+                    size_t errlen);
 
 /* A deep copy of v. */
 int fdc_value_copy(const fdc_value *v, fdc_value *out);
@@ -28,8 +28,8 @@ int fdc_value_copy(const fdc_value *v, fdc_value *out);
 void fdc_value_free(fdc_value *v);
 
 /* 0 if v fits spec's shape, else -1 with a message. */
-int fdc_value_check_shape(const fdc_param_spec *spec, const fdc_value *v,
-                          char *err, size_t errlen);
+int fdc_value_check_shape(const fdc_param_spec *spec, const fdc_value *v, char *err,
+                          size_t errlen);
 
 /* "1x10", "6x19", "any x 3" ... for messages. */
 void fdc_shape_text(int rows, int cols, char *buf, size_t len);

@@ -43,8 +43,8 @@ extern "C" {
 /* Input width: take whatever width the driver has. */
 #define FDC_WIDTH_ANY (-1)
 /* Output width: equal to the (resolved) width of input k. */
-#define FDC_SAME_AS_INPUT(k) (-100 - (k))
-#define FDC_IS_SAME_AS_INPUT(w) ((w) <= -100)
+#define FDC_SAME_AS_INPUT(k)       (-100 - (k))
+#define FDC_IS_SAME_AS_INPUT(w)    ((w) <= -100)
 #define FDC_SAME_AS_INPUT_INDEX(w) (-100 - (w))
 
 /* Parameter shape: any number of rows or columns. */
@@ -84,9 +84,9 @@ typedef struct fdc_param_spec {
 /* A parsed parameter value. Numbers are stored row by row. */
 typedef struct fdc_value {
   int rows, cols;
-  int count;         /* rows * cols */
-  const double *v;   /* FDC_NUMBER: count values; NULL for FDC_TEXT */
-  const char *text;  /* the text as written (both kinds) */
+  int count;        /* rows * cols */
+  const double *v;  /* FDC_NUMBER: count values; NULL for FDC_TEXT */
+  const char *text; /* the text as written (both kinds) */
 } fdc_value;
 
 typedef struct fdc_block fdc_block;
@@ -107,8 +107,8 @@ struct fdc_block {
   const double *x;                /* nx states */
   double *dx;                     /* nx derivatives */
 
-  const fdc_value *p; /* parameters, in the order of type->params */
-  void *work;         /* block-owned data made by init */
+  const fdc_value *p;      /* parameters, in the order of type->params */
+  void *work;              /* block-owned data made by init */
   const double *t_segment; /* start of the current integration segment */
 
   char message[256]; /* set by fdc_block_fail */
@@ -145,12 +145,12 @@ struct fdc_block_type {
   int nstates; /* fixed state count; setup may change b->nx */
   unsigned flags;
 
-  int (*setup)(fdc_block *b);               /* optional */
-  int (*init)(fdc_block *b, double *x0);    /* optional */
-  void (*output)(fdc_block *b, double t);   /* required */
-  void (*derivative)(fdc_block *b, double t); /* required when nx > 0 */
+  int (*setup)(fdc_block *b);                         /* optional */
+  int (*init)(fdc_block *b, double *x0);              /* optional */
+  void (*output)(fdc_block *b, double t);             /* required */
+  void (*derivative)(fdc_block *b, double t);         /* required when nx > 0 */
   double (*next_event)(const fdc_block *b, double t); /* optional */
-  void (*release)(fdc_block *b);            /* optional */
+  void (*release)(fdc_block *b);                      /* optional */
 };
 
 /*

@@ -98,8 +98,8 @@ void beaver_fused_xdot(const beaver_fused *f, const double *x, const double *uae
      model by hand writes them (each coefficient read from its place in AM
      and EM: rows CX CY CZ Cl Cm Cn; AM over the regressor above, EM over
      [dpt, dpt^3, a dpt^2, a^2 dpt]). */
-  const double (*A)[19] = f->AM;
-  const double (*E)[4] = f->EM;
+  const double(*A)[19] = f->AM;
+  const double(*E)[4] = f->EM;
   const double ph_ = reg[7], qh = reg[8], rh = reg[9];
   double C[6];
   C[0] = A[0][0] + A[0][1] * al + A[0][2] * reg[2] + A[0][3] * reg[3] + A[0][8] * qh +
