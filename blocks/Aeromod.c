@@ -51,28 +51,33 @@ static const fdc_param_spec params[] = {
      "aerodynamic model: rows CX CY CZ Cl Cm Cn over the 19-element regressor"},
 };
 
-/* AM's nonzero entries, row by row, found once: an aircraft's model uses
-   only some of the regressor's terms in each row (the Beaver 51 of 114). */
-typedef struct term {
-  int col;
-  double coef;
-} term;
-
-typedef struct sparse_am {
-  int row_end[NCOEF]; /* row i is terms[row_end[i-1] .. row_end[i]-1] */
-  term terms[NCOEF * NREG];
-} sparse_am;
+/*
+ * AM's columns that are not all zero, found once (an aircraft's model uses
+ * only some of the regressor's terms), less bdot^'s, whose term is 0. Evaluation runs
+ * over them column by column into six running sums, in two interleaved sets: the six rows
+ * and the two sets are independent chains the processor overlaps, where a row-by-row sum
+ * would wait on each addition in turn.
+ */
+typedef struct column_am {
+  int ncols;
+  int col[NREG - 1];
+  double coef[NREG - 1][NCOEF]; /* coef[k][i] = AM(i, col[k]) */
+} column_am;
 
 static int init(fdc_block *b, double *x0) {
   (void)x0;
-  sparse_am *w = malloc(sizeof *w);
+  column_am *w = malloc(sizeof *w);
   if (!w) return fdc_block_fail(b, "out of memory");
   const double *am = b->p[P_AM].v;
-  int n = 0;
-  for (int i = 0; i < NCOEF; i++) {
-    for (int j = 0; j < NREG; j++)
-      if (am[i * NREG + j] != 0.0) w->terms[n++] = (term){j, am[i * NREG + j]};
-    w->row_end[i] = n;
+  w->ncols = 0;
+  for (int j = 0; j < NREG - 1; j++) {
+    int used = 0;
+    for (int i = 0; i < NCOEF; i++)
+      used |= am[i * NREG + j] != 0.0;
+    if (!used) continue;
+    for (int i = 0; i < NCOEF; i++)
+      w->coef[w->ncols][i] = am[i * NREG + j];
+    w->col[w->ncols++] = j;
   }
   b->work = w;
   return 0;
@@ -107,13 +112,28 @@ static void output(fdc_block *b, double t) {
                           a * c[U_DA],
                           c[U_DE] * be * be,
                           0.0 /* bdot^: see the header */};
-  const sparse_am *w = b->work;
-  for (int i = 0, k = 0; i < NCOEF; i++) {
-    double sum = 0;
-    for (; k < w->row_end[i]; k++)
-      sum += w->terms[k].coef * r[w->terms[k].col];
-    b->y[0][i] = sum;
+  const column_am *w = b->work;
+  /* Written out over the six rows so that the sums stay in registers. */
+  double e0 = 0, e1 = 0, e2 = 0, e3 = 0, e4 = 0, e5 = 0;
+  double o0 = 0, o1 = 0, o2 = 0, o3 = 0, o4 = 0, o5 = 0;
+  int k = 0;
+  for (; k + 1 < w->ncols; k += 2) {
+    const double re = r[w->col[k]], ro = r[w->col[k + 1]];
+    const double *ae = w->coef[k], *ao = w->coef[k + 1];
+    e0 += ae[0] * re, e1 += ae[1] * re, e2 += ae[2] * re;
+    e3 += ae[3] * re, e4 += ae[4] * re, e5 += ae[5] * re;
+    o0 += ao[0] * ro, o1 += ao[1] * ro, o2 += ao[2] * ro;
+    o3 += ao[3] * ro, o4 += ao[4] * ro, o5 += ao[5] * ro;
   }
+  if (k < w->ncols) {
+    const double re = r[w->col[k]];
+    const double *ae = w->coef[k];
+    e0 += ae[0] * re, e1 += ae[1] * re, e2 += ae[2] * re;
+    e3 += ae[3] * re, e4 += ae[4] * re, e5 += ae[5] * re;
+  }
+  double *y = b->y[0];
+  y[0] = e0 + o0, y[1] = e1 + o1, y[2] = e2 + o2;
+  y[3] = e3 + o3, y[4] = e4 + o4, y[5] = e5 + o5;
 }
 
 const fdc_block_type fdc_block_Aeromod = {

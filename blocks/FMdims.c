@@ -48,9 +48,13 @@ static void output(fdc_block *b, double t) {
   const double *gm1 = b->p[P_GM1].v;
   const double *C = b->u[IN_C];
   const double qS = b->u[IN_YAD1][AD1_QDYN] * gm1[GM1_S];
-  const double ref_length[6] = {1, 1, 1, gm1[GM1_B], gm1[GM1_CBAR], gm1[GM1_B]};
-  for (int i = 0; i < 6; i++)
-    b->y[0][i] = C[i] * qS * ref_length[i];
+  /* Inputs into locals before the first store: y may alias them as far as
+     the compiler knows, and would otherwise reload each one. */
+  const double X = C[0] * qS, Y = C[1] * qS, Z = C[2] * qS;
+  const double L = C[3] * qS * gm1[GM1_B], M = C[4] * qS * gm1[GM1_CBAR];
+  const double N = C[5] * qS * gm1[GM1_B];
+  double *y = b->y[0];
+  y[0] = X, y[1] = Y, y[2] = Z, y[3] = L, y[4] = M, y[5] = N;
 }
 
 const fdc_block_type fdc_block_FMdims = {

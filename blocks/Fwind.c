@@ -50,9 +50,11 @@ static void output(fdc_block *b, double t) {
   const double m = b->p[P_GM1].v[GM1_M];
   const double p = b->u[IN_X][X_P], q = b->u[IN_X][X_Q], r = b->u[IN_X][X_R];
   const double *w = b->u[IN_UWIND];
-  b->y[0][0] = -m * (w[W_UDOT] + q * w[W_W] - r * w[W_V]);
-  b->y[0][1] = -m * (w[W_VDOT] - p * w[W_W] + r * w[W_U]);
-  b->y[0][2] = -m * (w[W_WDOT] + p * w[W_V] - q * w[W_U]);
+  const double Fx = -m * (w[W_UDOT] + q * w[W_W] - r * w[W_V]);
+  const double Fy = -m * (w[W_VDOT] - p * w[W_W] + r * w[W_U]);
+  const double Fz = -m * (w[W_WDOT] + p * w[W_V] - q * w[W_U]);
+  double *y = b->y[0];
+  y[0] = Fx, y[1] = Fy, y[2] = Fz;
 }
 
 const fdc_block_type fdc_block_Fwind = {

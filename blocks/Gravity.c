@@ -54,9 +54,10 @@ static void output(fdc_block *b, double t) {
   const double W = b->p[P_GM1].v[GM1_M] * b->u[IN_YATM][ATM_G];
   const double *h = b->u[IN_YHLP];
   const double Wcos = W * h[YHLP_COSTHETA];
-  b->y[0][0] = -W * h[YHLP_SINTHETA];
-  b->y[0][1] = Wcos * h[YHLP_SINPHI];
-  b->y[0][2] = Wcos * h[YHLP_COSPHI];
+  const double X = -W * h[YHLP_SINTHETA], Y = Wcos * h[YHLP_SINPHI];
+  const double Z = Wcos * h[YHLP_COSPHI];
+  double *y = b->y[0];
+  y[0] = X, y[1] = Y, y[2] = Z;
 }
 
 const fdc_block_type fdc_block_Gravity = {

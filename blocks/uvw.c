@@ -42,12 +42,12 @@ static void output(fdc_block *b, double t) {
   const double *h = b->u[IN_YHLP];
   const double *wind = b->u[IN_UWIND];
   const double V = b->u[IN_X][X_V], cosb = h[YHLP_COSB];
+  const double u = V * h[YHLP_COSA] * cosb, v = V * h[YHLP_SINB];
+  const double w = V * h[YHLP_SINA] * cosb;
+  const double ug = u + wind[0], vg = v + wind[1], wg = w + wind[2];
   double *air = b->y[0], *ground = b->y[1];
-  air[0] = V * h[YHLP_COSA] * cosb;
-  air[1] = V * h[YHLP_SINB];
-  air[2] = V * h[YHLP_SINA] * cosb;
-  for (int i = 0; i < 3; i++)
-    ground[i] = air[i] + wind[i];
+  air[0] = u, air[1] = v, air[2] = w;
+  ground[0] = ug, ground[1] = vg, ground[2] = wg;
 }
 
 const fdc_block_type fdc_block_uvw = {

@@ -97,8 +97,12 @@ static void output(fdc_block *b, double t) {
   double cybdot = b->p[P_AM].v[AM_ROW_CY * AM_COLS + AM_COL_BDOT];
   double k = yatm[YATM_RHO] * gm1[GM1_S] * gm1[GM1_B] / (4.0 * gm1[GM1_M]);
   double *y = b->y[0];
-  memcpy(y, xdot, N_X * sizeof *y);
-  y[XD_BETADOT] = xdot[XD_BETADOT] / (1.0 - k * cybdot * h[YHLP_COSB]);
+  const double betadot = xdot[XD_BETADOT] / (1.0 - k * cybdot * h[YHLP_COSB]);
+  /* Element by element, not memcpy: the 12 ODEs have just written xdot one
+     value at a time, and wider loads of them would wait for the stores. */
+  for (int i = 0; i < N_X; i++)
+    y[i] = xdot[i];
+  y[XD_BETADOT] = betadot;
 }
 
 const fdc_block_type fdc_block_xdotcorr = {

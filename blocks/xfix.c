@@ -5,8 +5,14 @@
  *
  *   xdot_new(i) = xdot(i) * xfix(i)
  *
+ * written as a choice: xdot(i) where xfix(i) = 1 and exactly 0 where
+ * xfix(i) = 0 (not -0 for a negative rate, nor NaN for a rate that is not
+ * finite).
+ *
  * xfix(i) = 1 lets state i move, xfix(i) = 0 freezes it at its initial value.
- * Generic: any width, the length of xfix must match it.
+ * Generic: any width, the length of xfix must match it. With every state
+ * free the output is the input, and the runtime passes it on without
+ * calling the block.
  *
  * Ports
  *   input  xdot  any   state derivative
@@ -49,14 +55,19 @@ static int init(fdc_block *b, double *x0) {
   if (b->p[P_XFIX].count != b->in_width[0])
     return fdc_block_fail(b, "xfix has %d elements but input 'xdot' has width %d",
                           b->p[P_XFIX].count, b->in_width[0]);
+  int fixed = 0;
+  for (int i = 0; i < b->p[P_XFIX].count; i++)
+    fixed += b->p[P_XFIX].v[i] == 0.0;
+  b->output_is_input = fixed == 0;
   return 0;
 }
 
 static void output(fdc_block *b, double t) {
   (void)t;
-  const double *f = b->p[P_XFIX].v;
-  for (int i = 0; i < b->in_width[0]; i++)
-    b->y[0][i] = b->u[0][i] * f[i];
+  const double *f = b->p[P_XFIX].v, *xdot = b->u[0];
+  double *y = b->y[0];
+  for (int i = 0, n = b->in_width[0]; i < n; i++)
+    y[i] = f[i] != 0.0 ? xdot[i] : 0.0;
 }
 
 const fdc_block_type fdc_block_xfix = {

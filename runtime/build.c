@@ -1336,6 +1336,46 @@ static void place_mux_inputs(fdc_model *m) {
   free(placed);
 }
 
+/*
+ * A block whose init found output 0 to be input 0 unchanged reads as its
+ * driver: its output points at the driver's values and it is not called.
+ * In evaluation order, so that a pass-through fed by another one points at
+ * the values themselves. Then every block's input pointers again.
+ */
+static void alias_pass_throughs(fdc_model *m) {
+  int any = 0;
+  for (int k = 0; k < m->nblocks; k++) {
+    fdc_model_block *mb = &m->blocks[m->order[k]];
+    if (!mb->b.output_is_input) continue;
+    if (mb->b.nin < 1 || mb->b.nout != 1 || mb->b.in_width[0] != mb->b.out_width[0]) {
+      mb->b.output_is_input = 0;
+      continue;
+    }
+    m->signals[mb->signal0].data = m->signals[mb->driver[0]].data;
+    any = 1;
+  }
+  if (!any) return;
+  for (int b = 0; b < m->nblocks; b++) {
+    fdc_model_block *mb = &m->blocks[b];
+    for (int o = 0; o < mb->b.nout; o++)
+      mb->b.y[o] = m->signals[mb->signal0 + o].data;
+    for (int i = 0; i < mb->b.nin; i++)
+      mb->b.u[i] = m->signals[mb->driver[i]].data;
+  }
+}
+
+/* The integrator-like blocks whose output and derivative the runtime
+   copies itself (FDC_STATES_ARE_OUTPUT, FDC_DERIVATIVE_IS_INPUT). */
+static int states_copied_out(const fdc_model_block *mb) {
+  return (mb->b.type->flags & FDC_STATES_ARE_OUTPUT) && mb->b.nout == 1 &&
+         mb->b.out_width[0] == mb->b.nx;
+}
+
+static int derivative_copied_in(const fdc_model_block *mb) {
+  return (mb->b.type->flags & FDC_DERIVATIVE_IS_INPUT) && mb->b.nin >= 1 &&
+         mb->b.in_width[0] == mb->b.nx;
+}
+
 static int allocate(builder *bd) {
   fdc_model *m = bd->m;
   long nsig = 0, nx = 0;
@@ -1407,6 +1447,7 @@ static int allocate(builder *bd) {
   }
   m->nstateful = nstateful;
   m->nevented = nevented;
+  alias_pass_throughs(m);
 
   /* The derivatives need the blocks upstream of every stateful block;
      the rest (additional outputs) is evaluated only when logged. */
@@ -1437,20 +1478,33 @@ static int allocate(builder *bd) {
   /* The call lists the evaluations run through. */
   m->out_calls = malloc(((size_t)m->nblocks + 1) * sizeof *m->out_calls);
   m->rhs_calls = malloc(((size_t)m->nrhs + (size_t)nstateful + 1) * sizeof *m->rhs_calls);
-  m->nout_calls = m->nrhs_calls = 0;
+  m->state_outs = malloc(((size_t)nstateful + 1) * sizeof *m->state_outs);
+  m->derivative_ins = malloc(((size_t)nstateful + 1) * sizeof *m->derivative_ins);
+  if (!m->out_calls || !m->rhs_calls || !m->state_outs || !m->derivative_ins) return -1;
+  m->nout_calls = m->nrhs_calls = m->nstate_outs = m->nderivative_ins = 0;
   for (int k = 0; k < m->nblocks; k++) {
     fdc_model_block *mb = &m->blocks[m->order[k]];
-    if (output_in_place(m, mb)) continue; /* nothing to compute */
+    /* Nothing to compute, or the runtime's own copies below. */
+    if (output_in_place(m, mb) || mb->b.output_is_input || states_copied_out(mb))
+      continue;
     m->out_calls[m->nout_calls++] = (fdc_call){mb->b.type->output, &mb->b};
   }
   for (int k = 0; k < m->nrhs; k++) {
     fdc_model_block *mb = &m->blocks[m->rhs_order[k]];
-    if (output_in_place(m, mb)) continue;
+    if (output_in_place(m, mb) || mb->b.output_is_input || states_copied_out(mb))
+      continue;
     m->rhs_calls[m->nrhs_calls++] = (fdc_call){mb->b.type->output, &mb->b};
   }
   for (int k = 0; k < nstateful; k++) {
     fdc_model_block *mb = &m->blocks[m->stateful[k]];
-    m->rhs_calls[m->nrhs_calls++] = (fdc_call){mb->b.type->derivative, &mb->b};
+    if (states_copied_out(mb))
+      m->state_outs[m->nstate_outs++] =
+          (fdc_state_copy){mb->b.y[0], NULL, mb->x_offset, mb->b.nx};
+    if (derivative_copied_in(mb))
+      m->derivative_ins[m->nderivative_ins++] =
+          (fdc_state_copy){NULL, mb->b.u[0], mb->x_offset, mb->b.nx};
+    else
+      m->rhs_calls[m->nrhs_calls++] = (fdc_call){mb->b.type->derivative, &mb->b};
   }
   return rc;
 }

@@ -19,8 +19,26 @@ static void bind_states(fdc_model *m, const double *x, double *dx) {
   }
 }
 
+/*
+ * Element by element on purpose: a libc memcpy moves these few values in
+ * wide vector loads and stores, and a wide load of values just written
+ * one by one (or a narrow load of part of a wide store that straddles an
+ * alignment boundary) stalls until the stores retire, a cost that came
+ * and went with where the heap put the signals.
+ */
+static void copy_states_out(const fdc_model *m, const double *x) {
+  for (int k = 0; k < m->nstate_outs; k++) {
+    const fdc_state_copy *c = &m->state_outs[k];
+    const double *from = x + c->x_offset;
+    double *to = c->out;
+    for (int i = 0; i < c->n; i++)
+      to[i] = from[i];
+  }
+}
+
 void fdc_model_outputs(fdc_model *m, double t, const double *x) {
   bind_states(m, x, NULL);
+  copy_states_out(m, x);
   const fdc_call *c = m->out_calls, *end = c + m->nout_calls;
   for (; c < end; c++)
     c->fn(c->b, t);
@@ -28,9 +46,17 @@ void fdc_model_outputs(fdc_model *m, double t, const double *x) {
 
 void fdc_model_derivatives(fdc_model *m, double t, const double *x, double *dx) {
   bind_states(m, x, dx);
+  copy_states_out(m, x);
   const fdc_call *c = m->rhs_calls, *end = c + m->nrhs_calls;
   for (; c < end; c++)
     c->fn(c->b, t);
+  for (int k = 0; k < m->nderivative_ins; k++) {
+    const fdc_state_copy *d = &m->derivative_ins[k];
+    const double *from = d->in;
+    double *to = dx + d->x_offset;
+    for (int i = 0; i < d->n; i++)
+      to[i] = from[i];
+  }
 }
 
 double fdc_model_next_event(const fdc_model *m, double t) {
@@ -216,6 +242,8 @@ void fdc_model_free(fdc_model *m) {
   free(m->rhs_order);
   free(m->out_calls);
   free(m->rhs_calls);
+  free(m->state_outs);
+  free(m->derivative_ins);
   free(m->stateful);
   free(m->evented);
   free(m->x0);

@@ -72,6 +72,14 @@ typedef struct fdc_call {
   fdc_block *b;
 } fdc_call;
 
+/* A copy the runtime makes itself instead of calling a block: the states
+   into an integrator's output, or its input into the derivatives. */
+typedef struct fdc_state_copy {
+  double *out;      /* output signal (states) or NULL (derivatives) */
+  const double *in; /* input signal (derivatives) or NULL (states) */
+  int x_offset, n;
+} fdc_state_copy;
+
 /* Another name for a signal: a subsystem port it passes through. */
 typedef struct fdc_alias {
   char *name;
@@ -88,6 +96,10 @@ typedef struct fdc_model {
   int nout_calls;
   fdc_call *rhs_calls; /* outputs the derivatives need, then the derivatives */
   int nrhs_calls;
+  fdc_state_copy *state_outs; /* done before the calls of either list */
+  int nstate_outs;
+  fdc_state_copy *derivative_ins; /* done after rhs_calls */
+  int nderivative_ins;
   int *stateful; /* blocks with states, in evaluation order */
   int nstateful;
   int *evented; /* blocks with next_event */

@@ -33,3 +33,12 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/tests.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/tests.cmake)
 endif()
+
+# Style: every C file as clang-format writes it (tools/install-deps.sh
+# installs clang-format; without it the check is not registered).
+find_program(FDC_CLANG_FORMAT clang-format)
+if(FDC_CLANG_FORMAT)
+  add_test(NAME style/clang-format
+    COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${FDC_CLANG_FORMAT}
+            -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/tools/check_format.cmake)
+endif()

@@ -107,8 +107,12 @@ struct fdc_block {
   const double *x;                /* nx states */
   double *dx;                     /* nx derivatives */
 
-  const fdc_value *p;      /* parameters, in the order of type->params */
-  void *work;              /* block-owned data made by init */
+  const fdc_value *p; /* parameters, in the order of type->params */
+  void *work;         /* block-owned data made by init */
+  /* init may set this when, for these parameters, output 0 is input 0
+     unchanged (an xfix that fixes nothing): the runtime may then point the
+     output at the input's values and skip output(). */
+  int output_is_input;
   const double *t_segment; /* start of the current integration segment */
 
   char message[256]; /* set by fdc_block_fail */
@@ -121,15 +125,19 @@ enum {
   FDC_VARIADIC_INPUTS = 1u << 0,
   /* Same for outputs. */
   FDC_VARIADIC_OUTPUTS = 1u << 1,
-  /* The states are output 0 (an integrator): a state takes the name of
-     that output's element. */
+  /* Output 0 is the states, unchanged (an integrator): a state takes the
+     name of that output's element, and the runtime may copy the states
+     there itself and skip output(). */
   FDC_STATES_ARE_OUTPUT = 1u << 2,
   /* Output 0 is parameter 0's values, unchanged (a Constant): the runtime
      may point the output at the parameter's storage and skip output(). */
   FDC_OUTPUT_IS_PARAMETER = 1u << 3,
   /* Output 0 is the inputs one after another (a Mux): the runtime may have
      the drivers write straight into it and skip output(). */
-  FDC_OUTPUT_IS_INPUTS = 1u << 4
+  FDC_OUTPUT_IS_INPUTS = 1u << 4,
+  /* The derivatives are input 0, unchanged (an integrator): the runtime
+     may copy them itself and skip derivative(). */
+  FDC_DERIVATIVE_IS_INPUT = 1u << 5
 };
 
 struct fdc_block_type {

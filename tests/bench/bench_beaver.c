@@ -1,13 +1,16 @@
 /*
  * bench_beaver: what one evaluation of the Beaver's right-hand side costs
  * through the runtime (fdc_model_derivatives on diagrams/beaver.xml),
- * next to the hand-fused function of beaver_fused.c, and the wall time of
- * a 600 s flight through fdc_simulate with no output sink.
+ * next to the hand-fused functions of beaver_fused.c; the same 600 s
+ * flight through ARKODE with each as the right-hand side; and the wall
+ * time of 600 s flights through fdc_simulate with no output sink.
  *
  *   build/tests/bench/bench_beaver [DIAGRAM.xml]
+ *   build/tests/bench/bench_beaver --loop runtime|fused|sparse N [DIAGRAM.xml]
  *
+ * The second form only evaluates N times, for a profiler (perf, callgrind).
  * Figures only, printed; nothing here is a timed test. Before timing it
- * checks that runtime and fused function give the same xdot (to 1e-12
+ * checks that runtime and fused functions give the same xdot (to 1e-12
  * relative) at three states, and exits 1 if they do not.
  */
 #define _POSIX_C_SOURCE 200809L
@@ -16,6 +19,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+
+#include <arkode/arkode_erkstep.h>
+#include <nvector/nvector_serial.h>
 
 #include "beaver_fused.h"
 #include "build.h"
@@ -126,7 +132,10 @@ static void set_case(bench *bn, const state_case *c) {
  * there "relative" is taken against the same derivative at a state that
  * is not trimmed (the third case): the size its terms have.
  */
-static int check_agreement(bench *bn) {
+typedef void (*fused_fn)(const beaver_fused *, const double *, const double *,
+                         const double *, const double *, double *);
+
+static int check_agreement(bench *bn, fused_fn fused, const char *name) {
   double scale[NX] = {0};
   int ok = 1;
   for (int pass = 0; pass < 2; pass++) {
@@ -134,7 +143,7 @@ static int check_agreement(bench *bn) {
       set_case(bn, &cases[c]);
       double a[NX], b[NX];
       fdc_model_derivatives(bn->m, 0.0, bn->x, a);
-      beaver_fused_xdot(&bn->f, bn->x, bn->uaero, bn->uprop, bn->uwind, b);
+      fused(&bn->f, bn->x, bn->uaero, bn->uprop, bn->uwind, b);
       double worst = 0;
       for (int i = 0; i < NX; i++) {
         if (pass == 0 && c == 2) scale[i] = fmax(fabs(a[i]), fabs(b[i]));
@@ -143,7 +152,8 @@ static int check_agreement(bench *bn) {
         worst = fmax(worst, rel);
       }
       if (pass == 1) {
-        printf("  %-28s max relative difference %.2g\n", cases[c].what, worst);
+        printf("  %-10s %-28s max relative difference %.2g\n", name, cases[c].what,
+               worst);
         if (!(worst <= 1e-12)) ok = 0;
       }
     }
@@ -173,46 +183,123 @@ static void eval_outputs(bench *bn) { fdc_model_outputs(bn->m, 0.0, bn->x); }
 static void eval_fused(bench *bn) {
   beaver_fused_xdot(&bn->f, bn->x, bn->uaero, bn->uprop, bn->uwind, bn->dx);
 }
+static void eval_sparse(bench *bn) {
+  beaver_fused_xdot_sparse(&bn->f, bn->x, bn->uaero, bn->uprop, bn->uwind, bn->dx);
+}
 
-/* The cost of each block of the derivative evaluation on its own. */
+/*
+ * Chained: the next state depends on this derivative, as a solver's
+ * stages do, so one evaluation cannot start before the last has ended
+ * (above, successive evaluations of the same state overlap in the
+ * processor). The step of 1e-300 leaves the state as it is.
+ */
+static void advance(bench *bn) {
+  for (int i = 0; i < NX; i++)
+    bn->x[i] += 1e-300 * bn->dx[i];
+}
+static void chain_runtime(bench *bn) {
+  eval_runtime(bn);
+  advance(bn);
+}
+static void chain_fused(bench *bn) {
+  eval_fused(bn);
+  advance(bn);
+}
+static void chain_sparse(bench *bn) {
+  eval_sparse(bn);
+  advance(bn);
+}
+
+static double time_calls(const fdc_call *c, int n) {
+  double t[BATCHES];
+  for (int b = 0; b < BATCHES; b++) {
+    double t0 = now_ns();
+    for (int i = 0; i < n; i++)
+      c->fn(c->b, 0.0);
+    t[b] = (now_ns() - t0) / n;
+  }
+  return median(t, BATCHES);
+}
+
+/* The cost of each call of the derivative evaluation on its own. */
 static void per_block(bench *bn, double total) {
   fdc_model *m = bn->m;
   enum { N = 20000 };
-  printf("\nper block (its output function alone, median of %d x %d calls):\n", BATCHES,
-         N);
+  printf("\nper call of the evaluation (the block function alone, median of %d x %d "
+         "calls):\n",
+         BATCHES, N);
+  fdc_model_derivatives(m, 0.0, bn->x, bn->dx); /* binds states and derivatives */
   double sum = 0;
-  for (int k = 0; k < m->nrhs; k++) {
-    fdc_model_block *mb = &m->blocks[m->rhs_order[k]];
-    mb->b.x = bn->x + mb->x_offset;
-    double t[BATCHES];
-    for (int b = 0; b < BATCHES; b++) {
-      double t0 = now_ns();
-      for (int i = 0; i < N; i++)
-        mb->b.type->output(&mb->b, 0.0);
-      t[b] = (now_ns() - t0) / N;
-    }
-    double c = median(t, BATCHES);
-    sum += c;
-    printf("  %-28s %-10s %7.1f ns\n", mb->path, mb->b.type->name, c);
+  for (int k = 0; k < m->nrhs_calls; k++) {
+    const fdc_call *c = &m->rhs_calls[k];
+    double ns = time_calls(c, N);
+    sum += ns;
+    printf("  %-28s %-10s %7.1f ns%s\n", c->b->path, c->b->type->name, ns,
+           c->fn == c->b->type->derivative ? " (derivative)" : "");
   }
-  for (int k = 0; k < m->nstateful; k++) {
-    fdc_model_block *mb = &m->blocks[m->stateful[k]];
-    mb->b.dx = bn->dx + mb->x_offset;
-    double t[BATCHES];
-    for (int b = 0; b < BATCHES; b++) {
-      double t0 = now_ns();
-      for (int i = 0; i < N; i++)
-        mb->b.type->derivative(&mb->b, 0.0);
-      t[b] = (now_ns() - t0) / N;
-    }
-    double c = median(t, BATCHES);
-    sum += c;
-    printf("  %-28s %-10s %7.1f ns (derivative)\n", mb->path, mb->b.type->name, c);
-  }
-  printf("  sum of the blocks %.1f ns; whole evaluation %.1f ns; the rest (loop, calls) "
-         "%.1f "
-         "ns\n",
+  int skipped = m->nrhs - (m->nrhs_calls - m->nstateful + m->nderivative_ins);
+  printf(
+      "  not called: %d blocks (constants read in place, Mux inputs written in place,\n"
+      "  pass-throughs) and %d integrators (the runtime copies states and derivatives)\n",
+      skipped, m->nstate_outs);
+  printf("  sum of the calls %.1f ns; whole evaluation %.1f ns; the rest (loop, calls, "
+         "copies) %.1f ns\n",
          sum, total, total - sum);
+}
+
+/* The same flight through ARKODE's ERKStep with the experiment's
+   tolerances, the right-hand side the runtime or a fused function: what
+   the runtime adds to a simulation, the solver's own work included. */
+typedef struct ode_case {
+  bench *bn;
+  fused_fn fused; /* NULL: the runtime */
+} ode_case;
+
+static int ode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *data) {
+  ode_case *oc = data;
+  bench *bn = oc->bn;
+  const double *x = N_VGetArrayPointer(y);
+  double *dx = N_VGetArrayPointer(ydot);
+  if (oc->fused)
+    oc->fused(&bn->f, x, bn->uaero, bn->uprop, bn->uwind, dx);
+  else
+    fdc_model_derivatives(bn->m, t, x, dx);
+  return 0;
+}
+
+static double ode_flight(bench *bn, fused_fn fused, double seconds, long *nrhs) {
+  fdc_model *m = bn->m;
+  ode_case oc = {bn, fused};
+  double t[5];
+  for (int k = 0; k < 5; k++) {
+    SUNContext ctx;
+    if (SUNContext_Create(NULL, &ctx) != 0) exit(4);
+    N_Vector y = N_VNew_Serial(m->nx, ctx);
+    memcpy(N_VGetArrayPointer(y), m->x0, (size_t)m->nx * sizeof(double));
+    double t0 = now_ns();
+    void *mem = ERKStepCreate(ode_rhs, 0.0, y, ctx);
+    int rc = mem ? 0 : -1;
+    rc |= ERKStepSetUserData(mem, &oc);
+    rc |= ERKStepSStolerances(mem, m->exp.rtol, m->exp.atol);
+    rc |= ERKStepSetMaxNumSteps(mem, m->exp.max_steps);
+    double dt = m->exp.dt_out > 0 ? m->exp.dt_out : 0.1, tret = 0;
+    /* Landing on each output time, as fdc_simulate does. */
+    for (long i = 1; rc == 0 && tret < seconds; i++) {
+      double tout = fmin((double)i * dt, seconds);
+      rc = ERKStepSetStopTime(mem, tout) != 0 ||
+           ERKStepEvolve(mem, tout, y, &tret, ARK_NORMAL) < 0;
+    }
+    t[k] = (now_ns() - t0) / 1e6;
+    ERKStepGetNumRhsEvals(mem, nrhs);
+    ERKStepFree(&mem);
+    N_VDestroy(y);
+    SUNContext_Free(&ctx);
+    if (rc != 0) {
+      fprintf(stderr, "bench_beaver: the ARKODE flight failed\n");
+      exit(4);
+    }
+  }
+  return median(t, 5);
 }
 
 /* A flight of `seconds` through fdc_simulate, no sink: median wall and CPU
@@ -240,11 +327,32 @@ static void flight(const char *path, double seconds) {
          res.rhs_evals, res.rows);
 }
 
+static double scalar(fdc_model *m, const char *path, const char *name) {
+  return param(m, path, name, 1)[0];
+}
+
+/* A line of the evaluation table: median and fastest batch, and the
+   ratio to the first fused function. */
+static void row(const char *what, double med, double fast, double ref, double ref_fast) {
+  printf("  %-36s %7.1f ns  (%7.1f)", what, med, fast);
+  if (ref > 0) printf("   %5.2fx (%5.2fx)", med / ref, fast / ref_fast);
+  printf("\n");
+}
+
 int main(int argc, char **argv) {
   char path[1024], example[1024];
   snprintf(path, sizeof path, "%s/diagrams/beaver.xml", FDC_SOURCE_DIR);
   snprintf(example, sizeof example, "%s/diagrams/examples/elevator_step.xml",
            FDC_SOURCE_DIR);
+  /* --loop WHAT N: only N evaluations, for a profiler. */
+  const char *loop = NULL;
+  long nloop = 0;
+  if (argc > 3 && strcmp(argv[1], "--loop") == 0) {
+    loop = argv[2];
+    nloop = atol(argv[3]);
+    argc -= 3;
+    argv += 3;
+  }
   const char *diagram = argc > 1 ? argv[1] : path;
 
   bench bn;
@@ -255,39 +363,89 @@ int main(int argc, char **argv) {
             m->nx);
     return 3;
   }
+  const char *atm = "beaver.airdata.atmosph";
+  const beaver_fused_atmosphere air = {scalar(m, atm, "T0"),
+                                       scalar(m, atm, "lambda"),
+                                       scalar(m, atm, "p0"),
+                                       scalar(m, atm, "R"),
+                                       scalar(m, atm, "g0"),
+                                       scalar(m, atm, "Rearth"),
+                                       scalar(m, "beaver.engine.power", "rho0")};
   beaver_fused_init(&bn.f, param(m, "beaver.eom.odes.pqrdot", "GM1", 10),
                     param(m, "beaver.aero.aeromod", "AM", 6 * 19),
                     param(m, "beaver.engine.engmod", "EM", 6 * 4),
                     param(m, "beaver.engine.power", "Pcoef", 7),
-                    param(m, "beaver.engine.power", "dptcoef", 2));
+                    param(m, "beaver.engine.power", "dptcoef", 2), &air);
   bn.uaero = input(m, "uaero", 4);
   bn.uprop = input(m, "uprop", 2);
   bn.uwind = input(m, "uwind", 6);
+  state_case trimmed; /* the diagram's own inputs, for the flights */
+  memcpy(trimmed.uaero, bn.uaero, sizeof trimmed.uaero);
+  memcpy(trimmed.uprop, bn.uprop, sizeof trimmed.uprop);
+  memcpy(trimmed.uwind, bn.uwind, sizeof trimmed.uwind);
+  memcpy(trimmed.x, m->x0, sizeof trimmed.x);
+
+  if (loop) {
+    set_case(&bn, &cases[2]);
+    void (*what)(bench *) = strcmp(loop, "fused") == 0    ? eval_fused
+                            : strcmp(loop, "sparse") == 0 ? eval_sparse
+                                                          : eval_runtime;
+    for (long k = 0; k < nloop; k++)
+      what(&bn);
+    fdc_model_free(m);
+    return 0;
+  }
 
   printf("Beaver right-hand side: %s\n", diagram);
-  printf("%d blocks in the diagram, %d evaluated for the derivatives\n\n", m->nblocks,
-         m->nrhs);
-  printf("runtime and fused function agree:\n");
-  if (!check_agreement(&bn)) {
+  printf("%d blocks in the diagram, %d evaluated for the derivatives in %d calls\n\n",
+         m->nblocks, m->nrhs, m->nrhs_calls);
+  printf("runtime and fused functions agree:\n");
+  if (!check_agreement(&bn, beaver_fused_xdot, "fused") ||
+      !check_agreement(&bn, beaver_fused_xdot_sparse, "sparse")) {
     fprintf(stderr, "bench_beaver: runtime and fused function disagree\n");
     return 1;
   }
 
   set_case(&bn, &cases[2]);
   enum { N = 20000 };
-  double rt_min, fu_min, all_min;
+  double rt_min, fu_min, sp_min, all_min, crt_min, cfu_min, csp_min;
   double rt = time_it(eval_runtime, &bn, N, &rt_min);
   double fu = time_it(eval_fused, &bn, N, &fu_min);
+  double sp = time_it(eval_sparse, &bn, N, &sp_min);
   double all = time_it(eval_outputs, &bn, N, &all_min);
-  printf("\none evaluation, CPU time (median of %d batches of %d; fastest batch):\n",
+  set_case(&bn, &cases[2]);
+  double crt = time_it(chain_runtime, &bn, N, &crt_min);
+  set_case(&bn, &cases[2]);
+  double cfu = time_it(chain_fused, &bn, N, &cfu_min);
+  set_case(&bn, &cases[2]);
+  double csp = time_it(chain_sparse, &bn, N, &csp_min);
+  set_case(&bn, &cases[2]);
+  printf("\none evaluation, CPU time (median of %d batches of %d; fastest batch), and "
+         "the\nratio to the fused function of the same arithmetic:\n",
          BATCHES, N);
-  printf("  runtime, fdc_model_derivatives   %7.1f ns  (%7.1f)\n", rt, rt_min);
-  printf("  hand-fused beaver_fused_xdot     %7.1f ns  (%7.1f)\n", fu, fu_min);
-  printf("  ratio runtime / fused            %7.2f     (%7.2f)\n", rt / fu,
-         rt_min / fu_min);
-  printf("  every block, fdc_model_outputs   %7.1f ns  (%7.1f)\n", all, all_min);
+  row("runtime, fdc_model_derivatives", rt, rt_min, fu, fu_min);
+  row("fused, beaver_fused_xdot", fu, fu_min, 0, 0);
+  row("fused to the Beaver's zero pattern", sp, sp_min, 0, 0);
+  printf("  ratio runtime / zero-pattern fused     %5.2fx (%5.2fx)\n", rt / sp,
+         rt_min / sp_min);
+  row("every block, fdc_model_outputs", all, all_min, 0, 0);
+  printf("chained, each state depending on the last derivative (as in a solver):\n");
+  row("runtime", crt, crt_min, cfu, cfu_min);
+  row("fused", cfu, cfu_min, 0, 0);
+  row("fused to the Beaver's zero pattern", csp, csp_min, 0, 0);
 
   per_block(&bn, rt);
+
+  set_case(&bn, &trimmed);
+  printf("\nthe diagram's 600 s flight through ARKODE ERKStep alone (rtol %g, atol %g, "
+         "CPU time,\nmedians of 5): the solver's work and the right-hand side's:\n",
+         m->exp.rtol, m->exp.atol);
+  long n_rt = 0, n_fu = 0;
+  double f_rt = ode_flight(&bn, NULL, 600, &n_rt);
+  double f_fu = ode_flight(&bn, beaver_fused_xdot, 600, &n_fu);
+  printf("  right-hand side the runtime   %7.2f ms  (%ld evaluations)\n", f_rt, n_rt);
+  printf("  right-hand side fused         %7.2f ms  (%ld evaluations)   ratio %.2fx\n",
+         f_fu, n_fu, f_rt / f_fu);
 
   printf("\nflights through fdc_simulate, no output sink (the diagrams' experiment "
          "settings):\n");
