@@ -239,9 +239,10 @@ static void per_block(bench *bn, double total) {
   }
   int skipped = m->nrhs - (m->nrhs_calls - m->nstateful + m->nderivative_ins);
   printf(
-      "  not called: %d blocks (constants read in place, Mux inputs written in place,\n"
-      "  pass-throughs) and %d integrators (the runtime copies states and derivatives)\n",
-      skipped, m->nstate_outs);
+      "  not called: %d of the %d blocks (Constants read in place, Muxes their drivers\n"
+      "  write into, pass-throughs, and %d integrator(s), whose states and derivatives\n"
+      "  the runtime copies itself)\n",
+      skipped, m->nrhs, m->nstate_outs);
   printf("  sum of the calls %.1f ns; whole evaluation %.1f ns; the rest (loop, calls, "
          "copies) %.1f ns\n",
          sum, total, total - sum);
