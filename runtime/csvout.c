@@ -1,16 +1,32 @@
 /* csvout.c: logged signals as CSV (see csvout.h). */
-#define _POSIX_C_SOURCE 200809L /* ftello */
+#define _POSIX_C_SOURCE 200809L /* ftello, clock_gettime */
 #include "csvout.h"
 
 #include <errno.h>
+#include <stdlib.h>
 #include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+/* Rows are written when this much is pending, or this long after the last
+   write. */
+enum { PENDING_BYTES = 1 << 17 };
+static const double WRITE_INTERVAL = 0.1; /* s */
+/* The most a column takes: a comma and %.15g of any double
+   ("-1.23456789012345e-308" is 22 characters). */
+enum { COLUMN_BYTES = 24 };
+
+static double now_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 void fdc_csv_init(fdc_csv *c, FILE *out) {
+  memset(c, 0, sizeof *c);
   c->out = out;
-  c->failed = 0;
-  c->err = 0;
-  c->rows = 0;
   c->complete = -1;
+  c->last_write = now_s();
 }
 
 static void fail(fdc_csv *c) {
@@ -18,9 +34,25 @@ static void fail(fdc_csv *c) {
   c->failed = 1;
 }
 
+static long columns(const fdc_model *m) {
+  long n = 0;
+  for (int i = 0; i < m->nlog; i++)
+    n += m->log[i].element < 0 ? m->signals[m->log[i].signal].width : 1;
+  return n;
+}
+
 int fdc_csv_begin(void *ctx, const fdc_model *m) {
   fdc_csv *c = ctx;
   char name[400];
+  /* Room for the widest row, and for rows to gather in. */
+  size_t row = (size_t)(columns(m) + 1) * COLUMN_BYTES + 2;
+  c->cap = row > PENDING_BYTES ? row : PENDING_BYTES;
+  c->pending = malloc(c->cap);
+  if (!c->pending) {
+    errno = ENOMEM;
+    fail(c);
+    return c->failed;
+  }
   if (fputs("time", c->out) < 0) fail(c);
   for (int i = 0; i < m->nlog; i++) {
     const fdc_signal *s = &m->signals[m->log[i].signal];
@@ -34,46 +66,77 @@ int fdc_csv_begin(void *ctx, const fdc_model *m) {
   if (fputc('\n', c->out) == EOF) fail(c);
   if (fflush(c->out) != 0) fail(c);
   if (!c->failed) c->complete = (long long)ftello(c->out);
+  c->last_write = now_s();
   return c->failed;
+}
+
+/*
+ * Writes the pending rows with write(2), past stdio (flushed before), so
+ * that what reached the file is known to the byte: if the write stops part
+ * way (a full disk), the whole rows in what was written count, and
+ * `complete` is the offset after the last of them, where fdcrun cuts the
+ * file back.
+ */
+static void write_pending(fdc_csv *c) {
+  size_t n = c->npending, done = 0;
+  c->npending = 0;
+  c->last_write = now_s();
+  if (n == 0 || c->failed) {
+    c->pending_rows = 0;
+    return;
+  }
+  if (fflush(c->out) != 0) fail(c);
+  int fd = fileno(c->out);
+  while (!c->failed && done < n) {
+    ssize_t w = write(fd, c->pending + done, n - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      if (w == 0) errno = EIO;
+      fail(c);
+    } else
+      done += (size_t)w;
+  }
+  size_t whole = done;
+  long rows = c->pending_rows;
+  if (done < n) {
+    whole = 0;
+    rows = 0;
+    for (size_t i = 0; i < done; i++)
+      if (c->pending[i] == '\n') whole = i + 1, rows++;
+  }
+  c->rows += rows;
+  if (c->complete >= 0) c->complete += (long long)whole;
+  c->pending_rows = 0;
 }
 
 int fdc_csv_row(void *ctx, const fdc_model *m, double t) {
   fdc_csv *c = ctx;
-  /* A row is built whole before it is written, so a failed write never
-     leaves half a row that a reader would take as data. */
-  char line[65536];
-  size_t n = (size_t)snprintf(line, sizeof line, "%.15g", t);
-  for (int i = 0; i < m->nlog && n < sizeof line; i++) {
+  if (c->failed) return c->failed;
+  /* A row is built whole in the pending buffer (fdc_csv_begin made room
+     for the widest), so a failed write never leaves half a row that a
+     reader would take as data. */
+  size_t room = (size_t)(columns(m) + 1) * COLUMN_BYTES + 2;
+  if (c->cap - c->npending < room) write_pending(c);
+  char *line = c->pending + c->npending;
+  size_t n = (size_t)snprintf(line, room, "%.15g", t);
+  for (int i = 0; i < m->nlog; i++) {
     const fdc_signal *s = &m->signals[m->log[i].signal];
     int first = m->log[i].element < 0 ? 0 : m->log[i].element;
     int last = m->log[i].element < 0 ? s->width : m->log[i].element + 1;
-    for (int k = first; k < last && n < sizeof line; k++)
-      n += (size_t)snprintf(line + n, sizeof line - n, ",%.15g", s->data[k]);
+    for (int k = first; k < last; k++)
+      n += (size_t)snprintf(line + n, room - n, ",%.15g", s->data[k]);
   }
-  if (n >= sizeof line - 1) {
-    /* Too wide for one buffer: write it in pieces (rare: thousands of columns). */
-    if (fprintf(c->out, "%.15g", t) < 0) fail(c);
-    for (int i = 0; i < m->nlog; i++) {
-      const fdc_signal *s = &m->signals[m->log[i].signal];
-      int first = m->log[i].element < 0 ? 0 : m->log[i].element;
-      int last = m->log[i].element < 0 ? s->width : m->log[i].element + 1;
-      for (int k = first; k < last; k++)
-        if (fprintf(c->out, ",%.15g", s->data[k]) < 0) fail(c);
-    }
-    if (fputc('\n', c->out) == EOF) fail(c);
-  } else {
-    line[n++] = '\n';
-    if (fwrite(line, 1, n, c->out) != n) fail(c);
-  }
-  if (fflush(c->out) != 0) fail(c);
-  if (!c->failed) {
-    c->rows++;
-    c->complete = (long long)ftello(c->out);
-  }
+  line[n++] = '\n';
+  c->npending += n;
+  c->pending_rows++;
+  if (now_s() - c->last_write >= WRITE_INTERVAL) write_pending(c);
   return c->failed;
 }
 
 int fdc_csv_finish(fdc_csv *c) {
+  write_pending(c);
+  free(c->pending);
+  c->pending = NULL;
   if (fflush(c->out) != 0) fail(c);
   if (ferror(c->out)) fail(c);
   return c->failed;
