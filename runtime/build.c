@@ -84,6 +84,7 @@ typedef struct builder {
   endpoint *eps;
   int neps, cap_eps;
   int *in_base, *out_base; /* per block: endpoint indices */
+  int *block_scope;        /* per block: the scope it was made in */
   int *drv_memo;           /* per endpoint: its primitive driver, once traced */
   int full;                /* an instance or text limit was hit: stop instancing */
   long param_text;         /* bytes of parameter text taken in so far */
@@ -171,7 +172,9 @@ static int new_block(builder *bd) {
     if (ib) bd->in_base = ib;
     int *ob = realloc(bd->out_base, (size_t)cap * sizeof *ob);
     if (ob) bd->out_base = ob;
-    if (!b || !ib || !ob) {
+    int *bs = realloc(bd->block_scope, (size_t)cap * sizeof *bs);
+    if (bs) bd->block_scope = bs;
+    if (!b || !ib || !ob || !bs) {
       if (b) m->blocks = b;
       return -1;
     }
@@ -180,6 +183,25 @@ static int new_block(builder *bd) {
   }
   memset(&m->blocks[m->nblocks], 0, sizeof m->blocks[0]);
   return m->nblocks++;
+}
+
+/*
+ * After an error located in a subsystem's definition: which instance it
+ * is, out to the diagram ("in 'beaver.eom', an instance of subsystem
+ * EOM"), since one definition may be instanced many times.
+ */
+static void note_instances(builder *bd, int s) {
+  for (; s >= 0 && bd->scopes[s].use; s = bd->scopes[s].parent) {
+    const scope *sc = &bd->scopes[s];
+    char *type = fdc_attr(sc->def, "type");
+    fdc_note_at(bd->diag, fdc_node_file(sc->use), fdc_node_line(sc->use),
+                "in '%s', an instance of subsystem %s", sc->path, type ? type : "?");
+    xmlFree(type);
+  }
+}
+
+static void note_block_instances(builder *bd, int b) {
+  if (bd->block_scope) note_instances(bd, bd->block_scope[b]);
 }
 
 static int new_scope(builder *bd) {
@@ -352,6 +374,7 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
     return -1;
   }
   fdc_model_block *mb = &bd->m->blocks[bi];
+  bd->block_scope[bi] = s;
   mb->path = join_path(sc->path, name);
   mb->file = dup_str(fdc_node_file(el));
   mb->line = fdc_node_line(el);
@@ -455,7 +478,10 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
   bd->out_base[bi] = bd->neps;
   for (int i = 0; rc == 0 && i < mb->b.nout; i++)
     new_endpoint(bd, EP_PRIM_OUT, bi, i);
-  if (rc != 0) mb->b.nin = mb->b.nout = 0;
+  if (rc != 0) {
+    mb->b.nin = mb->b.nout = 0;
+    note_instances(bd, s);
+  }
   return rc == 0 ? bi : -1;
 }
 
@@ -909,6 +935,7 @@ static int wire(builder *bd) {
       if (drv < 0) {
         if (last == e) {
           fdc_error_at(bd->diag, mb->file, mb->line, "input '%s' has no driver", name);
+          note_block_instances(bd, b);
         } else if (drv == -2) {
           char port[300];
           describe_endpoint(bd, last, port, sizeof port);
@@ -1008,6 +1035,7 @@ static int resolve_widths(builder *bd) {
             "block '%s': the width of output '%s' cannot be determined (it follows an "
             "input whose width follows it in a loop)",
             mb->path, fdc_output_name(blk, o, pb, sizeof pb));
+        note_block_instances(bd, b);
         rc = -1;
       }
       m->signals[mb->signal0 + o].width = blk->out_width[o];
@@ -1035,6 +1063,7 @@ static int check_input_widths(builder *bd) {
       if (blk->in_width[i] == FDC_WIDTH_ANY) {
         fdc_error_at(bd->diag, mb->file, mb->line,
                      "block '%s': width of input %d unresolved", mb->path, i + 1);
+        note_block_instances(bd, b);
         rc = -1;
       } else if (blk->in_width[i] != have) {
         char name[300];
@@ -1431,6 +1460,7 @@ static int allocate(builder *bd) {
       fdc_error_at(bd->diag, mb->file, mb->line, "block '%s' (%s): %s", mb->path,
                    mb->b.type->name,
                    mb->b.message[0] ? mb->b.message : "refused to start");
+      note_block_instances(bd, b);
       rc = -1;
     }
     if (mb->b.nx > 0) m->stateful[nstateful++] = b;
@@ -1727,6 +1757,7 @@ static void free_builder(builder *bd) {
   free(bd->eps);
   free(bd->in_base);
   free(bd->out_base);
+  free(bd->block_scope);
   free(bd->drv_memo);
 }
 

@@ -485,8 +485,29 @@ static void test_usage_errors(void **state) {
   rt_run_free(&r);
 }
 
+/* An error in a subsystem's definition is followed by a note naming the
+   instance it is in (the definition is shared by both). */
+static void test_error_names_the_instance(void **state) {
+  (void)state;
+  rt_diag rd;
+  rt_diag_open(&rd);
+  fdc_model *m = fdc_model_load(DIAGRAMS "instance_notes.xml", NULL, 0, NULL, &rd.d);
+  assert_null(m);
+  assert_int_equal(rd.d.errors, 1);
+  const char *text = rt_diag_text(&rd);
+  const char *error =
+      strstr(text, DIAGRAMS "instance_notes.xml:14: error: block 'bad.x' (xfix)");
+  assert_non_null(error);
+  assert_non_null(
+      strstr(error, DIAGRAMS
+             "instance_notes.xml:19: note: in 'bad', an instance of subsystem Hold"));
+  assert_null(strstr(text, "'good'"));
+  rt_diag_close(&rd);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_error_names_the_instance),
       cmocka_unit_test(test_hierarchy_refs_and_data),
       cmocka_unit_test(test_library_path_and_default),
       cmocka_unit_test(test_set_overrides),
