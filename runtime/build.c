@@ -1045,6 +1045,30 @@ static int resolve_widths(builder *bd) {
 }
 
 /*
+ * After a width mismatch at an input whose width the block set from its
+ * parameters (a Gain's K, a StateSpace's B): the shapes of those
+ * parameters, where the block is, so the user sees what to change.
+ */
+static void note_width_from_params(builder *bd, const fdc_model_block *mb, int input) {
+  const fdc_block_type *type = mb->b.type;
+  if (input >= type->ninputs && !(type->flags & FDC_VARIADIC_INPUTS)) return;
+  const fdc_port_spec *spec = &type->inputs[input < type->ninputs ? input : 0];
+  if (spec->width > 0) return; /* fixed by the type, not by the parameters */
+  char shapes[400] = "";
+  size_t n = 0;
+  for (int k = 0; k < type->nparams && n < sizeof shapes; k++) {
+    const fdc_value *v = &mb->values[k];
+    if (type->params[k].kind != FDC_NUMBER || v->count <= 1) continue;
+    n += (size_t)snprintf(shapes + n, sizeof shapes - n, "%s%s is %dx%d", n ? ", " : "",
+                          type->params[k].name, v->rows, v->cols);
+  }
+  if (n == 0) return;
+  fdc_note_at(bd->diag, mb->file, mb->line,
+              "'%s' (%s) takes its widths from its parameters: %s", mb->path, type->name,
+              shapes);
+}
+
+/*
  * Every primitive input against the width of its driver. This runs after
  * the declared subsystem port widths are checked (make_aliases), so that a
  * wrong signal fed to a subsystem is reported where the user connected it,
@@ -1073,6 +1097,7 @@ static int check_input_widths(builder *bd) {
                      at ? fdc_node_line(at) : mb->line,
                      "width mismatch: '%s' has width %d but '%s' takes width %d",
                      m->signals[s].name, have, name, blk->in_width[i]);
+        note_width_from_params(bd, mb, i);
         rc = -1;
       }
     }

@@ -505,8 +505,28 @@ static void test_error_names_the_instance(void **state) {
   rt_diag_close(&rd);
 }
 
+/* A width set by a block's parameters: the mismatch is followed by a note
+   with their shapes. */
+static void test_width_note_names_the_parameter(void **state) {
+  (void)state;
+  rt_diag rd;
+  rt_diag_open(&rd);
+  fdc_model *m = fdc_model_load(DIAGRAMS "gain_width.xml", NULL, 0, NULL, &rd.d);
+  assert_null(m);
+  assert_int_equal(rd.d.errors, 1);
+  const char *text = rt_diag_text(&rd);
+  const char *error = strstr(
+      text, DIAGRAMS "gain_width.xml:12: error: width mismatch: 'c.y' has width 3 but "
+                     "'g.u' takes width 2");
+  assert_non_null(error);
+  assert_non_null(strstr(error, DIAGRAMS "gain_width.xml:10: note: 'g' (Gain) takes its "
+                                         "widths from its parameters: K is 2x2"));
+  rt_diag_close(&rd);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_width_note_names_the_parameter),
       cmocka_unit_test(test_error_names_the_instance),
       cmocka_unit_test(test_hierarchy_refs_and_data),
       cmocka_unit_test(test_library_path_and_default),
