@@ -118,7 +118,7 @@ static void test_interrupt_keeps_the_rows(void **state) {
   (void)state;
   char dir[256], diagram[512], csv[512], errpath[512];
   hs_tmpdir("sigint", dir, sizeof dir);
-  /* A long run: 10^7 rows, each flushed. */
+  /* A long run: 10^7 rows, written as they come (at least every 0.1 s). */
   hs_write(
       dir, "d.xml",
       "<diagram name=\"an oscillator for a long time\">\n"
