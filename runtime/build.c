@@ -1390,11 +1390,22 @@ static void place_mux_inputs(fdc_model *m) {
   free(placed);
 }
 
+/* Every block's port pointers at its signals' values, where they are now. */
+static void bind_ports(fdc_model *m) {
+  for (int b = 0; b < m->nblocks; b++) {
+    fdc_model_block *mb = &m->blocks[b];
+    for (int o = 0; o < mb->b.nout; o++)
+      mb->b.y[o] = m->signals[mb->signal0 + o].data;
+    for (int i = 0; i < mb->b.nin; i++)
+      mb->b.u[i] = m->signals[mb->driver[i]].data;
+  }
+}
+
 /*
  * A block whose init found output 0 to be input 0 unchanged reads as its
  * driver: its output points at the driver's values and it is not called.
  * In evaluation order, so that a pass-through fed by another one points at
- * the values themselves. Then every block's input pointers again.
+ * the values themselves. Then every block's port pointers again.
  */
 static void alias_pass_throughs(fdc_model *m) {
   int any = 0;
@@ -1408,14 +1419,7 @@ static void alias_pass_throughs(fdc_model *m) {
     m->signals[mb->signal0].data = m->signals[mb->driver[0]].data;
     any = 1;
   }
-  if (!any) return;
-  for (int b = 0; b < m->nblocks; b++) {
-    fdc_model_block *mb = &m->blocks[b];
-    for (int o = 0; o < mb->b.nout; o++)
-      mb->b.y[o] = m->signals[mb->signal0 + o].data;
-    for (int i = 0; i < mb->b.nin; i++)
-      mb->b.u[i] = m->signals[mb->driver[i]].data;
-  }
+  if (any) bind_ports(m);
 }
 
 /* The integrator-like blocks whose output and derivative the runtime
@@ -1465,12 +1469,9 @@ static int allocate(builder *bd) {
       m->signals[s].data = (double *)owner->values[0].v;
   }
   place_mux_inputs(m);
+  bind_ports(m);
   for (int b = 0; b < m->nblocks; b++) {
     fdc_model_block *mb = &m->blocks[b];
-    for (int o = 0; o < mb->b.nout; o++)
-      mb->b.y[o] = m->signals[mb->signal0 + o].data;
-    for (int i = 0; i < mb->b.nin; i++)
-      mb->b.u[i] = m->signals[mb->driver[i]].data;
     mb->b.x = m->x0 + mb->x_offset;
     mb->b.dx = m->work_dx + mb->x_offset;
   }

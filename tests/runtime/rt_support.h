@@ -146,6 +146,16 @@ static inline void rt_diag_close(rt_diag *rd) {
   rd->text = NULL;
 }
 
+/* Loads a diagram that must fail with exactly one error; everything
+   printed (errors and notes) is in rt_diag_text(rd) until rt_diag_close. */
+static inline const char *rt_load_fails(const char *path, rt_diag *rd) {
+  rt_diag_open(rd);
+  fdc_model *m = fdc_model_load(path, NULL, 0, NULL, &rd->d);
+  assert_null(m);
+  assert_int_equal(rd->d.errors, 1);
+  return rt_diag_text(rd);
+}
+
 /* Loads a diagram that must build; prints what went wrong otherwise. */
 static inline fdc_model *rt_load(const char *path, const fdc_build_options *opt) {
   fdc_diag d;

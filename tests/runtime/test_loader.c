@@ -490,11 +490,7 @@ static void test_usage_errors(void **state) {
 static void test_error_names_the_instance(void **state) {
   (void)state;
   rt_diag rd;
-  rt_diag_open(&rd);
-  fdc_model *m = fdc_model_load(DIAGRAMS "instance_notes.xml", NULL, 0, NULL, &rd.d);
-  assert_null(m);
-  assert_int_equal(rd.d.errors, 1);
-  const char *text = rt_diag_text(&rd);
+  const char *text = rt_load_fails(DIAGRAMS "instance_notes.xml", &rd);
   const char *error =
       strstr(text, DIAGRAMS "instance_notes.xml:14: error: block 'bad.x' (xfix)");
   assert_non_null(error);
@@ -510,11 +506,7 @@ static void test_error_names_the_instance(void **state) {
 static void test_width_note_names_the_parameter(void **state) {
   (void)state;
   rt_diag rd;
-  rt_diag_open(&rd);
-  fdc_model *m = fdc_model_load(DIAGRAMS "gain_width.xml", NULL, 0, NULL, &rd.d);
-  assert_null(m);
-  assert_int_equal(rd.d.errors, 1);
-  const char *text = rt_diag_text(&rd);
+  const char *text = rt_load_fails(DIAGRAMS "gain_width.xml", &rd);
   const char *error = strstr(
       text, DIAGRAMS "gain_width.xml:12: error: width mismatch: 'c.y' has width 3 but "
                      "'g.u' takes width 2");

@@ -259,10 +259,7 @@ static void test_stateless_rows(void **state) {
 static void test_algebraic_loop_paths(void **state) {
   (void)state;
   rt_diag rd;
-  rt_diag_open(&rd);
-  fdc_model *m = fdc_model_load(DIAGRAMS "loop_two_subsystems.xml", NULL, 0, NULL, &rd.d);
-  assert_null(m);
-  assert_int_equal(rd.d.errors, 1);
+  rt_load_fails(DIAGRAMS "loop_two_subsystems.xml", &rd);
   const char *first = rd.d.first;
   assert_non_null(strstr(first, DIAGRAMS "loop_two_subsystems.xml:"));
   const char *loop = strstr(first, "algebraic loop");
