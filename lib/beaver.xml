@@ -81,8 +81,14 @@
     <outport name="ygnd" width="3" elements="gammag chig Vg"
              doc="flight path over the ground [rad, rad, m/s] (not in FDC)"/>
 
-    <block type="AtmosphereAirdata" name="airdata"><param name="GM1" ref="GM1"/></block>
+    <!-- Hlpfcn first: it reads only x, and the runtime keeps this order
+         among blocks the data flow leaves free. glibc's sin and cos save and
+         restore the SSE control word, which waits for the floating-point
+         work before it; ahead of the atmosphere's pow they wait for nothing,
+         after it they waited for all of it (the derivatives took 158 ns
+         instead of 138). -->
     <block type="Hlpfcn" name="hlpfcn"/>
+    <block type="AtmosphereAirdata" name="airdata"><param name="GM1" ref="GM1"/></block>
     <block type="AerodynamicsBeaver" name="aero">
       <param name="GM1" ref="GM1"/>
       <param name="AM" ref="AM"/>

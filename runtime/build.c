@@ -1434,6 +1434,37 @@ static int derivative_copied_in(const fdc_model_block *mb) {
          mb->b.in_width[0] == mb->b.nx;
 }
 
+static int overlaps(const double *p, int n, const double *q, int nq) {
+  return p < q + nq && q < p + n;
+}
+
+/*
+ * The output slot of the one block that writes an integrator's input,
+ * when that block is evaluated for the derivatives and no other block
+ * evaluated for them, and no other integrator, reads or writes those
+ * values: the output may then point into dx during the evaluation
+ * (fdc_model_derivatives). NULL otherwise, and the derivatives are copied.
+ */
+static double **sole_writer(fdc_model *m, const fdc_state_copy *d) {
+  double **writer = NULL;
+  for (int k = 0; k < m->nderivative_ins; k++) {
+    const fdc_state_copy *e = &m->derivative_ins[k];
+    if (e != d && overlaps(e->in, e->n, d->in, d->n)) return NULL;
+  }
+  for (int k = 0; k < m->nrhs_calls; k++) {
+    fdc_block *b = m->rhs_calls[k].b;
+    if (m->rhs_calls[k].fn != b->type->output) return NULL; /* a derivative() call */
+    for (int i = 0; i < b->nin; i++)
+      if (overlaps(b->u[i], b->in_width[i], d->in, d->n)) return NULL;
+    for (int o = 0; o < b->nout; o++) {
+      if (!overlaps(b->y[o], b->out_width[o], d->in, d->n)) continue;
+      if (writer || b->y[o] != d->in || b->out_width[o] != d->n) return NULL;
+      writer = &b->y[o];
+    }
+  }
+  return writer;
+}
+
 static int allocate(builder *bd) {
   fdc_model *m = bd->m;
   long nsig = 0, nx = 0;
@@ -1555,13 +1586,15 @@ static int allocate(builder *bd) {
     fdc_model_block *mb = &m->blocks[m->stateful[k]];
     if (states_copied_out(mb))
       m->state_outs[m->nstate_outs++] =
-          (fdc_state_copy){mb->b.y[0], NULL, mb->x_offset, mb->b.nx};
+          (fdc_state_copy){mb->b.y[0], NULL, mb->x_offset, mb->b.nx, NULL};
     if (derivative_copied_in(mb))
       m->derivative_ins[m->nderivative_ins++] =
-          (fdc_state_copy){NULL, mb->b.u[0], mb->x_offset, mb->b.nx};
+          (fdc_state_copy){NULL, mb->b.u[0], mb->x_offset, mb->b.nx, NULL};
     else
       m->rhs_calls[m->nrhs_calls++] = (fdc_call){mb->b.type->derivative, &mb->b};
   }
+  for (int k = 0; k < m->nderivative_ins; k++)
+    m->derivative_ins[k].writer = sole_writer(m, &m->derivative_ins[k]);
   return rc;
 }
 

@@ -47,11 +47,19 @@ void fdc_model_outputs(fdc_model *m, double t, const double *x) {
 void fdc_model_derivatives(fdc_model *m, double t, const double *x, double *dx) {
   bind_states(m, x, dx);
   copy_states_out(m, x);
+  for (int k = 0; k < m->nderivative_ins; k++) {
+    const fdc_state_copy *d = &m->derivative_ins[k];
+    if (d->writer) *d->writer = dx + d->x_offset;
+  }
   const fdc_call *c = m->rhs_calls, *end = c + m->nrhs_calls;
   for (; c < end; c++)
     c->fn(c->b, t);
   for (int k = 0; k < m->nderivative_ins; k++) {
     const fdc_state_copy *d = &m->derivative_ins[k];
+    if (d->writer) {
+      *d->writer = (double *)d->in;
+      continue;
+    }
     const double *from = d->in;
     double *to = dx + d->x_offset;
     for (int i = 0; i < d->n; i++)

@@ -78,6 +78,10 @@ typedef struct fdc_state_copy {
   double *out;      /* output signal (states) or NULL (derivatives) */
   const double *in; /* input signal (derivatives) or NULL (states) */
   int x_offset, n;
+  /* Derivatives whose only writer is one block's output that nothing else
+     evaluated for the derivatives reads: during fdc_model_derivatives that
+     output points into dx itself (no copy), and back at `in` after. */
+  double **writer;
 } fdc_state_copy;
 
 /* Another name for a signal: a subsystem port it passes through. */

@@ -64,13 +64,16 @@ static const double T0_ISA = 288.15, LAMBDA_ISA = -0.0065, P0_ISA = 101325.0;
 static const double R_AIR = 287.053, G0 = 9.80665, R_EARTH = 6371020.0, RHO0 = 1.225;
 
 /*
- * Both versions in one body: called with a constant `sparse`, each
- * wrapper below compiles to one straight function with the other branch
- * gone (and every intermediate a local).
+ * Both versions in one body: inlined into each wrapper below with a
+ * constant `sparse`, each compiles to one straight function with the
+ * other branch gone (and every intermediate a local).
  */
-static inline void fused_xdot(const beaver_fused *f, const double *x, const double *uaero,
-                              const double *uprop, const double *uwind, double *xdot,
-                              int sparse) {
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+static inline void
+fused_xdot(const beaver_fused *f, const double *x, const double *uaero,
+           const double *uprop, const double *uwind, double *xdot, int sparse) {
   const double V = x[0], al = x[1], be = x[2], p = x[3], q = x[4], r = x[5];
   const double psi = x[6], th = x[7], ph = x[8], H = x[11];
   const double de = uaero[0], da = uaero[1], dr = uaero[2], df = uaero[3];

@@ -1,12 +1,13 @@
 /*
  * What the runtime does in place of calling a block, checked by what the
  * model then computes: an integrator's states and derivatives copied by
- * the runtime itself, and an xfix that fixes nothing passed through (its
- * output reads its input's values, and it is not called). The diagrams
- * are tests/runtime/diagrams/pass_through.xml and xfix_fixed.xml: a
- * constant rate c = [1 -2 3] through xfix into an integrator, and a gain
- * of 2 on the states, so that xdot = c (less the fixed states) and
- * twice.y = 2 x at any x.
+ * the runtime itself (or its input's one writer writing into dx), and an
+ * xfix that fixes nothing passed through (its output reads its input's
+ * values, and it is not called). The diagrams are
+ * tests/runtime/diagrams/pass_through.xml and xfix_fixed.xml: a constant
+ * rate c = [1 -2 3] through xfix into an integrator, and a gain of 2 on the
+ * states, so that xdot = c (less the fixed states) and twice.y = 2 x at
+ * any x; and rate_read_twice.xml.
  */
 #define _POSIX_C_SOURCE 200809L
 #include "harness.h"
@@ -139,6 +140,47 @@ static void test_run_ramps(void **state) {
   remove(path);
 }
 
+/* The xfix that fixes a state is the integrator input's one writer: it
+   writes into dx during the evaluation, and its output points at its own
+   values again after. */
+static void test_sole_writer_writes_into_dx(void **state) {
+  (void)state;
+  fdc_model *m = rt_load(DIAGRAMS "xfix_fixed.xml", NULL);
+  assert_non_null(m);
+  assert_int_equal(m->nderivative_ins, 1);
+  fdc_model_block *fix = fdc_model_find_block(m, "fix");
+  assert_true(m->derivative_ins[0].writer == &fix->b.y[0]);
+  const double x[3] = {0, 0, 0}, want[3] = {1, 0, 3};
+  double dx[3] = {9, 9, 9};
+  fdc_model_derivatives(m, 0.0, x, dx);
+  assert_values(dx, want, 3);
+  assert_true(fix->b.y[0] == output_of(m, "fix")->data);
+  fdc_model_free(m);
+}
+
+/* A second reader of the rates among the blocks evaluated for the
+   derivatives, and two integrators on one signal: all are copied, and
+   every integrator gets its rates. */
+static void test_rates_read_twice_are_copied(void **state) {
+  (void)state;
+  fdc_model *m = rt_load(DIAGRAMS "rate_read_twice.xml", NULL);
+  assert_non_null(m);
+  assert_int_equal(m->nderivative_ins, 3);
+  for (int n = 0; n < 3; n++)
+    assert_null(m->derivative_ins[n].writer);
+  int i = fdc_model_find_block(m, "i")->x_offset,
+      j = fdc_model_find_block(m, "j")->x_offset;
+  int k = fdc_model_find_block(m, "k")->x_offset;
+  const double x[9] = {0};
+  double dx[9];
+  fdc_model_derivatives(m, 0.0, x, dx);
+  const double want_i[3] = {1, 0, 3}, want_jk[3] = {10, 0, 30};
+  assert_values(dx + i, want_i, 3);
+  assert_values(dx + j, want_jk, 3);
+  assert_values(dx + k, want_jk, 3);
+  fdc_model_free(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_free_xfix_passes_through),
@@ -146,6 +188,8 @@ int main(void) {
       cmocka_unit_test(test_fixed_state_zeroed),
       cmocka_unit_test(test_integrator_copies),
       cmocka_unit_test(test_run_ramps),
+      cmocka_unit_test(test_sole_writer_writes_into_dx),
+      cmocka_unit_test(test_rates_read_twice_are_copied),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
