@@ -25,6 +25,7 @@
 
 #include "beaver_fused.h"
 #include "build.h"
+#include "csvout.h"
 #include "instance.h"
 #include "model.h"
 #include "oppoint.h"
@@ -303,18 +304,33 @@ static double ode_flight(bench *bn, fused_fn fused, double seconds, long *nrhs) 
   return median(t, 5);
 }
 
-/* A flight of `seconds` through fdc_simulate, no sink: median wall and CPU
-   time of five runs. */
-static void flight(const char *path, double seconds) {
+/* A flight of `seconds` through fdc_simulate: median wall and CPU time of
+   five runs, with no sink, or (csv) writing the diagram's log as CSV to a
+   temporary file as fdcrun does. */
+static void flight(const char *path, double seconds, int csv) {
   double t[5], cpu[5];
   fdc_run_result res;
+  long bytes = 0;
   for (int k = 0; k < 5; k++) {
     fdc_model *m = load(path);
     m->exp.stop = seconds;
+    FILE *out = csv ? tmpfile() : NULL;
+    if (csv && !out) {
+      fprintf(stderr, "bench_beaver: no temporary file\n");
+      exit(5);
+    }
+    fdc_csv sink_data;
+    fdc_sink sink = {fdc_csv_begin, fdc_csv_row, &sink_data};
+    if (csv) fdc_csv_init(&sink_data, out);
     double t0 = wall_ns(), c0 = now_ns();
-    int rc = fdc_simulate(m, NULL, NULL, NULL, &res);
+    int rc = fdc_simulate(m, NULL, csv ? &sink : NULL, NULL, &res);
+    if (csv && (fdc_csv_finish(&sink_data) != 0 || fflush(out) != 0)) rc = 5;
     t[k] = (wall_ns() - t0) / 1e6;
     cpu[k] = (now_ns() - c0) / 1e6;
+    if (csv) {
+      bytes = ftell(out);
+      fclose(out);
+    }
     fdc_model_free(m);
     if (rc != 0) {
       fprintf(stderr, "bench_beaver: %s: run failed: %s\n", path, res.message);
@@ -323,9 +339,11 @@ static void flight(const char *path, double seconds) {
   }
   const char *name = strrchr(path, '/');
   printf("  %-20s %4.0f s flight: %6.2f ms wall, %6.2f ms CPU (medians of 5); %ld steps, "
-         "%ld rhs evaluations, %ld output rows\n",
+         "%ld rhs evaluations, %ld output rows",
          name ? name + 1 : path, seconds, median(t, 5), median(cpu, 5), res.steps,
          res.rhs_evals, res.rows);
+  if (csv) printf(", %.1f MB of CSV", (double)bytes / 1e6);
+  printf("\n");
 }
 
 static double scalar(fdc_model *m, const char *path, const char *name) {
@@ -450,8 +468,11 @@ int main(int argc, char **argv) {
 
   printf("\nflights through fdc_simulate, no output sink (the diagrams' experiment "
          "settings):\n");
-  flight(path, 600);
-  flight(example, 600);
+  flight(path, 600, 0);
+  flight(example, 600, 0);
+  printf("the same writing the diagrams' log as CSV to a file:\n");
+  flight(path, 600, 1);
+  flight(example, 600, 1);
   fdc_model_free(m);
   return 0;
 }
