@@ -86,7 +86,7 @@
          restore the SSE control word, which waits for the floating-point
          work before it; ahead of the atmosphere's pow they wait for nothing,
          after it they waited for all of it (the derivatives took 158 ns
-         instead of 138). -->
+         instead of 136). -->
     <block type="Hlpfcn" name="hlpfcn"/>
     <block type="AtmosphereAirdata" name="airdata"><param name="GM1" ref="GM1"/></block>
     <block type="AerodynamicsBeaver" name="aero">
