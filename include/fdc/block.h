@@ -7,7 +7,9 @@
  * to its driver's output buffer and hands the block slices of the state and
  * state-derivative vectors. While the solver runs, a block only reads its
  * inputs, parameters and states and writes its outputs or derivatives; it
- * allocates nothing.
+ * allocates nothing. It reads b->u, b->y, b->x and b->dx afresh in each
+ * call and keeps none of them: the runtime may point them elsewhere between
+ * calls (an output straight into the solver's derivative vector, say).
  *
  * Life of a block instance:
  *   setup(b)          shapes from parameters: number of inputs (variadic
