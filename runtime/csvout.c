@@ -2,6 +2,8 @@
 #define _POSIX_C_SOURCE 200809L /* ftello, clock_gettime */
 #include "csvout.h"
 
+#include "numfmt.h"
+
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,9 +14,9 @@
    write. */
 enum { PENDING_BYTES = 1 << 17 };
 static const double WRITE_INTERVAL = 0.1; /* s */
-/* The most a column takes: a comma and %.15g of any double
-   ("-1.23456789012345e-308" is 22 characters). */
-enum { COLUMN_BYTES = 24 };
+/* The most a column takes: a comma and %.15g of any double, with its NUL
+   (overwritten by the next column). */
+enum { COLUMN_BYTES = 1 + FDC_G15_MAX };
 
 static double now_s(void) {
   struct timespec ts;
@@ -117,16 +119,19 @@ int fdc_csv_row(void *ctx, const fdc_model *m, double t) {
      reader would take as data. */
   size_t room = (size_t)(columns(m) + 1) * COLUMN_BYTES + 2;
   if (c->cap - c->npending < room) write_pending(c);
-  char *line = c->pending + c->npending;
-  size_t n = (size_t)snprintf(line, room, "%.15g", t);
+  char *line = c->pending + c->npending, *p = line;
+  p += fdc_format_g15(t, p);
   for (int i = 0; i < m->nlog; i++) {
     const fdc_signal *s = &m->signals[m->log[i].signal];
     int first = m->log[i].element < 0 ? 0 : m->log[i].element;
     int last = m->log[i].element < 0 ? s->width : m->log[i].element + 1;
-    for (int k = first; k < last; k++)
-      n += (size_t)snprintf(line + n, room - n, ",%.15g", s->data[k]);
+    for (int k = first; k < last; k++) {
+      *p++ = ',';
+      p += fdc_format_g15(s->data[k], p);
+    }
   }
-  line[n++] = '\n';
+  *p++ = '\n';
+  size_t n = (size_t)(p - line);
   c->npending += n;
   c->pending_rows++;
   if (now_s() - c->last_write >= WRITE_INTERVAL) write_pending(c);
