@@ -1,4 +1,5 @@
-/* xfix: xdot .* xfix, with xfix checked against the input width and for 0/1. */
+/* xfix: xdot .* xfix, with xfix checked against the input width and for 0/1;
+   with every state free it tells the runtime its output is its input. */
 #include "harness.h"
 
 static const double xdot[12] = {-1.8871e-4, -1.2348e-5, 4.6356e-4, -2.5027e-5,
@@ -17,6 +18,7 @@ static void test_default_passes_through(void **state) {
   tb_input_width(tb, 0, 12);
   tb_start(tb);
   assert_int_equal(tb->b.out_width[0], 12);
+  assert_int_equal(tb->b.output_is_input, 1); /* the runtime may pass it through */
   set(tb);
   tb_output(tb, 0.0);
   for (int i = 0; i < 12; i++)
@@ -32,10 +34,28 @@ static void test_fixed_elements_zeroed(void **state) {
       tb_new("xfix", (const char *[]){"xfix", "1 1 1 1 1 1 0 1 1 1 1 0", NULL});
   tb_input_width(tb, 0, 12);
   tb_start(tb);
+  assert_int_equal(tb->b.output_is_input, 0);
   set(tb);
   tb_output(tb, 0.0);
   for (int i = 0; i < 12; i++)
     assert_near(tb_out(tb, 0)[i], (i == 6 || i == 11) ? 0.0 : xdot[i], 0.0);
+  tb_free(tb);
+}
+
+/* A fixed state's rate is exactly +0, whatever the rate was: not -0 from
+   a negative rate, not NaN from one that is not finite. */
+static void test_fixed_rate_is_plus_zero(void **state) {
+  (void)state;
+  fdc_test_block *tb = tb_new("xfix", (const char *[]){"xfix", "0 0 1", NULL});
+  tb_input_width(tb, 0, 3);
+  tb_start(tb);
+  tb_in(tb, 0)[0] = -2.5;
+  tb_in(tb, 0)[1] = NAN;
+  tb_in(tb, 0)[2] = -1.0;
+  tb_output(tb, 0.0);
+  assert_true(tb_out(tb, 0)[0] == 0.0 && !signbit(tb_out(tb, 0)[0]));
+  assert_true(tb_out(tb, 0)[1] == 0.0 && !signbit(tb_out(tb, 0)[1]));
+  assert_true(tb_out(tb, 0)[2] == -1.0);
   tb_free(tb);
 }
 
@@ -84,6 +104,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_default_passes_through),
       cmocka_unit_test(test_fixed_elements_zeroed),
+      cmocka_unit_test(test_fixed_rate_is_plus_zero),
       cmocka_unit_test(test_generic_width),
       cmocka_unit_test(test_length_must_match_width),
       cmocka_unit_test(test_only_zero_or_one),
