@@ -32,28 +32,24 @@ void fdc_csv_init(fdc_csv *c, FILE *out) {
 }
 
 static void fail(fdc_csv *c) {
-  if (!c->failed) c->err = errno ? errno : EIO;
-  c->failed = 1;
-}
-
-static long columns(const fdc_model *m) {
-  long n = 0;
-  for (int i = 0; i < m->nlog; i++)
-    n += m->log[i].element < 0 ? m->signals[m->log[i].signal].width : 1;
-  return n;
+  if (!c->err) c->err = errno ? errno : EIO;
 }
 
 int fdc_csv_begin(void *ctx, const fdc_model *m) {
   fdc_csv *c = ctx;
   char name[400];
-  /* Room for the widest row, and for rows to gather in. */
-  size_t row = (size_t)(columns(m) + 1) * COLUMN_BYTES + 2;
-  c->cap = row > PENDING_BYTES ? row : PENDING_BYTES;
+  /* Room for the widest row (time and the columns, a newline and a NUL),
+     and for rows to gather in. */
+  long columns = 1;
+  for (int i = 0; i < m->nlog; i++)
+    columns += m->log[i].element < 0 ? m->signals[m->log[i].signal].width : 1;
+  c->row_max = (size_t)columns * COLUMN_BYTES + 2;
+  c->cap = c->row_max > PENDING_BYTES ? c->row_max : PENDING_BYTES;
   c->pending = malloc(c->cap);
   if (!c->pending) {
     errno = ENOMEM;
     fail(c);
-    return c->failed;
+    return c->err != 0;
   }
   if (fputs("time", c->out) < 0) fail(c);
   for (int i = 0; i < m->nlog; i++) {
@@ -67,9 +63,9 @@ int fdc_csv_begin(void *ctx, const fdc_model *m) {
   }
   if (fputc('\n', c->out) == EOF) fail(c);
   if (fflush(c->out) != 0) fail(c);
-  if (!c->failed) c->complete = (long long)ftello(c->out);
+  if (!c->err) c->complete = (long long)ftello(c->out);
   c->last_write = now_s();
-  return c->failed;
+  return c->err != 0;
 }
 
 /*
@@ -83,13 +79,13 @@ static void write_pending(fdc_csv *c) {
   size_t n = c->npending, done = 0;
   c->npending = 0;
   c->last_write = now_s();
-  if (n == 0 || c->failed) {
+  if (n == 0 || c->err) {
     c->pending_rows = 0;
     return;
   }
   if (fflush(c->out) != 0) fail(c);
   int fd = fileno(c->out);
-  while (!c->failed && done < n) {
+  while (!c->err && done < n) {
     ssize_t w = write(fd, c->pending + done, n - done);
     if (w < 0 && errno == EINTR) continue;
     if (w <= 0) {
@@ -113,12 +109,11 @@ static void write_pending(fdc_csv *c) {
 
 int fdc_csv_row(void *ctx, const fdc_model *m, double t) {
   fdc_csv *c = ctx;
-  if (c->failed) return c->failed;
+  if (c->err) return c->err != 0;
   /* A row is built whole in the pending buffer (fdc_csv_begin made room
      for the widest), so a failed write never leaves half a row that a
      reader would take as data. */
-  size_t room = (size_t)(columns(m) + 1) * COLUMN_BYTES + 2;
-  if (c->cap - c->npending < room) write_pending(c);
+  if (c->cap - c->npending < c->row_max) write_pending(c);
   char *line = c->pending + c->npending, *p = line;
   p += fdc_format_g15(t, p);
   for (int i = 0; i < m->nlog; i++) {
@@ -135,7 +130,7 @@ int fdc_csv_row(void *ctx, const fdc_model *m, double t) {
   c->npending += n;
   c->pending_rows++;
   if (now_s() - c->last_write >= WRITE_INTERVAL) write_pending(c);
-  return c->failed;
+  return c->err != 0;
 }
 
 int fdc_csv_finish(fdc_csv *c) {
@@ -144,5 +139,5 @@ int fdc_csv_finish(fdc_csv *c) {
   c->pending = NULL;
   if (fflush(c->out) != 0) fail(c);
   if (ferror(c->out)) fail(c);
-  return c->failed;
+  return c->err != 0;
 }

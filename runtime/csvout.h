@@ -16,12 +16,12 @@
 
 typedef struct fdc_csv {
   FILE *out;
-  int failed;
-  int err;            /* errno of the first failed write, for the message */
+  int err;            /* errno of the first failed write; 0 while all is well */
   long rows;          /* rows written and flushed whole */
   long long complete; /* file offset after the last whole row; -1 if not a file */
   char *pending;      /* whole rows not yet written */
   size_t npending, cap;
+  size_t row_max; /* the most one row can take (fdc_csv_begin) */
   long pending_rows;
   double last_write; /* monotonic clock, s */
 } fdc_csv;

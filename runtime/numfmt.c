@@ -57,18 +57,12 @@ static const u128 POW5[33] = {1u,
 static uint64_t scaled(uint64_t f, int e, int s, uint64_t *whole) {
   if (s < 0 || s > 32) return 0;
   u128 p = (u128)f * POW5[s]; /* < 2^128 */
-  int t = e + s;              /* v 10^s = p 2^t */
-  if (t >= 0) {
-    if (t > 10) return 0;
-    p <<= t;
-    if (p >> 64) return 0;
-    *whole = (uint64_t)p;
-    return *whole;
-  }
+  /* v 10^s = p 2^t, an integer of 15 or 16 digits: with 2^52 <= f and
+     v < 1e15 < 2^50, t lies in [-80, -3]; outside it, not this path. */
+  int t = e + s;
+  if (t >= 0 || t < -126) return 0;
   int r = -t;
-  if (r >= 127) return 0;
   u128 n = p >> r, rem = p - (n << r), half = (u128)1 << (r - 1);
-  if (n >> 63) return 0;
   *whole = (uint64_t)n;
   if (rem > half || (rem == half && (n & 1))) n++;
   return (uint64_t)n;
@@ -99,6 +93,8 @@ int fdc_format_g15(double v, char *out) {
   uint64_t N = 0, whole = 0;
   for (int tries = 0;; tries++) {
     N = scaled(f, e, DIGITS - 1 - k, &whole);
+    /* One correction is all log10's estimate ever needs; the bound only
+       makes the loop end whatever happens. */
     if (N == 0 || tries == 3) return snprintf(out, FDC_G15_MAX, "%.15g", v);
     if (whole >= TEN15)
       k++;
@@ -132,9 +128,8 @@ int fdc_format_g15(double v, char *out) {
     }
     *c++ = 'e';
     *c++ = k < 0 ? '-' : '+';
-    int x = k < 0 ? -k : k;
-    if (x >= 100) *c++ = (char)('0' + x / 100);
-    *c++ = (char)('0' + x / 10 % 10);
+    int x = k < 0 ? -k : k; /* at most 18 here */
+    *c++ = (char)('0' + x / 10);
     *c++ = (char)('0' + x % 10);
   } else if (k >= 0) {
     int before = k + 1; /* digits before the point */

@@ -1,7 +1,8 @@
 /*
  * fdc_format_g15 against the C library's own "%.15g": the same text for
  * every value tried. The values: random bit patterns (every exponent,
- * subnormals, infinities, NaNs), random 53-bit fractions over thirty
+ * subnormals, infinities, NaNs), random bits over the exponents the
+ * integer path takes and just beyond, random 53-bit fractions over thirty
  * decades either side of 1, integers and halves (exact ties at the 16th
  * digit, which printf rounds to even), values next to each power of ten
  * and to the rounding boundaries 9.999999999999995 10^k, and a few by hand.
@@ -40,11 +41,29 @@ static void check(double v) {
   assert_true(got[gn] == '\0');
 }
 
+/* Any bit pattern: nearly all fall outside the integer path (1e-18 to
+   1e15), so these check the hand-over to snprintf. */
 static void test_random_bit_patterns(void **st) {
   (void)st;
   differ = 0;
-  for (long i = 0; i < 1000000; i++) {
+  for (long i = 0; i < 200000; i++) {
     uint64_t bits = next();
+    double v;
+    memcpy(&v, &bits, sizeof v);
+    check(v);
+  }
+  assert_int_equal(differ, 0);
+}
+
+/* Random mantissas with binary exponents from 2^-62 to 2^52: every value
+   the integer path takes, and its edges either side. */
+static void test_random_bits_in_range(void **st) {
+  (void)st;
+  differ = 0;
+  for (long i = 0; i < 1000000; i++) {
+    uint64_t r = next();
+    uint64_t exponent = 1023 - 62 + (r >> 52) % 115; /* biased: 2^-62 .. 2^52 */
+    uint64_t bits = (r & (1ull << 63)) | exponent << 52 | (next() & ((1ull << 52) - 1));
     double v;
     memcpy(&v, &bits, sizeof v);
     check(v);
@@ -105,6 +124,7 @@ static void test_near_powers_of_ten(void **st) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_random_bit_patterns),
+      cmocka_unit_test(test_random_bits_in_range),
       cmocka_unit_test(test_fractions_over_sixty_decades),
       cmocka_unit_test(test_integers_and_ties),
       cmocka_unit_test(test_near_powers_of_ten),
