@@ -22,17 +22,16 @@ foreach(src IN LISTS FDC_TEST_SOURCES)
   target_compile_definitions(${name} PRIVATE
     FDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FDC_BINARY_DIR="${PROJECT_BINARY_DIR}"
     FDCRUN="$<TARGET_FILE:fdcrun>")
+  # Tests run fdcrun: build it with them.
+  add_dependencies(${name} fdcrun)
   add_test(NAME ${group}/${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # The library under test is this tree's lib/, before an installed fdc's.
+  set_tests_properties(${group}/${name} PROPERTIES ENVIRONMENT
+                       "FDC_LIB_PATH=${PROJECT_SOURCE_DIR}/lib")
 endforeach()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bad/CMakeLists.txt)
-  add_subdirectory(bad)
-endif()
-
 # Hardening: fuzz regressions replay and fdcrun under valgrind.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/tests.cmake)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/tests.cmake)
-endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/tests.cmake)
 
 # Style: every C file as clang-format writes it (tools/install-deps.sh
 # installs clang-format; without it the check is not registered).

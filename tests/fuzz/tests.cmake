@@ -11,6 +11,8 @@ target_link_libraries(fdc_fuzz_replay PRIVATE fdc)
 add_test(NAME fuzz/regressions
          COMMAND fdc_fuzz_replay ${CMAKE_CURRENT_LIST_DIR}/regressions
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(fuzz/regressions PROPERTIES ENVIRONMENT
+                     "FDC_LIB_PATH=${PROJECT_SOURCE_DIR}/lib")
 
 # fdcrun under valgrind: no leak, no invalid access, on a small diagram.
 # Skipped (77) without valgrind; not added under the sanitizers, which
@@ -23,5 +25,6 @@ valgrind -q --leak-check=full --errors-for-leak-kinds=definite,indirect,possible
                    ${CMAKE_CURRENT_LIST_DIR}/valgrind_small.xml
                    ${CMAKE_CURRENT_BINARY_DIR}/valgrind_small.csv
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(fuzz/valgrind_fdcrun PROPERTIES SKIP_RETURN_CODE 77)
+  set_tests_properties(fuzz/valgrind_fdcrun PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT
+                       "FDC_LIB_PATH=${PROJECT_SOURCE_DIR}/lib")
 endif()
