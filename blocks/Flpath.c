@@ -9,7 +9,7 @@
  *   Phi   = phi cos(theta - alpha0)   bank angle, FDC's approximation
  * ygnd, exact and referenced to the ground:
  *   gammag = asin(Hdot / Vg)          flight-path angle over the ground
- *   chig   = atan2(yedot, xedot)      track angle, in (-180, 180] deg
+ *   chig   = atan2(yedot, xedot)      track angle, in [-pi, pi] rad
  *   Vg     = sqrt(xedot^2 + yedot^2 + Hdot^2)   ground speed
  * In still air gammag equals gamma; chi is not wrapped (it follows psi),
  * chig is. The asin arguments are clamped to [-1, 1] against rounding, and
@@ -79,7 +79,9 @@ static void output(fdc_block *b, double t) {
   fp[2] = x[X_PSI] + x[X_BETA];
   fp[3] = x[X_PHI] * cos(x[X_THETA] - alpha0);
   double vg = sqrt(xedot * xedot + yedot * yedot + hdot * hdot);
-  gnd[0] = vg > 0.0 ? asin_clamped(hdot / vg) : 0.0;
+  /* vg == 0, not !(vg > 0): a NaN Vg must give a NaN gammag, not a level
+     path. */
+  gnd[0] = vg == 0.0 ? 0.0 : asin_clamped(hdot / vg);
   gnd[1] = atan2(yedot, xedot);
   gnd[2] = vg;
 }

@@ -75,7 +75,12 @@ static const fdc_param_spec params[] = {
 
 static int setup(fdc_block *b) {
   static const char *const row_names[AM_ROWS] = {"CX", "CY", "CZ", "Cl", "Cm", "Cn"};
-  if (gm1_require_positive(b, P_GM1, GM1_M) != 0) return -1;
+  /* b, S and m make k = rho S b / (4 m): a zero or negative one would
+     silently flip or void the correction. */
+  if (gm1_require_positive(b, P_GM1, GM1_B) != 0 ||
+      gm1_require_positive(b, P_GM1, GM1_S) != 0 ||
+      gm1_require_positive(b, P_GM1, GM1_M) != 0)
+    return -1;
   const double *am = b->p[P_AM].v;
   for (int i = 0; i < AM_ROWS; i++) {
     double c = am[i * AM_COLS + AM_COL_BDOT];

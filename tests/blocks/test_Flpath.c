@@ -138,6 +138,22 @@ static void test_guards(void **state) {
   tb_free(tb);
 }
 
+/* A NaN ground velocity (a broken wind input, say) gives a NaN Vg, and
+   gammag must pass it on rather than report a level path (gammag = 0). */
+static void test_nan_passed_on(void **state) {
+  (void)state;
+  fdc_test_block *tb = start("0");
+  set_few(tb, 40, 0, 0, 0, 0, 0, NAN, 0, 0);
+  tb_output(tb, 0.0);
+  assert_true(isnan(tb_out(tb, 1)[2]));
+  assert_true(isnan(tb_out(tb, 1)[0]));
+  set_few(tb, 40, 0, 0, 0, 0, 0, 30, 0, NAN);
+  tb_output(tb, 0.0);
+  assert_true(isnan(tb_out(tb, 1)[0]));
+  assert_true(isnan(tb_out(tb, 0)[0])); /* gamma too */
+  tb_free(tb);
+}
+
 static void test_bad_parameters_refused(void **state) {
   (void)state;
   char err[300];
@@ -156,6 +172,7 @@ int main(void) {
       cmocka_unit_test(test_345_triangles),
       cmocka_unit_test(test_bank_approximation),
       cmocka_unit_test(test_guards),
+      cmocka_unit_test(test_nan_passed_on),
       cmocka_unit_test(test_bad_parameters_refused),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

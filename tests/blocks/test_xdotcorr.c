@@ -172,6 +172,15 @@ static void test_bad_parameters_refused(void **state) {
       "xdotcorr", (const char *[]){"GM1", "1 1 1 1 1 1 0 0 0 -5", "AM", BEAVER_AM, NULL},
       err, sizeof err));
   assert_non_null(strstr(err, "mass"));
+  /* b and S enter k as m does: a zero span or a negative area is refused. */
+  assert_null(tb_try_new(
+      "xdotcorr", (const char *[]){"GM1", "1 0 1 1 1 1 0 0 0 1", "AM", BEAVER_AM, NULL},
+      err, sizeof err));
+  assert_non_null(strstr(err, "GM1: the wing span b (element 2) must be positive"));
+  assert_null(tb_try_new(
+      "xdotcorr", (const char *[]){"GM1", "1 1 -2 1 1 1 0 0 0 1", "AM", BEAVER_AM, NULL},
+      err, sizeof err));
+  assert_non_null(strstr(err, "GM1: the wing area S (element 3) must be positive"));
 }
 
 int main(void) {
