@@ -15,13 +15,10 @@
  *   output y   width = number of columns - 1
  *
  * Parameters
- *   file   path of the CSV file; a relative path is taken relative to dir,
- *          or to the current directory when dir is empty. In a diagram the
- *          runtime resolves it first (relative to the file that gives it)
- *          and refuses a file outside the diagram's directory tree and the
- *          library (-I) directories
- *   dir    directory of a relative file (default "": the current directory;
- *          a diagram needs no dir, its file is resolved as said above)
+ *   file   path of the CSV file. In a diagram the runtime resolves it
+ *          before setup (relative to the file that gives it) and refuses a
+ *          file outside the diagram's directory tree and the library (-I)
+ *          directories, so the block always opens an absolute real path
  */
 #define _POSIX_C_SOURCE 200809L /* getline */
 #include <ctype.h>
@@ -34,7 +31,7 @@
 #include "fdc/block.h"
 #include "instance.h"
 
-enum { P_FILE, P_DIR };
+enum { P_FILE };
 
 static const fdc_port_spec outputs[] = {
     {"y", 0, NULL, 0, "the signal columns at time t"},
@@ -42,7 +39,6 @@ static const fdc_port_spec outputs[] = {
 
 static const fdc_param_spec params[] = {
     {"file", FDC_FILE, 1, 1, NULL, "", "CSV file: time, then the signal columns"},
-    {"dir", FDC_TEXT, 1, 1, "", "", "directory of a relative file"},
 };
 
 /* The table, in one allocation owned by b->work. */
@@ -61,18 +57,6 @@ typedef struct reader {
   int header_possible;       /* no content line seen yet */
   int first_line, prev_line; /* where the column count and last time came from */
 } reader;
-
-static char *join_path(const char *dir, const char *file) {
-  size_t nd = (dir[0] && file[0] != '/') ? strlen(dir) : 0, nf = strlen(file);
-  char *s = malloc(nd + 1 + nf + 1);
-  if (!s) return NULL;
-  if (nd) {
-    memcpy(s, dir, nd);
-    if (dir[nd - 1] != '/') s[nd++] = '/';
-  }
-  memcpy(s + nd, file, nf + 1);
-  return s;
-}
 
 /* The cell [*s, end) with blanks trimmed. */
 static void trim(const char **s, const char **end) {
@@ -207,12 +191,8 @@ static int read_table(fdc_block *b, const char *path, table **out) {
 static int setup(fdc_block *b) {
   const char *file = b->p[P_FILE].text;
   if (!file[0]) return fdc_block_fail(b, "file is empty; give the path of a CSV file");
-  char *path = join_path(b->p[P_DIR].text, file);
-  if (!path) return fdc_block_fail(b, "out of memory");
   table *tab = NULL;
-  int rc = read_table(b, path, &tab);
-  free(path);
-  if (rc != 0) return -1;
+  if (read_table(b, file, &tab) != 0) return -1;
   b->work = tab;
   b->out_width[0] = tab->cols - 1;
   return 0;
@@ -256,7 +236,7 @@ const fdc_block_type fdc_block_FromFile = {
     .outputs = outputs,
     .noutputs = 1,
     .params = params,
-    .nparams = 2,
+    .nparams = 1,
     .setup = setup,
     .output = output,
     .release = release,

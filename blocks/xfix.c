@@ -19,8 +19,9 @@
  *   output xdot  same  state derivative with the fixed states' rates zeroed
  *
  * Parameters
- *   xfix   vector of 0s and 1s, one per element of xdot
- *          [-] (default 1 1 1 1 1 1 1 1 1 1 1 1: the 12 Beaver states free)
+ *   xfix   vector of 0s and 1s, one per element of xdot [-], required
+ *          (no default: its length is the state count, which only the
+ *          diagram knows; lib/beaver_level2.xml gives the Beaver's 12)
  */
 #include <stddef.h>
 
@@ -37,7 +38,7 @@ static const fdc_port_spec outputs[] = {
 };
 
 static const fdc_param_spec params[] = {
-    {"xfix", FDC_NUMBER, 1, FDC_ANY_SIZE, "1 1 1 1 1 1 1 1 1 1 1 1", "-",
+    {"xfix", FDC_NUMBER, 1, FDC_ANY_SIZE, NULL, "-",
      "1 = state free, 0 = state fixed, one per element of xdot"},
 };
 

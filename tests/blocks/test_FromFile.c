@@ -51,24 +51,6 @@ static void test_interpolation(void **state) {
   unlink(path);
 }
 
-static void test_relative_to_dir(void **state) {
-  (void)state;
-  char path[64];
-  write_csv(table, path);
-  const char *base = path + strlen("/tmp/");
-  fdc_test_block *tb =
-      tb_new("FromFile", (const char *[]){"file", base, "dir", "/tmp", NULL});
-  tb_start(tb);
-  check_table(tb);
-  tb_free(tb);
-  /* An absolute file ignores dir. */
-  tb = tb_new("FromFile", (const char *[]){"file", path, "dir", "/nonexistent", NULL});
-  tb_start(tb);
-  check_table(tb);
-  tb_free(tb);
-  unlink(path);
-}
-
 /* No header, comments, blank lines, CRLF endings, a single signal column. */
 static void test_loose_format(void **state) {
   (void)state;
@@ -127,23 +109,27 @@ static void test_bad_files(void **state) {
 static void test_missing_file(void **state) {
   (void)state;
   char err[300];
-  assert_null(
-      tb_try_new("FromFile",
-                 (const char *[]){"file", "no_such.csv", "dir", "/nonexistent/dir", NULL},
-                 err, sizeof err));
+  assert_null(tb_try_new("FromFile",
+                         (const char *[]){"file", "/nonexistent/dir/no_such.csv", NULL},
+                         err, sizeof err));
   assert_non_null(strstr(err, "cannot open data file '/nonexistent/dir/no_such.csv'"));
   assert_null(
       tb_try_new("FromFile", (const char *[]){"file", "", NULL}, err, sizeof err));
   assert_non_null(strstr(err, "file is empty"));
   assert_null(tb_try_new("FromFile", NULL, err, sizeof err));
   assert_non_null(strstr(err, "'file' is missing"));
+  /* There is no dir: a diagram's file arrives as a resolved real path. */
+  assert_null(tb_try_new("FromFile",
+                         (const char *[]){"file", "x.csv", "dir", "/tmp", NULL}, err,
+                         sizeof err));
+  assert_non_null(strstr(err, "unknown parameter 'dir'"));
 }
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_interpolation), cmocka_unit_test(test_relative_to_dir),
-      cmocka_unit_test(test_loose_format),  cmocka_unit_test(test_single_row_is_constant),
-      cmocka_unit_test(test_bad_files),     cmocka_unit_test(test_missing_file),
+      cmocka_unit_test(test_interpolation),          cmocka_unit_test(test_loose_format),
+      cmocka_unit_test(test_single_row_is_constant), cmocka_unit_test(test_bad_files),
+      cmocka_unit_test(test_missing_file),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

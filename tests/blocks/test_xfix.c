@@ -11,10 +11,12 @@ static void set(fdc_test_block *tb) {
     tb_in(tb, 0)[i] = xdot[i];
 }
 
-/* Default: all twelve states free, xdot passes unchanged. */
-static void test_default_passes_through(void **state) {
+static const char *const all_free[] = {"xfix", "1 1 1 1 1 1 1 1 1 1 1 1", NULL};
+
+/* All twelve states free: xdot passes unchanged. */
+static void test_all_free_passes_through(void **state) {
   (void)state;
-  fdc_test_block *tb = tb_new("xfix", NULL);
+  fdc_test_block *tb = tb_new("xfix", all_free);
   tb_input_width(tb, 0, 12);
   tb_start(tb);
   assert_int_equal(tb->b.out_width[0], 12);
@@ -79,11 +81,19 @@ static void test_generic_width(void **state) {
 static void test_length_must_match_width(void **state) {
   (void)state;
   char err[300];
-  fdc_test_block *tb = tb_new("xfix", NULL);
+  fdc_test_block *tb = tb_new("xfix", all_free);
   tb_input_width(tb, 0, 9);
   assert_int_equal(tb_try_start(tb, err, sizeof err), -1);
   assert_non_null(strstr(err, "xfix has 12 elements but input 'xdot' has width 9"));
   tb_free(tb);
+}
+
+/* No default: a generic block cannot know how many states there are. */
+static void test_xfix_required(void **state) {
+  (void)state;
+  char err[300];
+  assert_null(tb_try_new("xfix", NULL, err, sizeof err));
+  assert_non_null(strstr(err, "required parameter 'xfix' is missing"));
 }
 
 static void test_only_zero_or_one(void **state) {
@@ -102,11 +112,12 @@ static void test_only_zero_or_one(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_default_passes_through),
+      cmocka_unit_test(test_all_free_passes_through),
       cmocka_unit_test(test_fixed_elements_zeroed),
       cmocka_unit_test(test_fixed_rate_is_plus_zero),
       cmocka_unit_test(test_generic_width),
       cmocka_unit_test(test_length_must_match_width),
+      cmocka_unit_test(test_xfix_required),
       cmocka_unit_test(test_only_zero_or_one),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
