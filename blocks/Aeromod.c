@@ -9,10 +9,11 @@
  * model over the regressor r (FDC's layout), so another aircraft is another
  * AM.
  *
- * bdot^ (element 19 of r) is set to 0: a CYbdot bdot^ term would make
- * Caero depend on betadot, which itself depends on the forces, an algebraic
- * loop. FDC leaves the term out here and block xdotcorr puts its effect back
- * into betadot; keep CYbdot in AM(2,19) for xdotcorr.
+ * bdot^ (element 19 of r) is taken as 0, so AM's column 19 is never read
+ * and the block builds only the first 18 elements: a CYbdot bdot^ term
+ * would make Caero depend on betadot, which itself depends on the forces, an
+ * algebraic loop. FDC leaves the term out here and block xdotcorr puts its
+ * effect back into betadot; keep CYbdot in AM(2,19) for xdotcorr.
  *
  * Ports
  *   input  x      12  V alpha beta p q r psi theta phi xe ye H
@@ -93,25 +94,25 @@ static void output(fdc_block *b, double t) {
   const double a = b->u[IN_X][X_ALPHA], be = b->u[IN_X][X_BETA];
   const double *dl = b->u[IN_YDL];
   const double *c = b->u[IN_UAERO];
-  const double r[NREG] = {1,
-                          a,
-                          a * a,
-                          a * a * a,
-                          be,
-                          be * be,
-                          be * be * be,
-                          dl[0],
-                          dl[1],
-                          dl[2],
-                          c[U_DE],
-                          c[U_DF],
-                          c[U_DA],
-                          c[U_DR],
-                          a * c[U_DF],
-                          a * c[U_DR],
-                          a * c[U_DA],
-                          c[U_DE] * be * be,
-                          0.0 /* bdot^: see the header */};
+  /* Without bdot^ (see the header): init picks columns 0 .. NREG-2 only. */
+  const double r[NREG - 1] = {1,
+                              a,
+                              a * a,
+                              a * a * a,
+                              be,
+                              be * be,
+                              be * be * be,
+                              dl[0],
+                              dl[1],
+                              dl[2],
+                              c[U_DE],
+                              c[U_DF],
+                              c[U_DA],
+                              c[U_DR],
+                              a * c[U_DF],
+                              a * c[U_DR],
+                              a * c[U_DA],
+                              c[U_DE] * be * be};
   const column_am *w = b->work;
   /* Written out over the six rows so that the sums stay in registers. */
   double e0 = 0, e1 = 0, e2 = 0, e3 = 0, e4 = 0, e5 = 0;

@@ -72,14 +72,20 @@ static void test_beaver_manoeuvre(void **state) {
 
 static void test_regressor_order(void **state) {
   (void)state;
-  /* a = 0.5, b = 0.2, (p^ q^ r^) = (0.01 0.02 0.03), de 0.1, da 0.2, dr 0.3,
-     df 0.4. By hand, r = [1, 0.5, 0.25, 0.125, 0.2, 0.04, 0.008, 0.01, 0.02,
-     0.03, 0.1 (de), 0.4 (df), 0.2 (da), 0.3 (dr), 0.2 (a df), 0.15 (a dr),
-     0.1 (a da), 0.004 (de b^2), 0 (bdot^)]. Three AMs with one 1 per row pick
-     r(1..6), r(7..12), r(13..18). */
-  const double x[12] = {40, 0.5, 0.2};
+  /* a = 0.5, b = 0.3, (p^ q^ r^) = (0.01 0.02 0.03), de 0.7, da 0.11,
+     dr 0.13, df 0.17, chosen so that no two regressors are equal and a swap
+     of two columns shows. By hand:
+       1, a = 0.5, a^2 = 0.25, a^3 = 0.125,
+       b = 0.3, b^2 = 0.09, b^3 = 0.027,
+       p^ = 0.01, q^ = 0.02, r^ = 0.03,
+       de = 0.7, df = 0.17, da = 0.11, dr = 0.13,
+       a df = 0.5 * 0.17 = 0.085, a dr = 0.5 * 0.13 = 0.065,
+       a da = 0.5 * 0.11 = 0.055, de b^2 = 0.7 * 0.09 = 0.063,
+       bdot^ = 0 (not picked here; see test_bdot_term_left_out).
+     Three AMs with one 1 per row pick r(1..6), r(7..12), r(13..18). */
+  const double x[12] = {40, 0.5, 0.3};
   const double ydl[3] = {0.01, 0.02, 0.03};
-  const double u[4] = {0.1, 0.2, 0.3, 0.4};
+  const double u[4] = {0.7, 0.11, 0.13, 0.17}; /* de da dr df */
   const char *pick[3] = {
       "1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0; 0 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0;"
       "0 0 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0; 0 0 0 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0;"
@@ -90,8 +96,8 @@ static void test_regressor_order(void **state) {
       "0 0 0 0 0 0 0 0 0 0 0 0 1 0 0 0 0 0 0; 0 0 0 0 0 0 0 0 0 0 0 0 0 1 0 0 0 0 0;"
       "0 0 0 0 0 0 0 0 0 0 0 0 0 0 1 0 0 0 0; 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 1 0 0 0;"
       "0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 1 0 0; 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 1 0"};
-  const double want[18] = {1,    0.5, 0.25, 0.125, 0.2, 0.04, 0.008, 0.01, 0.02,
-                           0.03, 0.1, 0.4,  0.2,   0.3, 0.2,  0.15,  0.1,  0.004};
+  const double want[18] = {1,    0.5, 0.25, 0.125, 0.3,  0.09,  0.027, 0.01,  0.02,
+                           0.03, 0.7, 0.17, 0.11,  0.13, 0.085, 0.065, 0.055, 0.063};
   for (int k = 0; k < 3; k++) {
     fdc_test_block *tb = aero((const char *[]){"AM", pick[k], NULL}, x, ydl, u);
     for (int i = 0; i < 6; i++)

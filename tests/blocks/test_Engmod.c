@@ -60,13 +60,14 @@ static void test_beaver_1500_m(void **state) {
 
 static void test_regressor_order(void **state) {
   (void)state;
-  /* dpt = 2, a = 0.5: [dpt, dpt^3, a dpt^2, a^2 dpt] = [2, 8, 2, 0.5]; the last
-     row sums them, 12.5 */
+  /* dpt = 2, a = 0.25, so that no two regressors are equal and a swap of two
+     columns shows: [dpt, dpt^3, a dpt^2, a^2 dpt] = [2, 2^3 = 8,
+     0.25 * 4 = 1, 0.0625 * 2 = 0.125]; the last row sums them, 11.125 */
   fdc_test_block *tb = engine(
       (const char *[]){"EM", "1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1; 0 0 0 0; 1 1 1 1",
                        NULL},
-      0.5, 2.0);
-  const double want[6] = {2, 8, 2, 0.5, 0, 12.5};
+      0.25, 2.0);
+  const double want[6] = {2, 8, 1, 0.125, 0, 11.125};
   for (int i = 0; i < 6; i++)
     assert_near(tb_out(tb, 0)[i], want[i], 1e-15);
   tb_free(tb);

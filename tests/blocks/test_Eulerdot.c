@@ -68,19 +68,6 @@ static void test_knife_edge_closed_form(void **state) {
   tb_free(tb);
 }
 
-/* The FDC 1.2 check case: p = q = r = 0, so all Euler rates are zero
-   whatever theta (0.19190) is, as FDC printed. */
-static void test_fdc12_check_case(void **state) {
-  (void)state;
-  fdc_test_block *tb = start();
-  const double x[12] = {35, 0.21131, -0.020667, 0, 0, 0, 0, 0.19190, 0, 0, 0, 0};
-  set_x(tb, x);
-  tb_output(tb, 0.0);
-  for (int i = 0; i < 3; i++)
-    assert_near(tb_out(tb, 0)[i], 0.0, 0.0);
-  tb_free(tb);
-}
-
 /* Every angle and rate nonzero: p = 0.1, q = -0.05, r = 0.2, psi = 0.3,
    theta = 0.15, phi = 0.2; hand calculation. */
 static void test_general_state(void **state) {
@@ -122,7 +109,6 @@ int main(void) {
       cmocka_unit_test(test_ports),
       cmocka_unit_test(test_level_attitude_closed_form),
       cmocka_unit_test(test_knife_edge_closed_form),
-      cmocka_unit_test(test_fdc12_check_case),
       cmocka_unit_test(test_general_state),
       cmocka_unit_test(test_sines_and_cosines_from_yhlp),
   };

@@ -1,8 +1,8 @@
 /*
  * FMsort: Ftot = aero + prop + gravity + wind forces, Mtot = aero + prop
  * moments. Expected values: closed-form sums and the FDC 1.2 check case
- * worked out by hand (python3) through the chain of blocks, which must come
- * out near equilibrium as the published derivatives say.
+ * worked out by hand (python3) through the chain of blocks. Whether those
+ * totals give the published derivatives is Vabdot's test, not this one.
  */
 #include "harness.h"
 
@@ -55,7 +55,7 @@ static void test_sums(void **state) {
   tb_free(tb);
 }
 
-static void test_check_case_is_near_trim(void **state) {
+static void test_fdc12_check_case(void **state) {
   (void)state;
   /* FDC 1.2 check case, still air: FMaero, FMprop (test_FMdims), Fgr
      (test_Gravity), worked out by hand */
@@ -76,18 +76,6 @@ static void test_check_case_is_near_trim(void **state) {
     assert_near(F[i], Fwant[i], 1e-10);
     assert_near(M[i], Mwant[i], 1e-12);
   }
-  /* The published derivatives of the check case (Vdot -1.8871e-4, alphadot
-     -1.2348e-5; state printed to 5 digits, so within 3e-5) follow from these
-     totals with the spec's force equations, m = 2288.231, V = 35,
-     a = 0.21131, b = -0.020667, p = q = r = 0:
-       Vdot = (Fx cos a cos b + Fy sin b + Fz sin a cos b)/m
-       alphadot = (-Fx sin a + Fz cos a)/(m V cos b) */
-  const double m = 2288.231, V = 35, a = 0.21131, b = -0.020667;
-  const double Vdot =
-      (F[0] * cos(a) * cos(b) + F[1] * sin(b) + F[2] * sin(a) * cos(b)) / m;
-  const double alphadot = (-F[0] * sin(a) + F[2] * cos(a)) / (m * V * cos(b));
-  assert_near(Vdot, -1.8871e-4, 3e-5);
-  assert_near(alphadot, -1.2348e-5, 3e-5);
   tb_free(tb);
 }
 
@@ -116,7 +104,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_ports),
       cmocka_unit_test(test_sums),
-      cmocka_unit_test(test_check_case_is_near_trim),
+      cmocka_unit_test(test_fdc12_check_case),
       cmocka_unit_test(test_manoeuvre),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
