@@ -20,24 +20,35 @@ fdc_test_block *tb_try_new(const char *type_name, const char *const *params, cha
   fdc_test_block *tb = calloc(1, sizeof *tb);
   tb->values = calloc((size_t)type->nparams + 1, sizeof *tb->values);
   tb->nvalues = type->nparams;
-  unsigned char given[256] = {0};
+  unsigned char *given = calloc((size_t)type->nparams + 1, 1);
   for (int i = 0; params && params[i]; i += 2) {
     int k = fdc_param_index(type, params[i]);
     if (k < 0) {
       snprintf(err, errlen, "unknown parameter '%s'", params[i]);
+      free(given);
       tb_free(tb);
       return NULL;
+    }
+    /* A test that names a parameter twice means one of the two values and
+       would silently get the other: it is the test that is wrong. */
+    if (given[k]) {
+      free(given);
+      tb_free(tb);
+      fail_msg("%s: parameter '%s' given twice", type_name, params[i]);
     }
     char sub[200];
     if (fdc_value_parse(params[i + 1], type->params[k].kind, &tb->values[k], sub,
                         sizeof sub) != 0) {
       snprintf(err, errlen, "parameter '%s': %s", params[i], sub);
+      free(given);
       tb_free(tb);
       return NULL;
     }
     given[k] = 1;
   }
-  if (fdc_params_complete(type, tb->values, given, err, errlen) >= 0) {
+  int bad = fdc_params_complete(type, tb->values, given, err, errlen);
+  free(given);
+  if (bad >= 0) {
     tb_free(tb);
     return NULL;
   }
@@ -155,21 +166,31 @@ void tb_assert_near(double actual, double expected, double tol, const char *what
   }
 }
 
+/* Most output elements tb_assert_no_feedthrough compares. */
+enum { NO_FEEDTHROUGH_MAX_WIDTH = 64 };
+
 void tb_assert_no_feedthrough(fdc_test_block *tb, int input, double t) {
   fdc_block *b = &tb->b;
+  /* Checking only a part of a wider output would pass a block that leaks
+     the input into the rest. */
+  for (int o = 0; o < b->nout; o++)
+    if (b->out_width[o] > NO_FEEDTHROUGH_MAX_WIDTH)
+      fail_msg("tb_assert_no_feedthrough: output %d has width %d, more than the %d it "
+               "compares",
+               o, b->out_width[o], NO_FEEDTHROUGH_MAX_WIDTH);
   for (int i = 0; i < b->nin; i++)
     for (int k = 0; k < b->in_width[i]; k++)
       tb->in[i][k] = 0.3 + 0.1 * k + 0.05 * i;
   tb_output(tb, t);
-  double before[FDC_MAX_PORTS][64];
+  double before[FDC_MAX_PORTS][NO_FEEDTHROUGH_MAX_WIDTH];
   for (int o = 0; o < b->nout; o++)
-    for (int k = 0; k < b->out_width[o] && k < 64; k++)
+    for (int k = 0; k < b->out_width[o]; k++)
       before[o][k] = tb->out[o][k];
   for (int k = 0; k < b->in_width[input]; k++)
     tb->in[input][k] = 7.0 - 2.0 * k;
   tb_output(tb, t);
   for (int o = 0; o < b->nout; o++)
-    for (int k = 0; k < b->out_width[o] && k < 64; k++)
+    for (int k = 0; k < b->out_width[o]; k++)
       if (before[o][k] != tb->out[o][k])
         fail_msg("output %d[%d] changed with input %d, declared without feedthrough", o,
                  k, input);

@@ -39,7 +39,8 @@ typedef struct fdc_test_block {
 /*
  * Makes a block of the named type; params is a NULL-terminated list of
  * name, text pairs (NULL for none). Returns NULL and fills err when the
- * type is unknown or its parameters or setup are refused.
+ * type is unknown or its parameters or setup are refused. A parameter
+ * named twice fails the test: that is a mistake in the test.
  */
 fdc_test_block *tb_try_new(const char *type, const char *const *params, char *err,
                            size_t errlen);
@@ -94,7 +95,8 @@ void tb_assert_port(fdc_test_block *tb, int input, int index, const char *name, 
 /*
  * Checks that input `input` is free of direct feedthrough in fact:
  * outputs do not change when only that input changes. Fills the inputs
- * with a fixed pattern first.
+ * with a fixed pattern first. Fails the test for an output wider than 64
+ * elements, which it cannot compare whole.
  */
 void tb_assert_no_feedthrough(fdc_test_block *tb, int input, double t);
 
