@@ -103,7 +103,12 @@ static void test_fdcrun_check(void **state) {
   int loop_free = 0, listed = 0, states = 0;
   while (fgets(line, sizeof line, p)) {
     if (strstr(line, "no algebraic loop")) loop_free = 1;
-    if (strstr(line, "beaver.eom.xdotcorr") && strstr(line, "xdotcorr")) listed = 1;
+    /* An order line: position, block path, block type. */
+    int position;
+    char path[256], type[64];
+    if (sscanf(line, "%d %255s %63s", &position, path, type) == 3 &&
+        strcmp(path, "beaver.eom.xdotcorr") == 0 && strcmp(type, "xdotcorr") == 0)
+      listed = 1;
     if (strstr(line, "beaver.x.")) states++;
   }
   int status = pclose(p);

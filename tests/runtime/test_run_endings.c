@@ -141,18 +141,24 @@ static void test_interrupt_keeps_the_rows(void **state) {
     execl(FDCRUN, FDCRUN, diagram, "-o", csv, (char *)NULL);
     _exit(127);
   }
-  /* Wait until rows arrive (at most 20 s). */
+  /* Wait until rows arrive (at most 20 s); a failure here or below
+     leaves no 10^5 s run behind. */
   struct stat st;
   for (int i = 0; i < 2000; i++) {
     if (stat(csv, &st) == 0 && st.st_size > 2000) break;
     usleep(10000);
   }
-  assert_true(stat(csv, &st) == 0 && st.st_size > 2000);
+  if (!(stat(csv, &st) == 0 && st.st_size > 2000)) {
+    kill(pid, SIGKILL);
+    waitpid(pid, NULL, 0);
+    fail_msg("no rows from fdcrun within 20 s");
+  }
   assert_int_equal(kill(pid, SIGINT), 0);
   int status = 0;
-  for (int i = 0; i < 2000 && waitpid(pid, &status, WNOHANG) == 0; i++)
+  pid_t done = 0;
+  for (int i = 0; i < 2000 && (done = waitpid(pid, &status, WNOHANG)) == 0; i++)
     usleep(10000);
-  if (waitpid(pid, &status, WNOHANG) == 0 && !WIFEXITED(status)) {
+  if (done == 0) {
     kill(pid, SIGKILL);
     waitpid(pid, &status, 0);
     fail_msg("fdcrun did not stop within 20 s of SIGINT");
