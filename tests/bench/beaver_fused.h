@@ -6,7 +6,8 @@
  * GM1, AM, EM, Pcoef, dptcoef and the ISA constants (taken from the loaded
  * diagram), not as constants in code.
  *
- * Two versions, differing only in how they get the coefficients:
+ * Two versions, differing in how they get the coefficients (and the
+ * zero-pattern one has the ISA constants and rho0 in code):
  *   beaver_fused_xdot         Caero = AM r and Cprop = EM r as Aeromod and
  *                             Engmod compute them, for any AM and EM: the
  *                             same arithmetic as the blocks, so that the

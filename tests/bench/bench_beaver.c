@@ -79,7 +79,7 @@ static const double *param(fdc_model *m, const char *path, const char *name, int
 
 /* The numbers of the Constant block `name` (an input of the aircraft). */
 static double *input(fdc_model *m, const char *name, int count) {
-  char ref[64], err[600];
+  char ref[64], err[600] = "its width differs";
   double *slot;
   snprintf(ref, sizeof ref, "%s.y[1]", name);
   if (fdc_input_slot(m, ref, &slot, err, sizeof err) != 0 ||
@@ -131,7 +131,7 @@ static void set_case(bench *bn, const state_case *c) {
  * Runtime and fused function agree to 1e-12 relative. At a trimmed state
  * the first six derivatives are residuals of forces that cancel, so
  * there "relative" is taken against the same derivative at a state that
- * is not trimmed (the third case): the size its terms have.
+ * is not trimmed (the third case, checked first): the size its terms have.
  */
 typedef void (*fused_fn)(const beaver_fused *, const double *, const double *,
                          const double *, const double *, double *);
@@ -139,25 +139,20 @@ typedef void (*fused_fn)(const beaver_fused *, const double *, const double *,
 static int check_agreement(bench *bn, fused_fn fused, const char *name) {
   double scale[NX] = {0};
   int ok = 1;
-  for (int pass = 0; pass < 2; pass++) {
-    for (int c = (int)(sizeof cases / sizeof cases[0]) - 1; c >= 0; c--) {
-      set_case(bn, &cases[c]);
-      double a[NX], b[NX];
-      fdc_model_derivatives(bn->m, 0.0, bn->x, a);
-      fused(&bn->f, bn->x, bn->uaero, bn->uprop, bn->uwind, b);
-      double worst = 0;
-      for (int i = 0; i < NX; i++) {
-        if (pass == 0 && c == 2) scale[i] = fmax(fabs(a[i]), fabs(b[i]));
-        double ref = fmax(fmax(fabs(a[i]), fabs(b[i])), i < 6 ? scale[i] : 0.0);
-        double rel = ref > 0 ? fabs(a[i] - b[i]) / ref : 0.0;
-        worst = fmax(worst, rel);
-      }
-      if (pass == 1) {
-        printf("  %-10s %-28s max relative difference %.2g\n", name, cases[c].what,
-               worst);
-        if (!(worst <= 1e-12)) ok = 0;
-      }
+  for (int c = (int)(sizeof cases / sizeof cases[0]) - 1; c >= 0; c--) {
+    set_case(bn, &cases[c]);
+    double a[NX], b[NX];
+    fdc_model_derivatives(bn->m, 0.0, bn->x, a);
+    fused(&bn->f, bn->x, bn->uaero, bn->uprop, bn->uwind, b);
+    double worst = 0;
+    for (int i = 0; i < NX; i++) {
+      if (c == 2) scale[i] = fmax(fabs(a[i]), fabs(b[i]));
+      double ref = fmax(fmax(fabs(a[i]), fabs(b[i])), i < 6 ? scale[i] : 0.0);
+      double rel = ref > 0 ? fabs(a[i] - b[i]) / ref : 0.0;
+      worst = fmax(worst, rel);
     }
+    printf("  %-10s %-28s max relative difference %.2g\n", name, cases[c].what, worst);
+    if (!(worst <= 1e-12)) ok = 0;
   }
   return ok;
 }
