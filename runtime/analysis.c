@@ -251,12 +251,12 @@ static int trim_extra(void *ctx, const char *opt, const char *arg) {
     }
     memcpy(name, arg, (size_t)(eq - arg));
     name[eq - arg] = '\0';
-    int angle = strcmp(name, "alpha") == 0 || strcmp(name, "beta") == 0 ||
-                strcmp(name, "gamma") == 0;
+    /* Whether it is an angle is known once the trim has found the variable. */
     o->range_names[o->nranges] = name;
     o->ranges[o->nranges].name = name;
-    o->ranges[o->nranges].lo = angle ? lo * DEG : lo;
-    o->ranges[o->nranges].hi = angle ? hi * DEG : hi;
+    o->ranges[o->nranges].lo = lo;
+    o->ranges[o->nranges].hi = hi;
+    o->ranges[o->nranges].degrees = 1;
     o->nranges++;
     return 2;
   }
@@ -426,7 +426,6 @@ int fdc_cmd_trim(int argc, char **argv) {
   memset(&cli, 0, sizeof cli);
   cli.extra = trim_extra;
   cli.extra_ctx = &o;
-  cli.help_text = trim_help;
   int status = FDC_OK;
   fdc_model *m = NULL;
   fdc_input_list shown = {0};
@@ -661,7 +660,6 @@ int fdc_cmd_lin(int argc, char **argv) {
   memset(&cli, 0, sizeof cli);
   cli.extra = lin_extra;
   cli.extra_ctx = &o;
-  cli.help_text = lin_help;
   int status = FDC_ERR_USAGE;
   fdc_model *m = NULL;
   fdc_input_list in = {0};

@@ -32,7 +32,6 @@ struct fdc_cli {
   int verbose;
   fdc_cli_extra extra;
   void *extra_ctx;
-  const char *help_text; /* printed for --help (NULL: fdcrun's usage) */
 };
 
 /* argv[0] is the command's name. 0: go on; 1: --help was asked for;

@@ -48,7 +48,9 @@ int fdc_lin_resolve_output(const fdc_model *m, const fdc_flight *fl, const char 
   char serr[600];
   k = fdc_resolve_state(m, fl, ref, serr, sizeof serr);
   if (k >= 0) return push_output(list, n, k, -1, -1, m->state_names[k]);
-  snprintf(err, len, "output '%s': %s", ref, ferr);
+  /* A name that ends several states' names says so; otherwise the signal
+     lookup's message (with its nearest name) is the helpful one. */
+  snprintf(err, len, "output '%s': %s", ref, k == -2 ? serr : ferr);
   return -1;
 }
 
@@ -260,7 +262,7 @@ int fdc_lin_modes(const fdc_linear *lin, const fdc_flight *fl, double V0,
     o->zeta = o->wn > 0 ? -o->re / o->wn : 0.0;
     o->period = o->im > 0 ? 2 * 3.14159265358979323846 / o->im : 0.0;
     o->t_half = o->re != 0 ? -log(2.0) / o->re : INFINITY;
-    double big = -1, big_flight = -1;
+    double big_flight = -1;
     double lg = 0, lt = 0;
     mi->top = -1;
     for (int i = 0; i < n; i++) {
@@ -272,10 +274,6 @@ int fdc_lin_modes(const fdc_linear *lin, const fdc_flight *fl, double V0,
               ? scale_pos
               : 1.0;
       double c = hypot(re, im) * s;
-      if (c > big) {
-        big = c;
-        o->dominant = i;
-      }
       if (role >= 0) mi->comp[role] = c;
       if (group_of(role) != GROUP_NONE && c > big_flight) {
         big_flight = c;

@@ -56,7 +56,6 @@ typedef struct fdc_mode {
   double zeta;   /* damping ratio -re/|lambda| */
   double period; /* 2 pi / im, s (0 for a real root) */
   double t_half; /* ln 2 / -re: time to half amplitude; < 0: -(time to double) */
-  int dominant;  /* linear state with the largest eigenvector component */
   char name[40]; /* short period, phugoid, Dutch roll, roll, spiral, ... or "" */
 } fdc_mode;
 

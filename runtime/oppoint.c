@@ -6,14 +6,15 @@
 #include <string.h>
 
 #include "loader.h"
+#include "opvars.h"
 
 int fdc_input_slot(fdc_model *m, const char *name, double **value, char *err,
                    size_t len) {
   int s, e;
   if (fdc_model_find_signal(m, name, &s, &e, err, len) != 0) return -1;
   const fdc_signal *sg = &m->signals[s];
-  fdc_model_block *mb = &m->blocks[sg->block];
-  if (strcmp(mb->b.type->name, "Constant") != 0) {
+  const fdc_model_block *mb = &m->blocks[sg->block];
+  if (!fdc_input_element(m, s, 0)) {
     snprintf(err, len, "'%s' is an output of %s block '%s'; inputs are Constant elements",
              name, mb->b.type->name, mb->path);
     return -1;
@@ -25,9 +26,9 @@ int fdc_input_slot(fdc_model *m, const char *name, double **value, char *err,
     }
     e = 0;
   }
-  /* The runtime owns parameter storage; a Constant copies it at every
-     evaluation, so changing it here changes the input. */
-  *value = (double *)mb->values[0].v + e;
+  /* A Constant's output is its parameter's storage, so the value written
+     there is the input that every reader sees; nothing copies it. */
+  *value = fdc_input_element(m, s, e);
   return 0;
 }
 

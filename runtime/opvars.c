@@ -34,9 +34,10 @@ int fdc_flight_find(const fdc_model *m, const char *prefix, fdc_flight *fl, char
   for (int k = 0; k < FDC_FL_COUNT; k++)
     fl->idx[k] = -1;
   if (prefix) {
-    size_t n = strlen(prefix);
     char p[256];
     snprintf(p, sizeof p, "%s", prefix);
+    /* The length of what was kept: a longer prefix is cut to fit p. */
+    size_t n = strlen(p);
     if (n > 0 && p[n - 1] == '.') p[n - 1] = '\0';
     if (flight_with_prefix(m, p, fl) < FDC_FL_REQUIRED) {
       char missing[1200] = "";
@@ -125,14 +126,27 @@ int fdc_resolve_state(const fdc_model *m, const fdc_flight *fl, const char *name
   if (hits > 1) {
     snprintf(err, len, "'%s' could be any of %d states (%s, ...); give the full name",
              name, hits, m->state_names[hit]);
-    return -1;
+    return -2;
   }
   snprintf(err, len, "the diagram has no state '%s' (fdcrun check lists them)", name);
   return -1;
 }
 
-static int is_top_constant(const fdc_model_block *mb) {
-  return strcmp(mb->b.type->name, "Constant") == 0 && strchr(mb->path, '.') == NULL;
+double *fdc_input_element(fdc_model *m, int s, int e) {
+  const fdc_signal *sg = &m->signals[s];
+  fdc_model_block *mb = &m->blocks[sg->block];
+  /* Output 0 of such a type is parameter 0's storage itself (the build
+     points the signal there), so a value written there is the input. */
+  if (!(mb->b.type->flags & FDC_OUTPUT_IS_PARAMETER) || sg->port != 0 || e < 0 ||
+      e >= sg->width)
+    return NULL;
+  return (double *)mb->values[0].v + e;
+}
+
+/* Signal s is an input at the top level of the diagram (not in a subsystem). */
+static int is_top_input(fdc_model *m, int s) {
+  return fdc_input_element(m, s, 0) &&
+         strchr(m->blocks[m->signals[s].block].path, '.') == NULL;
 }
 
 static int list_add(fdc_input_list *list, double *slot, const char *name) {
@@ -153,12 +167,10 @@ static int list_add(fdc_input_list *list, double *slot, const char *name) {
 /* Adds element e of signal s (all elements for e < 0). */
 static int add_signal(fdc_model *m, int s, int e, fdc_input_list *list) {
   const fdc_signal *sg = &m->signals[s];
-  fdc_model_block *mb = &m->blocks[sg->block];
-  double *base = (double *)mb->values[0].v;
   for (int k = e < 0 ? 0 : e; k < (e < 0 ? sg->width : e + 1); k++) {
     char name[512];
     fdc_element_name(sg, k, name, sizeof name);
-    if (list_add(list, base + k, name) != 0) return -1;
+    if (list_add(list, fdc_input_element(m, s, k), name) != 0) return -1;
   }
   return 0;
 }
@@ -169,7 +181,7 @@ int fdc_resolve_inputs(fdc_model *m, const char *name, fdc_input_list *list, cha
   char ferr[600];
   if (fdc_model_find_signal(m, name, &s, &e, ferr, sizeof ferr) == 0) {
     const fdc_model_block *mb = &m->blocks[m->signals[s].block];
-    if (strcmp(mb->b.type->name, "Constant") != 0) {
+    if (!fdc_input_element(m, s, 0)) {
       snprintf(
           err, len,
           "'%s' is an output of %s block '%s'; inputs are elements of Constant blocks",
@@ -187,7 +199,7 @@ int fdc_resolve_inputs(fdc_model *m, const char *name, fdc_input_list *list, cha
     char other[512] = "";
     for (int i = 0; i < m->nsignals; i++) {
       const fdc_signal *sg = &m->signals[i];
-      if (!is_top_constant(&m->blocks[sg->block]) || !sg->elements) continue;
+      if (!is_top_input(m, i) || !sg->elements) continue;
       for (int k = 0; k < sg->width; k++) {
         if (!sg->elements[k] || strcmp(sg->elements[k], name) != 0) continue;
         if (hits == 0) {
@@ -221,7 +233,7 @@ int fdc_resolve_inputs(fdc_model *m, const char *name, fdc_input_list *list, cha
 int fdc_top_inputs(fdc_model *m, fdc_input_list *list) {
   for (int k = 0; k < m->nblocks; k++) {
     const fdc_model_block *mb = &m->blocks[m->order[k]];
-    if (!is_top_constant(mb)) continue;
+    if (mb->b.nout < 1 || !is_top_input(m, mb->signal0)) continue;
     if (add_signal(m, mb->signal0, -1, list) != 0) return -1;
   }
   return 0;

@@ -59,10 +59,18 @@ int fdc_flight_role(const fdc_flight *fl, int i);
 
 /*
  * A state by name: the full name, PREFIX.NAME for the flight prefix, or a
- * unique state whose name ends in ".NAME". Index, or -1 with err.
+ * unique state whose name ends in ".NAME". Index, or with err -2 when
+ * several states end in ".NAME", -1 when none has the name.
  */
 int fdc_resolve_state(const fdc_model *m, const fdc_flight *fl, const char *name,
                       char *err, size_t len);
+
+/*
+ * Element e of signal s as an input: a pointer into the parameter that the
+ * signal is (output 0 of a type flagged FDC_OUTPUT_IS_PARAMETER: a
+ * Constant), or NULL when the signal is computed or e is not an element.
+ */
+double *fdc_input_element(fdc_model *m, int s, int e);
 
 /* Inputs: Constant elements, each a slot inside the block's parameter. */
 typedef struct fdc_input_list {

@@ -546,9 +546,8 @@ static int setup(problem *P, fdc_model *m, const fdc_trim_spec *s, fdc_trim_resu
       }
       P->gamma = asin(s->climb_rate / P->V);
     }
-    char an[300];
-    snprintf(an, sizeof an, "%s", m->state_names[ix[FDC_FL_ALPHA]]);
-    if (add_unknown(P, U_ALPHA, ix[FDC_FL_ALPHA], NULL, an, -15 * DEG, 30 * DEG) != 0 ||
+    if (add_unknown(P, U_ALPHA, ix[FDC_FL_ALPHA], NULL, m->state_names[ix[FDC_FL_ALPHA]],
+                    -15 * DEG, 30 * DEG) != 0 ||
         add_unknown(P, U_BETA, ix[FDC_FL_BETA], NULL, m->state_names[ix[FDC_FL_BETA]],
                     -30 * DEG, 30 * DEG) != 0) {
       free(fixed);
@@ -683,8 +682,10 @@ static int setup(problem *P, fdc_model *m, const fdc_trim_spec *s, fdc_trim_resu
     if (hit < 0)
       return fail(res, FDC_ERR_USAGE, "--range %s: not a trim variable of this trim",
                   g->name);
-    P->u[hit].lo = g->lo;
-    P->u[hit].hi = g->hi;
+    int w = P->u[hit].what;
+    double unit = g->degrees && (w == U_ALPHA || w == U_BETA || w == U_GAMMA) ? DEG : 1.0;
+    P->u[hit].lo = g->lo * unit;
+    P->u[hit].hi = g->hi * unit;
   }
   return FDC_OK;
 }
@@ -749,8 +750,12 @@ static int fill_result(problem *P, const double *z, fdc_trim_result *res) {
     if (!res->eq_name[i]) return -1;
     strcpy(res->eq_name[i], m->state_names[P->eq_state[i]]);
   }
-  /* The point reached goes into the model, and the residual is taken there. */
+  /* The point reached goes into the model, and the residual is taken there.
+     Where it cannot be evaluated, residual() may stop before building the
+     states (a non-finite z), so they are built here: P->x would otherwise
+     be from an earlier evaluation, or never written. */
   if (residual(P, z, res->residual) != 0) {
+    kinematics(P, z);
     for (int i = 0; i < P->neq; i++)
       res->residual[i] = NAN;
     res->max_residual = INFINITY;
@@ -815,6 +820,9 @@ static void explain(problem *P, const double *z, const double *z_out, int out_fo
             P->m->state_names[P->eq_state[i]]);
     }
   }
+  /* The Jacobian left the free inputs at perturbed values: the model must
+     hold the closest point as reported. */
+  kinematics(P, z);
   free(J), free(zt), free(Fa), free(Fb);
 }
 

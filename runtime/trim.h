@@ -38,10 +38,13 @@ typedef enum fdc_trim_kind {
   FDC_TRIM_ROLL         /* steady roll at a roll rate */
 } fdc_trim_kind;
 
-/* Accepted range of a trim variable (angles in rad). */
+/* Accepted range of a trim variable. */
 typedef struct fdc_trim_range {
   const char *name; /* alpha, beta, gamma, an input or a state */
-  double lo, hi;
+  double lo, hi;    /* alpha, beta, gamma in rad unless degrees */
+  /* 1: lo and hi are in degrees where the variable turns out to be alpha,
+     beta or gamma, however it was named (the command line's unit). */
+  int degrees;
 } fdc_trim_range;
 
 typedef struct fdc_trim_spec {

@@ -18,13 +18,13 @@
 
 static char tmpdir[256];
 
-/* dir/name in the scratch directory; the last four results stay valid. */
-static const char *tmp_path(const char *name) {
-  static char buf[4][512];
-  static int k;
-  k = (k + 1) % 4;
-  snprintf(buf[k], sizeof buf[k], "%s/%s", tmpdir, name);
-  return buf[k];
+enum { TMP_PATH_MAX = 512 };
+
+/* dir/name in the scratch directory, written into the caller's buf (which
+   it returns), so that each path stays what it was made for. */
+static const char *tmp_path(char buf[TMP_PATH_MAX], const char *name) {
+  snprintf(buf, TMP_PATH_MAX, "%s/%s", tmpdir, name);
+  return buf;
 }
 
 static int setup(void **state) {

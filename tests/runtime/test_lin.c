@@ -72,7 +72,8 @@ static void check_ss(const fdc_linear *lin, double tol) {
 
 static void test_state_space_matrices(void **state) {
   (void)state;
-  const char *path = tmp_path("ss.xml");
+  char path[TMP_PATH_MAX];
+  tmp_path(path, "ss.xml");
   write_file(path, ss_diagram);
   fdc_model *m = load(path);
   fdc_flight fl;
@@ -155,31 +156,36 @@ static int read_txt(const char *path, double *v, int max) {
 
 static void test_state_space_command(void **state) {
   (void)state;
-  const char *path = tmp_path("ss.xml");
+  char path[TMP_PATH_MAX], script[TMP_PATH_MAX], prefix[TMP_PATH_MAX], out[TMP_PATH_MAX];
+  char txt[TMP_PATH_MAX];
+  tmp_path(path, "ss.xml");
+  tmp_path(script, "lin.m");
+  tmp_path(prefix, "ss");
+  tmp_path(out, "lin.out");
   write_file(path, ss_diagram);
-  char cmd[2048];
+  char cmd[4096];
   snprintf(cmd, sizeof cmd, "%s lin %s --outputs ss.y -o %s --txt %s > %s", FDCRUN, path,
-           tmp_path("lin.m"), tmp_path("ss"), tmp_path("lin.out"));
+           script, prefix, out);
   assert_int_equal(system(cmd), 0);
   double v[16];
-  assert_int_equal(read_txt(tmp_path("ss_A.txt"), v, 16), 9);
+  assert_int_equal(read_txt(tmp_path(txt, "ss_A.txt"), v, 16), 9);
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++)
       assert_near(v[i * 3 + j], Ass[i][j], 1e-8);
-  assert_int_equal(read_txt(tmp_path("ss_B.txt"), v, 16), 6);
+  assert_int_equal(read_txt(tmp_path(txt, "ss_B.txt"), v, 16), 6);
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 2; j++)
       assert_near(v[i * 2 + j], Bss[i][j], 1e-8);
-  assert_int_equal(read_txt(tmp_path("ss_C.txt"), v, 16), 6);
+  assert_int_equal(read_txt(tmp_path(txt, "ss_C.txt"), v, 16), 6);
   for (int i = 0; i < 2; i++)
     for (int j = 0; j < 3; j++)
       assert_near(v[i * 3 + j], Css[i][j], 1e-8);
-  assert_int_equal(read_txt(tmp_path("ss_D.txt"), v, 16), 4);
+  assert_int_equal(read_txt(tmp_path(txt, "ss_D.txt"), v, 16), 4);
   for (int i = 0; i < 2; i++)
     for (int j = 0; j < 2; j++)
       assert_near(v[i * 2 + j], Dss[i][j], 1e-8);
   /* The Octave script names everything. */
-  FILE *f = fopen(tmp_path("lin.m"), "r");
+  FILE *f = fopen(script, "r");
   assert_non_null(f);
   char text[8192];
   size_t n = fread(text, 1, sizeof text - 1, f);
@@ -190,18 +196,67 @@ static void test_state_space_command(void **state) {
   assert_non_null(strstr(text, "output_names = {'ss.y[1]'; 'ss.y[2]'};"));
   assert_non_null(strstr(text, "A = [\n"));
   assert_non_null(strstr(text, "D = [\n"));
-  /* -o must be an Octave script. */
-  snprintf(cmd, sizeof cmd, "%s lin %s -o %s 2>/dev/null >/dev/null", FDCRUN, path,
-           tmp_path("lin.txt"));
+  /* -o must be an Octave script; the diagram is the one that just worked. */
+  char err[TMP_PATH_MAX];
+  tmp_path(err, "lin.err");
+  snprintf(cmd, sizeof cmd, "%s lin %s -o %s 2>%s >/dev/null", FDCRUN, path,
+           tmp_path(txt, "lin.txt"), err);
   int rc = system(cmd);
   assert_true(WIFEXITED(rc) && WEXITSTATUS(rc) == FDC_ERR_USAGE);
+  f = fopen(err, "r");
+  assert_non_null(f);
+  n = fread(text, 1, sizeof text - 1, f);
+  text[n] = '\0';
+  fclose(f);
+  assert_non_null(strstr(text, "needs a name ending in .m"));
+  assert_int_equal(access(txt, F_OK), -1);
+}
+
+/* An output name that ends two states' names is refused as ambiguous (not
+   as a missing signal); a name that is nothing gets the signal lookup's
+   message. */
+static void test_output_names(void **state) {
+  (void)state;
+  char path[TMP_PATH_MAX];
+  tmp_path(path, "two.xml");
+  write_file(path, "<diagram name=\"two\">\n"
+                   "  <block type=\"Constant\" name=\"u\"><param "
+                   "name=\"value\">1</param></block>\n"
+                   "  <block type=\"StateSpace\" name=\"a\"><param name=\"A\">-1</param>"
+                   "<param name=\"B\">1</param><param name=\"C\">1</param></block>\n"
+                   "  <block type=\"StateSpace\" name=\"b\"><param name=\"A\">-2</param>"
+                   "<param name=\"B\">1</param><param name=\"C\">1</param></block>\n"
+                   "  <connect from=\"u.y\" to=\"a.u\"/>\n"
+                   "  <connect from=\"u.y\" to=\"b.u\"/>\n"
+                   "</diagram>\n");
+  fdc_model *m = load(path);
+  fdc_flight fl;
+  char err[600];
+  assert_int_equal(fdc_flight_find(m, NULL, &fl, err, sizeof err), 0);
+  fdc_lin_output *out = NULL;
+  int nout = 0;
+  assert_int_equal(fdc_lin_resolve_output(m, &fl, "x[1]", &out, &nout, err, sizeof err),
+                   -1);
+  assert_non_null(strstr(err, "output 'x[1]': 'x[1]' could be any of 2 states"));
+  assert_int_equal(fdc_lin_resolve_output(m, &fl, "zz", &out, &nout, err, sizeof err),
+                   -1);
+  assert_non_null(strstr(err, "output 'zz': no signal 'zz'"));
+  assert_int_equal(nout, 0);
+  /* The full name is fine. */
+  assert_int_equal(fdc_lin_resolve_output(m, &fl, "b.x[1]", &out, &nout, err, sizeof err),
+                   0);
+  assert_int_equal(nout, 1);
+  assert_int_equal(out[0].state, fdc_model_find_state(m, "b.x[1]"));
+  free(out);
+  fdc_model_free(m);
 }
 
 /* x'' + 0.4 x' + 4 x = u: wn = 2, zeta = 0.1; and a separate unstable
    first-order root at +0.5. */
 static void test_modes_closed_form(void **state) {
   (void)state;
-  const char *path = tmp_path("osc.xml");
+  char path[TMP_PATH_MAX];
+  tmp_path(path, "osc.xml");
   write_file(
       path,
       "<diagram name=\"oscillator\">\n"
@@ -370,15 +425,20 @@ static void test_beaver_modes(void **state) {
 /* The command end to end: trim, then lin --long from the file. */
 static void test_beaver_command(void **state) {
   (void)state;
-  char cmd[2048];
+  char cmd[4096], op[TMP_PATH_MAX], out[TMP_PATH_MAX], prefix[TMP_PATH_MAX];
+  char c_txt[TMP_PATH_MAX], err[TMP_PATH_MAX];
+  tmp_path(op, "op.xml");
+  tmp_path(out, "lin.out");
+  tmp_path(prefix, "bv");
+  tmp_path(c_txt, "bv_C.txt");
+  tmp_path(err, "err.out");
   snprintf(
       cmd, sizeof cmd,
       "cd %s && %s trim diagrams/beaver.xml --V 35 --H 609.6 --free de,da,dr,pz -o %s "
       ">/dev/null && %s lin diagrams/beaver.xml --init %s --long --inputs de,pz > %s",
-      FDC_SOURCE_DIR, FDCRUN, tmp_path("op.xml"), FDCRUN, tmp_path("op.xml"),
-      tmp_path("lin.out"));
+      FDC_SOURCE_DIR, FDCRUN, op, FDCRUN, op, out);
   assert_int_equal(system(cmd), 0);
-  FILE *f = fopen(tmp_path("lin.out"), "r");
+  FILE *f = fopen(out, "r");
   assert_non_null(f);
   char text[8192];
   size_t n = fread(text, 1, sizeof text - 1, f);
@@ -393,14 +453,14 @@ static void test_beaver_command(void **state) {
       cmd, sizeof cmd,
       "cd %s && %s lin diagrams/beaver.xml --init %s --long --inputs de --outputs log "
       "--log beaver.yfp.gamma --txt %s > /dev/null",
-      FDC_SOURCE_DIR, FDCRUN, tmp_path("op.xml"), tmp_path("bv"));
+      FDC_SOURCE_DIR, FDCRUN, op, prefix);
   assert_int_equal(system(cmd), 0);
   double c[8];
-  assert_int_equal(read_txt(tmp_path("bv_C.txt"), c, 8), 4);
+  assert_int_equal(read_txt(c_txt, c, 8), 4);
   assert_true(c[1] < -0.99 &&
               c[3] > 0.99); /* dgamma/dalpha, dgamma/dtheta: -+cos(beta) */
   int named_row = 0;
-  f = fopen(tmp_path("bv_C.txt"), "r");
+  f = fopen(c_txt, "r");
   assert_non_null(f);
   char line[512];
   while (fgets(line, sizeof line, f))
@@ -410,10 +470,10 @@ static void test_beaver_command(void **state) {
   /* A bad state name is a usage error that says which. */
   snprintf(cmd, sizeof cmd,
            "cd %s && %s lin diagrams/beaver.xml --subset V,gamma > /dev/null 2> %s",
-           FDC_SOURCE_DIR, FDCRUN, tmp_path("err.out"));
+           FDC_SOURCE_DIR, FDCRUN, err);
   int rc = system(cmd);
   assert_true(WIFEXITED(rc) && WEXITSTATUS(rc) == FDC_ERR_USAGE);
-  f = fopen(tmp_path("err.out"), "r");
+  f = fopen(err, "r");
   n = fread(text, 1, sizeof text - 1, f);
   text[n] = '\0';
   fclose(f);
@@ -424,6 +484,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_state_space_matrices),
       cmocka_unit_test(test_state_space_command),
+      cmocka_unit_test(test_output_names),
       cmocka_unit_test(test_modes_closed_form),
       cmocka_unit_test(test_beaver_modes),
       cmocka_unit_test(test_beaver_command),

@@ -46,6 +46,37 @@ static double x0(const fdc_model *m, const char *element) {
   return m->x0[state(m, name)];
 }
 
+/* Hdot of the trimmed point, from the model itself. */
+static double hdot(fdc_model *m) {
+  double *dx = calloc((size_t)m->nx, sizeof(double));
+  fdc_model_derivatives(m, 0.0, m->x0, dx);
+  double h = dx[state(m, "beaver.x.H")];
+  free(dx);
+  return h;
+}
+
+/* The rate of climb the attitude of the trimmed point flies, from the
+   states alone: Hdot = V (cos a cos b sin theta - (sin phi sin b + cos phi
+   sin a cos b) cos theta) (Stevens and Lewis). */
+static double climb_rate_of_state(const fdc_model *m) {
+  double a = x0(m, "alpha"), b = x0(m, "beta"), th = x0(m, "theta"), ph = x0(m, "phi");
+  return x0(m, "V") * (cos(a) * cos(b) * sin(th) -
+                       (sin(ph) * sin(b) + cos(ph) * sin(a) * cos(b)) * cos(th));
+}
+
+/* The model holds the point the result reports: each trim variable, a
+   state or an input, has exactly the reported value. */
+static void assert_model_holds(fdc_model *m, const fdc_trim_result *r) {
+  for (int k = 0; k < r->nvar; k++) {
+    const fdc_trim_var *v = &r->var[k];
+    int i = fdc_model_find_state(m, v->name);
+    double held = i >= 0 ? m->x0[i] : *input(m, v->name);
+    if (!(held == v->value))
+      fail_msg("%s: the model holds %.17g, the result says %.17g", v->name, held,
+               v->value);
+  }
+}
+
 static char *beaver_free[] = {"de", "da", "dr", "pz"};
 
 static void beaver_spec(fdc_trim_spec *s, double V, double H) {
@@ -105,7 +136,8 @@ static void test_published_level_trim(void **st) {
   assert_near(x0(m, "phi"), 0, 0.0);
   assert_near(x0(m, "V"), 35, 0.0);
   assert_near(x0(m, "H"), 609.6, 0.0);
-  assert_near(r.gamma, 0, 0.0);
+  /* Level: the model's own height equation says so too. */
+  assert_near(hdot(m), 0, 1e-12);
   fdc_trim_result_free(&r);
   fdc_model_free(m);
 }
@@ -161,7 +193,8 @@ static void test_round_trip(void **st) {
   assert_int_equal(fdc_trim(m, &spec, &r), FDC_OK);
   assert_steady(&r);
   fdc_trim_result_free(&r);
-  const char *op = tmp_path("op45.xml");
+  char op[TMP_PATH_MAX];
+  tmp_path(op, "op45.xml");
   assert_int_equal(fdc_trim_write(m, op, BEAVER, NULL, NULL), 0);
 
   fdc_model *m2 = load(BEAVER);
@@ -187,13 +220,15 @@ static void test_round_trip(void **st) {
 /* The same through the command line: trim -o, then a run with --init. */
 static void test_round_trip_command(void **st) {
   (void)st;
-  char cmd[2048];
-  const char *op = tmp_path("op.xml"), *csv = tmp_path("run.csv");
+  char cmd[4096], op[TMP_PATH_MAX], csv[TMP_PATH_MAX], out[TMP_PATH_MAX];
+  tmp_path(op, "op.xml");
+  tmp_path(csv, "run.csv");
+  tmp_path(out, "trim.out");
   snprintf(
       cmd, sizeof cmd,
       "cd %s && %s trim diagrams/beaver.xml --V 45 --H 1828.8 --free de,da,dr,pz -o %s "
       "> %s && %s diagrams/beaver.xml --init %s --log beaver.x.V --log beaver.x.H -o %s",
-      FDC_SOURCE_DIR, FDCRUN, op, tmp_path("trim.out"), FDCRUN, op, csv);
+      FDC_SOURCE_DIR, FDCRUN, op, out, FDCRUN, op, csv);
   assert_int_equal(system(cmd), 0);
   FILE *f = fopen(csv, "r");
   assert_non_null(f);
@@ -258,15 +293,6 @@ static void test_coordinated_turn(void **st) {
   fdc_model_free(m);
 }
 
-/* Hdot of the trimmed point, from the model itself. */
-static double hdot(fdc_model *m) {
-  double *dx = calloc((size_t)m->nx, sizeof(double));
-  fdc_model_derivatives(m, 0.0, m->x0, dx);
-  double h = dx[state(m, "beaver.x.H")];
-  free(dx);
-  return h;
-}
-
 /* A climb at a given rate, a descent at a given flight-path angle, and a
    free flight-path angle at fixed manifold pressure. */
 static void test_climb_and_descent(void **st) {
@@ -278,7 +304,7 @@ static void test_climb_and_descent(void **st) {
   fdc_trim_result r;
   assert_int_equal(fdc_trim(m, &spec, &r), FDC_OK);
   assert_steady(&r);
-  assert_near(r.gamma, asin(2.0 / 40.0), 1e-15);
+  assert_near(climb_rate_of_state(m), 2.0, 1e-12);
   assert_near(hdot(m), 2.0, 1e-9);
   fdc_trim_result_free(&r);
 
@@ -382,17 +408,19 @@ static void test_no_trim_below_stall(void **st) {
   fdc_trim_result_free(&r);
   fdc_model_free(m);
 
-  char cmd[2048];
+  char cmd[4096], op[TMP_PATH_MAX], out[TMP_PATH_MAX], err[TMP_PATH_MAX];
+  tmp_path(op, "none.xml");
+  tmp_path(out, "none.out");
+  tmp_path(err, "none.err");
   snprintf(
       cmd, sizeof cmd,
       "cd %s && %s trim diagrams/beaver.xml --V 15 --H 609.6 --free de,da,dr,pz -o %s > "
       "%s 2> %s",
-      FDC_SOURCE_DIR, FDCRUN, tmp_path("none.xml"), tmp_path("none.out"),
-      tmp_path("none.err"));
+      FDC_SOURCE_DIR, FDCRUN, op, out, err);
   assert_int_equal(run(cmd), FDC_ERR_NO_TRIM);
-  assert_non_null(strstr(read_all(tmp_path("none.err")), "no steady state found"));
-  assert_non_null(strstr(read_all(tmp_path("none.out")), "closest point"));
-  assert_int_equal(access(tmp_path("none.xml"), F_OK), -1);
+  assert_non_null(strstr(read_all(err), "no steady state found"));
+  assert_non_null(strstr(read_all(out), "closest point"));
+  assert_int_equal(access(op, F_OK), -1);
 }
 
 /* A steady state that exists only outside the accepted range of alpha. */
@@ -401,7 +429,7 @@ static void test_no_trim_in_range(void **st) {
   fdc_model *m = load(BEAVER);
   fdc_trim_spec spec;
   beaver_spec(&spec, 35, 609.6);
-  fdc_trim_range range = {"alpha", -5 * DEG, 10 * DEG};
+  fdc_trim_range range = {"alpha", -5 * DEG, 10 * DEG, 0};
   spec.ranges = &range;
   spec.nranges = 1;
   fdc_trim_result r;
@@ -409,14 +437,60 @@ static void test_no_trim_in_range(void **st) {
   assert_non_null(strstr(r.message, "upper limit 10 deg"));
   assert_non_null(strstr(r.message, "outside the accepted ranges"));
   assert_near(x0(m, "alpha"), 10 * DEG, 1e-12);
+  assert_model_holds(m, &r);
   fdc_trim_result_free(&r);
   /* An engine that cannot give the power: pz limited to 15 inches. */
   beaver_spec(&spec, 35, 609.6);
-  fdc_trim_range pz = {"pz", 10, 15};
+  fdc_trim_range pz = {"pz", 10, 15, 0};
   spec.ranges = &pz;
   spec.nranges = 1;
   assert_int_equal(fdc_trim(m, &spec, &r), FDC_ERR_NO_TRIM);
   assert_non_null(strstr(r.message, "uprop.y.pz is at its upper limit 15"));
+  /* The closest point is what the model is left with, pz at its limit
+     exactly (explaining the failure perturbs the inputs on the way). */
+  assert_model_holds(m, &r);
+  assert_near(*input(m, "uprop.y.pz"), 15, 0.0);
+  fdc_trim_result_free(&r);
+  fdc_model_free(m);
+}
+
+/* --range takes alpha in degrees however it is spelled. */
+static void test_range_spelling(void **st) {
+  (void)st;
+  const char *spelling[2] = {"alpha", "beaver.x.alpha"};
+  char out[2][TMP_PATH_MAX], err[2][TMP_PATH_MAX], text[2][16384];
+  for (int k = 0; k < 2; k++) {
+    char name[64], cmd[2048];
+    snprintf(name, sizeof name, "range%d.out", k);
+    tmp_path(out[k], name);
+    snprintf(name, sizeof name, "range%d.err", k);
+    tmp_path(err[k], name);
+    snprintf(cmd, sizeof cmd,
+             "cd %s && %s trim diagrams/beaver.xml --V 35 --H 609.6 --free de,da,dr,pz "
+             "--range %s=-5:10 > %s 2> %s",
+             FDC_SOURCE_DIR, FDCRUN, spelling[k], out[k], err[k]);
+    assert_int_equal(run(cmd), FDC_ERR_NO_TRIM);
+    assert_non_null(
+        strstr(read_all(err[k]), "beaver.x.alpha is at its upper limit 10 deg"));
+    snprintf(text[k], sizeof text[k], "%s", read_all(out[k]));
+  }
+  assert_string_equal(text[0], text[1]);
+  assert_non_null(strstr(text[0], "(10.000000 deg)"));
+}
+
+/* A start that is not a number (an input left at NaN): the model is left
+   with the point reported, not with states of some earlier evaluation. */
+static void test_no_trim_from_nan(void **st) {
+  (void)st;
+  fdc_model *m = load(BEAVER);
+  *input(m, "uaero.y.de") = NAN;
+  fdc_trim_spec spec;
+  beaver_spec(&spec, 35, 609.6);
+  fdc_trim_result r;
+  assert_int_equal(fdc_trim(m, &spec, &r), FDC_ERR_NO_TRIM);
+  assert_model_holds(m, &r);
+  assert_near(x0(m, "V"), 35, 0.0);
+  assert_near(x0(m, "H"), 609.6, 0.0);
   fdc_trim_result_free(&r);
   fdc_model_free(m);
 }
@@ -439,10 +513,27 @@ static void test_bad_requests(void **st) {
   assert_int_equal(fdc_trim(m, &spec, &r), FDC_ERR_USAGE);
   assert_non_null(strstr(r.message, "throttle"));
   fdc_trim_result_free(&r);
+  /* --states with a trailing dot, and one longer than any name kept: cut
+     to fit, and refused with the name as given. */
+  beaver_spec(&spec, 35, 609.6);
+  spec.states_prefix = "beaver.x.";
+  assert_int_equal(fdc_trim(m, &spec, &r), FDC_OK);
+  fdc_trim_result_free(&r);
+  char prefix[302];
+  memset(prefix, 'a', 300);
+  prefix[300] = '.';
+  prefix[301] = '\0';
+  beaver_spec(&spec, 35, 609.6);
+  spec.states_prefix = prefix;
+  assert_int_equal(fdc_trim(m, &spec, &r), FDC_ERR_USAGE);
+  assert_non_null(strstr(r.message, "--states aaaa"));
+  assert_non_null(strstr(r.message, "the diagram has no state"));
+  fdc_trim_result_free(&r);
   fdc_model_free(m);
 
-  char cmd[2048];
-  const char *err = tmp_path("bad.err");
+  char cmd[4096], err[TMP_PATH_MAX], help[TMP_PATH_MAX];
+  tmp_path(err, "bad.err");
+  tmp_path(help, "help.out");
   snprintf(cmd, sizeof cmd,
            "cd %s && %s trim diagrams/beaver.xml --kind turn 2> %s >/dev/null",
            FDC_SOURCE_DIR, FDCRUN, err);
@@ -455,10 +546,9 @@ static void test_bad_requests(void **st) {
       FDC_SOURCE_DIR, FDCRUN, err);
   assert_int_equal(run(cmd), FDC_ERR_USAGE);
   assert_non_null(strstr(read_all(err), "cannot be fixed"));
-  snprintf(cmd, sizeof cmd, "cd %s && %s trim --help > %s", FDC_SOURCE_DIR, FDCRUN,
-           tmp_path("help.out"));
+  snprintf(cmd, sizeof cmd, "cd %s && %s trim --help > %s", FDC_SOURCE_DIR, FDCRUN, help);
   assert_int_equal(run(cmd), 0);
-  assert_non_null(strstr(read_all(tmp_path("help.out")), "--turn-rate"));
+  assert_non_null(strstr(read_all(help), "--turn-rate"));
 }
 
 static const char ss_diagram[] = "<diagram name=\"state space\">\n"
@@ -476,7 +566,10 @@ static const char ss_diagram[] = "<diagram name=\"state space\">\n"
 /* Any diagram without flight states is brought to rest: A x + B u = 0. */
 static void test_steady_state_space(void **st) {
   (void)st;
-  const char *path = tmp_path("ss.xml");
+  char path[TMP_PATH_MAX], op[TMP_PATH_MAX], csv[TMP_PATH_MAX];
+  tmp_path(path, "ss.xml");
+  tmp_path(op, "ss_op.xml");
+  tmp_path(csv, "ss.csv");
   FILE *f = fopen(path, "w");
   assert_non_null(f);
   fputs(ss_diagram, f);
@@ -513,15 +606,14 @@ static void test_steady_state_space(void **st) {
   fdc_model_free(m);
 
   /* The command: flight options are refused here, and a written point runs. */
-  char cmd[2048];
+  char cmd[4096];
   snprintf(cmd, sizeof cmd, "%s trim %s --V 30 2>/dev/null >/dev/null", FDCRUN, path);
   assert_int_equal(run(cmd), FDC_ERR_USAGE);
   snprintf(cmd, sizeof cmd,
            "%s trim %s -o %s >/dev/null && %s %s --init %s --stop 5 --log ss.y -o %s",
-           FDCRUN, path, tmp_path("ss_op.xml"), FDCRUN, path, tmp_path("ss_op.xml"),
-           tmp_path("ss.csv"));
+           FDCRUN, path, op, FDCRUN, path, op, csv);
   assert_int_equal(run(cmd), 0);
-  char *text = read_all(tmp_path("ss.csv"));
+  char *text = read_all(csv);
   assert_non_null(strstr(text, "\n5,0.66666666666666"));
 }
 
@@ -535,6 +627,8 @@ int main(void) {
       cmocka_unit_test(test_pullup_and_roll),
       cmocka_unit_test(test_no_trim_below_stall),
       cmocka_unit_test(test_no_trim_in_range),
+      cmocka_unit_test(test_range_spelling),
+      cmocka_unit_test(test_no_trim_from_nan),
       cmocka_unit_test(test_bad_requests),
       cmocka_unit_test(test_steady_state_space),
   };
