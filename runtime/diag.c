@@ -9,7 +9,6 @@
 void fdc_diag_init(fdc_diag *d, FILE *stream) {
   memset(d, 0, sizeof *d);
   d->stream = stream;
-  d->limit = 20;
 }
 
 static void emit(fdc_diag *d, const char *kind, const char *file, long line,
@@ -30,7 +29,7 @@ static void emit(fdc_diag *d, const char *kind, const char *file, long line,
     snprintf(d->last, sizeof d->last, "%s: %s: %s", file, kind, msg);
   else
     snprintf(d->last, sizeof d->last, "fdcrun: %s: %s", kind, msg);
-  if (d->stream && d->errors <= d->limit) fprintf(d->stream, "%s\n", d->last);
+  if (d->stream && d->errors <= FDC_DIAG_SHOWN) fprintf(d->stream, "%s\n", d->last);
 }
 
 void fdc_error_at(fdc_diag *d, const char *file, long line, const char *fmt, ...) {
@@ -40,7 +39,7 @@ void fdc_error_at(fdc_diag *d, const char *file, long line, const char *fmt, ...
   emit(d, "error", file, line, fmt, ap);
   va_end(ap);
   if (d->errors == 1) memcpy(d->first, d->last, sizeof d->first);
-  if (d->errors == d->limit + 1 && d->stream)
+  if (d->errors == FDC_DIAG_SHOWN + 1 && d->stream)
     fprintf(d->stream, "fdcrun: too many errors; the rest are not shown\n");
 }
 

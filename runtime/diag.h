@@ -9,10 +9,11 @@
 
 #include <stdio.h>
 
+enum { FDC_DIAG_SHOWN = 20 };
+
 typedef struct fdc_diag {
-  FILE *stream; /* where lines go; NULL keeps them silent */
-  int errors;
-  int limit;        /* stop printing after this many errors (0: 20) */
+  FILE *stream;     /* where lines go; NULL keeps them silent */
+  int errors;       /* the first FDC_DIAG_SHOWN are printed */
   char last[1024];  /* the most recent message, as printed */
   char first[1024]; /* the first message */
 } fdc_diag;

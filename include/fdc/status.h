@@ -20,7 +20,7 @@ typedef enum fdc_status {
   FDC_ERR_MEMORY = 8
 } fdc_status;
 
-/* A short English phrase for a status ("diagram error", ...). */
+/* A short English phrase for a status ("invalid diagram", ...). */
 const char *fdc_status_text(int status);
 
 #ifdef __cplusplus
