@@ -28,6 +28,7 @@ typedef struct run {
   N_Vector y;
   SUNMatrix A;
   SUNLinearSolver LS;
+  int *root_info; /* nstops flags: which stop condition ARKODE found */
 } run;
 
 static int rhs(realtype t, N_Vector y, N_Vector ydot, void *user) {
@@ -62,10 +63,33 @@ static int roots(realtype t, N_Vector y, realtype *g, void *user) {
 /* ARKODE prints its own messages by default; fdcrun words its own. */
 static void quiet(int code, const char *module, const char *function, char *msg,
                   void *data) {
-  (void)code, (void)module, (void)function;
-  run *r = data;
-  (void)r;
-  (void)msg;
+  (void)code, (void)module, (void)function, (void)msg, (void)data;
+}
+
+/* The stop conditions as roots, each found only in its own direction. */
+static int init_roots(run *r) {
+  fdc_model *m = r->m;
+  if (m->nstops == 0) return 0;
+  int *dir = malloc((size_t)m->nstops * sizeof *dir);
+  r->root_info = calloc((size_t)m->nstops, sizeof *r->root_info);
+  if (!dir || !r->root_info) {
+    free(dir);
+    return -1;
+  }
+  for (int i = 0; i < m->nstops; i++)
+    dir[i] = m->stops[i].above ? 1 : -1;
+  int rc = 0;
+  if (r->implicit) {
+    rc |= ARKStepRootInit(r->mem, m->nstops, roots);
+    rc |= ARKStepSetRootDirection(r->mem, dir);
+    rc |= ARKStepSetNoInactiveRootWarn(r->mem);
+  } else {
+    rc |= ERKStepRootInit(r->mem, m->nstops, roots);
+    rc |= ERKStepSetRootDirection(r->mem, dir);
+    rc |= ERKStepSetNoInactiveRootWarn(r->mem);
+  }
+  free(dir); /* ARKODE keeps its own copy */
+  return rc == 0 ? 0 : -1;
 }
 
 static int create(run *r, double t0, const fdc_experiment *x) {
@@ -89,15 +113,6 @@ static int create(run *r, double t0, const fdc_experiment *x) {
     if (x->step > 0) rc |= ERKStepSetFixedStep(r->mem, x->step);
     if (x->max_step > 0) rc |= ERKStepSetMaxStep(r->mem, x->max_step);
     rc |= ERKStepSetMaxNumSteps(r->mem, x->max_steps);
-    if (m->nstops > 0) {
-      rc |= ERKStepRootInit(r->mem, m->nstops, roots);
-      int *dir = malloc((size_t)m->nstops * sizeof *dir);
-      for (int i = 0; i < m->nstops; i++)
-        dir[i] = m->stops[i].above ? 1 : -1;
-      rc |= ERKStepSetRootDirection(r->mem, dir);
-      rc |= ERKStepSetNoInactiveRootWarn(r->mem);
-      free(dir);
-    }
   } else {
     r->mem = ARKStepCreate(NULL, rhs, t0, r->y, r->ctx);
     if (!r->mem) return -1;
@@ -120,16 +135,8 @@ static int create(run *r, double t0, const fdc_experiment *x) {
     if (x->step > 0) rc |= ARKStepSetFixedStep(r->mem, x->step);
     if (x->max_step > 0) rc |= ARKStepSetMaxStep(r->mem, x->max_step);
     rc |= ARKStepSetMaxNumSteps(r->mem, x->max_steps);
-    if (m->nstops > 0) {
-      rc |= ARKStepRootInit(r->mem, m->nstops, roots);
-      int *dir = malloc((size_t)m->nstops * sizeof *dir);
-      for (int i = 0; i < m->nstops; i++)
-        dir[i] = m->stops[i].above ? 1 : -1;
-      rc |= ARKStepSetRootDirection(r->mem, dir);
-      rc |= ARKStepSetNoInactiveRootWarn(r->mem);
-      free(dir);
-    }
   }
+  if (init_roots(r) != 0) rc = -1;
   return rc == 0 ? 0 : -1;
 }
 
@@ -172,6 +179,7 @@ static void destroy(run *r) {
   if (r->A) SUNMatDestroy(r->A);
   if (r->y) N_VDestroy(r->y);
   if (r->ctx) SUNContext_Free(&r->ctx);
+  free(r->root_info);
 }
 
 static int write_row(const fdc_sink *sink, fdc_model *m, double t, const double *x,
@@ -321,19 +329,16 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
     }
     t = tret;
     if (flag == ARK_ROOT_RETURN) {
-      int info[64] = {0};
       int which = 0;
-      if (m->nstops <= 64) {
-        if (r.implicit)
-          ARKStepGetRootInfo(r.mem, info);
-        else
-          ERKStepGetRootInfo(r.mem, info);
-        for (int i = 0; i < m->nstops; i++)
-          if (info[i]) {
-            which = i;
-            break;
-          }
-      }
+      if (r.implicit)
+        ARKStepGetRootInfo(r.mem, r.root_info);
+      else
+        ERKStepGetRootInfo(r.mem, r.root_info);
+      for (int i = 0; i < m->nstops; i++)
+        if (r.root_info[i]) {
+          which = i;
+          break;
+        }
       counters(&r, res);
       /* A crossing that lands on an output time is found a rounding error
          after the row written there: that row is the stop row. */
@@ -436,7 +441,6 @@ int fdc_method_parse(const char *text, fdc_experiment *x, char *err, size_t len)
       return 0;
     }
   }
-  (void)text;
   snprintf(
       err, len,
       "use erk, implicit, or an ARKODE table name such as ARKODE_DORMAND_PRINCE_7_4_5 "

@@ -453,6 +453,35 @@ static void test_stop_below(void **state) {
   fdc_model_free(m);
 }
 
+/* many_stops.xml: 65 conditions, only the last fires (x = 1 + 2 t above 4
+   at t = 1.5, exit 7), with either method. */
+static void test_last_of_many_stops(void **state) {
+  (void)state;
+  for (int implicit = 0; implicit < 2; implicit++) {
+    fdc_model *m = rt_load(DIAGRAMS "many_stops.xml", NULL);
+    assert_non_null(m);
+    assert_int_equal(m->nstops, 65);
+    if (implicit) m->exp.method = FDC_METHOD_IMPLICIT;
+    rows r;
+    fdc_run_result res;
+    assert_int_equal(run(m, &r, &res), FDC_OK);
+    assert_int_equal(res.stop_fired, 64);
+    assert_int_equal(res.exit_code, 7);
+    assert_near(res.t_end, 1.5, 1e-8);
+    assert_non_null(
+        strstr(res.message, "stop condition 'x.y above 4' reached at t = 1.5"));
+    rows_free(&r);
+    fdc_model_free(m);
+  }
+  char dir[1024], args[3000];
+  rt_scratch("numerics_many_stops", dir, sizeof dir);
+  snprintf(args, sizeof args, "'%s' -o /dev/null", DIAGRAMS "many_stops.xml");
+  rt_run_result r = rt_fdcrun(dir, args);
+  assert_int_equal(r.status, 7);
+  assert_non_null(strstr(r.err, "stop condition 'x.y above 4' reached at t = 1.5"));
+  rt_run_free(&r);
+}
+
 /* A condition that already holds at the start ends the run at once, with
    the start row only. */
 static void test_stop_at_start(void **state) {
@@ -486,6 +515,7 @@ int main(void) {
       cmocka_unit_test(test_stop_above),
       cmocka_unit_test(test_stop_below),
       cmocka_unit_test(test_stop_at_start),
+      cmocka_unit_test(test_last_of_many_stops),
       cmocka_unit_test(test_stop_exit_code_through_fdcrun),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
