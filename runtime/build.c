@@ -100,6 +100,7 @@ static char *dup_str(const char *s) {
 static char *join_path(const char *a, const char *b) {
   size_t n = strlen(a) + strlen(b) + 2;
   char *p = malloc(n);
+  if (!p) return NULL;
   if (*a)
     snprintf(p, n, "%s.%s", a, b);
   else
@@ -201,7 +202,7 @@ static void note_instances(builder *bd, int s) {
 }
 
 static void note_block_instances(builder *bd, int b) {
-  if (bd->block_scope) note_instances(bd, bd->block_scope[b]);
+  note_instances(bd, bd->block_scope[b]);
 }
 
 static int new_scope(builder *bd) {
@@ -226,10 +227,13 @@ static char *node_text(const xmlNode *n) {
 }
 
 static fdc_override *find_override(builder *bd, const char *path, const char *name) {
-  char key[600];
-  snprintf(key, sizeof key, "%s.%s", path, name);
-  for (int i = 0; i < bd->opt->noverrides; i++)
-    if (strcmp(bd->opt->overrides[i].key, key) == 0) return &bd->opt->overrides[i];
+  size_t n = strlen(path);
+  for (int i = 0; i < bd->opt->noverrides; i++) {
+    /* key is path.name: compared in place, whatever the lengths. */
+    const char *key = bd->opt->overrides[i].key;
+    if (strncmp(key, path, n) == 0 && key[n] == '.' && strcmp(key + n + 1, name) == 0)
+      return &bd->opt->overrides[i];
+  }
   return NULL;
 }
 
@@ -769,7 +773,9 @@ static int endpoint_of(builder *bd, int s, const xmlNode *conn, const char *ref,
   return -1;
 }
 
-static void describe_endpoint(builder *bd, int e, char *buf, size_t len) {
+/* The dotted name of endpoint e ("ac.eom.x") on the heap, whatever its
+   length: it names a signal (an alias), so it must not be cut short. */
+static char *endpoint_name(builder *bd, int e) {
   endpoint *ep = &bd->eps[e];
   char pb[64];
   if (ep->kind == EP_PRIM_IN || ep->kind == EP_PRIM_OUT) {
@@ -777,13 +783,18 @@ static void describe_endpoint(builder *bd, int e, char *buf, size_t len) {
     const char *pn = ep->kind == EP_PRIM_IN
                          ? fdc_input_name(&mb->b, ep->port, pb, sizeof pb)
                          : fdc_output_name(&mb->b, ep->port, pb, sizeof pb);
-    snprintf(buf, len, "%s.%s", mb->path, pn);
-  } else {
-    scope *sc = &bd->scopes[ep->owner];
-    const char *pn =
-        ep->kind == EP_SUB_IN ? sc->in_names[ep->port] : sc->out_names[ep->port];
-    snprintf(buf, len, "%s%s%s", sc->path, *sc->path ? "." : "", pn);
+    return join_path(mb->path, pn);
   }
+  scope *sc = &bd->scopes[ep->owner];
+  return join_path(sc->path, ep->kind == EP_SUB_IN ? sc->in_names[ep->port]
+                                                   : sc->out_names[ep->port]);
+}
+
+/* The same for a message, cut to fit buf. */
+static void describe_endpoint(builder *bd, int e, char *buf, size_t len) {
+  char *name = endpoint_name(bd, e);
+  snprintf(buf, len, "%s", name ? name : "?");
+  free(name);
 }
 
 static int instantiate(builder *bd, int s, int depth) {
@@ -1084,12 +1095,10 @@ static int check_input_widths(builder *bd) {
       int s = mb->driver[i];
       if (s < 0) continue;
       int have = m->signals[s].width;
-      if (blk->in_width[i] == FDC_WIDTH_ANY) {
-        fdc_error_at(bd->diag, mb->file, mb->line,
-                     "block '%s': width of input %d unresolved", mb->path, i + 1);
-        note_block_instances(bd, b);
-        rc = -1;
-      } else if (blk->in_width[i] != have) {
+      /* Every driven input has its width: resolve_widths gave each
+         FDC_WIDTH_ANY input its driver's, and refused any output without
+         one. */
+      if (blk->in_width[i] != have) {
         char name[300];
         describe_endpoint(bd, bd->in_base[b] + i, name, sizeof name);
         const xmlNode *at = bd->eps[bd->in_base[b] + i].via;
@@ -1169,8 +1178,8 @@ static int make_aliases(builder *bd) {
     const endpoint *dp = &bd->eps[drv];
     int s = m->blocks[dp->owner].signal0 + dp->port;
     fdc_signal *sg = &m->signals[s];
-    char name[300];
-    describe_endpoint(bd, e, name, sizeof name);
+    char *name = endpoint_name(bd, e);
+    if (!name) return -1;
     if (ep->width > 0 && ep->width != sg->width) {
       /* An inport is given the wrong width by the connection that feeds it
          (where the subsystem is used); an outport by its definition. */
@@ -1183,6 +1192,7 @@ static int make_aliases(builder *bd) {
       if (at != ep->decl)
         fdc_note_at(bd->diag, fdc_node_file(ep->decl), fdc_node_line(ep->decl),
                     "'%s' is declared here", name);
+      free(name);
       rc = -1;
       continue;
     }
@@ -1203,7 +1213,7 @@ static int make_aliases(builder *bd) {
       }
       xmlFree(el);
     }
-    m->aliases[m->naliases].name = dup_str(name);
+    m->aliases[m->naliases].name = name;
     m->aliases[m->naliases].signal = s;
     m->naliases++;
   }
@@ -1423,7 +1433,9 @@ static void alias_pass_throughs(fdc_model *m) {
 }
 
 /* The integrator-like blocks whose output and derivative the runtime
-   copies itself (FDC_STATES_ARE_OUTPUT, FDC_DERIVATIVE_IS_INPUT). */
+   copies itself (FDC_STATES_ARE_OUTPUT, FDC_DERIVATIVE_IS_INPUT). A block
+   whose states are its output also names its states and is logged by
+   default by that output. */
 static int states_copied_out(const fdc_model_block *mb) {
   return (mb->b.type->flags & FDC_STATES_ARE_OUTPUT) && mb->b.nout == 1 &&
          mb->b.out_width[0] == mb->b.nx;
@@ -1445,17 +1457,18 @@ static int overlaps(const double *p, int n, const double *q, int nq) {
  * values: the output may then point into dx during the evaluation
  * (fdc_model_derivatives). NULL otherwise, and the derivatives are copied.
  */
-static double **sole_writer(fdc_model *m, const fdc_state_copy *d) {
+static double **sole_writer(fdc_model *m, const fdc_derivative_copy *d) {
   double **writer = NULL;
   for (int k = 0; k < m->nderivative_ins; k++) {
-    const fdc_state_copy *e = &m->derivative_ins[k];
+    const fdc_derivative_copy *e = &m->derivative_ins[k];
     if (e != d && overlaps(e->in, e->n, d->in, d->n)) return NULL;
   }
   for (int k = 0; k < m->nrhs_calls; k++) {
     fdc_block *b = m->rhs_calls[k].b;
-    if (m->rhs_calls[k].fn != b->type->output) return NULL; /* a derivative() call */
     for (int i = 0; i < b->nin; i++)
       if (overlaps(b->u[i], b->in_width[i], d->in, d->n)) return NULL;
+    /* A derivative() call writes dx, not its outputs. */
+    if (m->rhs_calls[k].fn != b->type->output) continue;
     for (int o = 0; o < b->nout; o++) {
       if (!overlaps(b->y[o], b->out_width[o], d->in, d->n)) continue;
       if (writer || b->y[o] != d->in || b->out_width[o] != d->n) return NULL;
@@ -1463,6 +1476,13 @@ static double **sole_writer(fdc_model *m, const fdc_state_copy *d) {
     }
   }
   return writer;
+}
+
+/* Nothing to call for the block's output: it is in place already (a
+   Constant, a Mux), its input (a pass-through), or the runtime's copy of
+   its states. */
+static int output_not_called(const fdc_model *m, const fdc_model_block *mb) {
+  return output_in_place(m, mb) || mb->b.output_is_input || states_copied_out(mb);
 }
 
 static int allocate(builder *bd) {
@@ -1523,13 +1543,16 @@ static int allocate(builder *bd) {
     if (mb->b.nx > 0) m->stateful[nstateful++] = b;
     if (mb->b.type->next_event) m->evented[nevented++] = b;
     for (int i = 0; i < mb->b.nx; i++) {
-      char name[400];
-      const fdc_signal *out = mb->b.nout > 0 ? &m->signals[mb->signal0] : NULL;
-      if ((mb->b.type->flags & FDC_STATES_ARE_OUTPUT) && out && out->width == mb->b.nx)
-        fdc_element_name(out, i, name, sizeof name);
-      else
-        snprintf(name, sizeof name, "%s.x[%d]", mb->path, i + 1);
-      m->state_names[mb->x_offset + i] = dup_str(name);
+      char *name;
+      if (states_copied_out(mb)) {
+        name = fdc_element_name_dup(&m->signals[mb->signal0], i);
+      } else {
+        size_t len = strlen(mb->path) + 16; /* ".x[k]" */
+        name = malloc(len);
+        if (name) snprintf(name, len, "%s.x[%d]", mb->path, i + 1);
+      }
+      if (!name) return -1;
+      m->state_names[mb->x_offset + i] = name;
     }
   }
   m->nstateful = nstateful;
@@ -1540,7 +1563,13 @@ static int allocate(builder *bd) {
      the rest (additional outputs) is evaluated only when logged. */
   unsigned char *needed = calloc((size_t)m->nblocks + 1, 1);
   int *stack = malloc(((size_t)m->nblocks + 1) * sizeof *stack);
+  if (!needed || !stack) {
+    free(needed);
+    free(stack);
+    return -1;
+  }
   int top = 0;
+  m->nrhs = nstateful;
   for (int k = 0; k < nstateful; k++) {
     needed[m->stateful[k]] = 1;
     stack[top++] = m->stateful[k];
@@ -1551,50 +1580,61 @@ static int allocate(builder *bd) {
       int from = m->signals[mb->driver[i]].block;
       if (!needed[from]) {
         needed[from] = 1;
+        m->nrhs++;
         stack[top++] = from;
       }
     }
   }
-  m->rhs_order = malloc(((size_t)m->nblocks + 1) * sizeof(int));
-  m->nrhs = 0;
-  for (int k = 0; k < m->nblocks; k++)
-    if (needed[m->order[k]]) m->rhs_order[m->nrhs++] = m->order[k];
-  free(needed);
   free(stack);
 
-  /* The call lists the evaluations run through. */
+  /* The call lists the evaluations run through: every output called, in
+     evaluation order, for the outputs; those the derivatives need, then
+     the derivatives, for the derivatives. */
   m->out_calls = malloc(((size_t)m->nblocks + 1) * sizeof *m->out_calls);
   m->rhs_calls = malloc(((size_t)m->nrhs + (size_t)nstateful + 1) * sizeof *m->rhs_calls);
   m->state_outs = malloc(((size_t)nstateful + 1) * sizeof *m->state_outs);
   m->derivative_ins = malloc(((size_t)nstateful + 1) * sizeof *m->derivative_ins);
-  if (!m->out_calls || !m->rhs_calls || !m->state_outs || !m->derivative_ins) return -1;
-  m->nout_calls = m->nrhs_calls = m->nstate_outs = m->nderivative_ins = 0;
+  m->writers = malloc(((size_t)nstateful + 1) * sizeof *m->writers);
+  if (!m->out_calls || !m->rhs_calls || !m->state_outs || !m->derivative_ins ||
+      !m->writers) {
+    free(needed);
+    return -1;
+  }
+  m->nout_calls = m->nrhs_calls = m->nstate_outs = m->nderivative_ins = m->nwriters = 0;
   for (int k = 0; k < m->nblocks; k++) {
     fdc_model_block *mb = &m->blocks[m->order[k]];
-    /* Nothing to compute, or the runtime's own copies below. */
-    if (output_in_place(m, mb) || mb->b.output_is_input || states_copied_out(mb))
-      continue;
-    m->out_calls[m->nout_calls++] = (fdc_call){mb->b.type->output, &mb->b};
+    if (output_not_called(m, mb)) continue;
+    fdc_call call = {mb->b.type->output, &mb->b};
+    m->out_calls[m->nout_calls++] = call;
+    if (needed[m->order[k]]) m->rhs_calls[m->nrhs_calls++] = call;
   }
-  for (int k = 0; k < m->nrhs; k++) {
-    fdc_model_block *mb = &m->blocks[m->rhs_order[k]];
-    if (output_in_place(m, mb) || mb->b.output_is_input || states_copied_out(mb))
-      continue;
-    m->rhs_calls[m->nrhs_calls++] = (fdc_call){mb->b.type->output, &mb->b};
-  }
+  free(needed);
   for (int k = 0; k < nstateful; k++) {
     fdc_model_block *mb = &m->blocks[m->stateful[k]];
     if (states_copied_out(mb))
       m->state_outs[m->nstate_outs++] =
-          (fdc_state_copy){mb->b.y[0], NULL, mb->x_offset, mb->b.nx, NULL};
+          (fdc_state_copy){mb->b.y[0], mb->x_offset, mb->b.nx};
     if (derivative_copied_in(mb))
       m->derivative_ins[m->nderivative_ins++] =
-          (fdc_state_copy){NULL, mb->b.u[0], mb->x_offset, mb->b.nx, NULL};
+          (fdc_derivative_copy){mb->b.u[0], mb->x_offset, mb->b.nx};
     else
       m->rhs_calls[m->nrhs_calls++] = (fdc_call){mb->b.type->derivative, &mb->b};
   }
+  /* A copy with one writer becomes that writer, pointed into dx. Each is
+     judged against every copy, so the lists are split only after (in
+     place: neither list's end passes the copy being moved). */
   for (int k = 0; k < m->nderivative_ins; k++)
-    m->derivative_ins[k].writer = sole_writer(m, &m->derivative_ins[k]);
+    m->writers[k].slot = sole_writer(m, &m->derivative_ins[k]);
+  int ncopies = 0;
+  for (int k = 0; k < m->nderivative_ins; k++) {
+    double **slot = m->writers[k].slot;
+    const fdc_derivative_copy d = m->derivative_ins[k];
+    if (slot)
+      m->writers[m->nwriters++] = (fdc_writer){slot, *slot, d.x_offset};
+    else
+      m->derivative_ins[ncopies++] = d;
+  }
+  m->nderivative_ins = ncopies;
   return rc;
 }
 
@@ -1618,6 +1658,29 @@ static int number_attr(builder *bd, const xmlNode *el, const char *name, double 
   return rc;
 }
 
+int fdc_experiment_check(fdc_experiment *x, fdc_diag *diag, const char *file, long line) {
+  double span = x->stop - x->start;
+  if (!(x->stop > x->start)) {
+    fdc_error_at(diag, file, line, "stop (%g) must be after start (%g)", x->stop,
+                 x->start);
+    return -1;
+  }
+  if (!isfinite(span)) {
+    fdc_error_at(diag, file, line,
+                 "the time span from start (%g) to stop (%g) is not a finite number",
+                 x->start, x->stop);
+    return -1;
+  }
+  if (!x->dt_out_given) x->dt_out = span / 100.0;
+  if (span / x->dt_out > 1e8) {
+    /* A run that could never finish writing is refused up front. */
+    fdc_error_at(diag, file, line, "dt-out='%g' asks for %.3g output rows; at most 1e8",
+                 x->dt_out, span / x->dt_out);
+    return -1;
+  }
+  return 0;
+}
+
 static int read_experiment(builder *bd, const xmlNode *top) {
   fdc_experiment *x = &bd->m->exp;
   x->start = 0;
@@ -1628,8 +1691,10 @@ static int read_experiment(builder *bd, const xmlNode *top) {
   x->max_steps = 100000;
   x->dt_out = 0;
   int rc = 0;
+  const xmlNode *at = NULL; /* the last <experiment>: where its times are checked */
   for (const xmlNode *el = top->children; el; el = el->next) {
     if (!is_el(el, "experiment")) continue;
+    at = el;
     double order = 0, max_steps = (double)x->max_steps;
     rc |= number_attr(bd, el, "start", &x->start);
     rc |= number_attr(bd, el, "stop", &x->stop);
@@ -1660,22 +1725,11 @@ static int read_experiment(builder *bd, const xmlNode *top) {
       }
       xmlFree(method);
     }
-    if (rc == 0 && !(x->stop > x->start)) {
-      ERR(el, "stop (%g) must be after start (%g)", x->stop, x->start);
-      rc = -1;
-    } else if (rc == 0 && !isfinite(x->stop - x->start)) {
-      ERR(el, "the time span from start (%g) to stop (%g) is not a finite number",
-          x->start, x->stop);
-      rc = -1;
-    } else if (rc == 0 && x->dt_out > 0 && (x->stop - x->start) / x->dt_out > 1e8) {
-      /* A run that could never finish writing is refused up front. */
-      ERR(el, "dt-out='%g' asks for %.3g output rows; at most 1e8", x->dt_out,
-          (x->stop - x->start) / x->dt_out);
-      rc = -1;
-    }
   }
-  if (x->dt_out <= 0) x->dt_out = (x->stop - x->start) / 100.0;
-  return rc ? -1 : 0;
+  if (rc != 0) return -1;
+  x->dt_out_given = x->dt_out > 0;
+  return fdc_experiment_check(x, bd->diag, at ? fdc_node_file(at) : bd->m->diagram_path,
+                              at ? fdc_node_line(at) : 0);
 }
 
 static int add_log(builder *bd, const char *ref, const xmlNode *where) {
@@ -1730,7 +1784,7 @@ static int read_log(builder *bd, const xmlNode *top) {
     /* Without a log section: every state, by its signal. */
     for (int k = 0; k < m->nstateful; k++) {
       fdc_model_block *mb = &m->blocks[m->stateful[k]];
-      if ((mb->b.type->flags & FDC_STATES_ARE_OUTPUT) && mb->b.nout > 0) {
+      if (states_copied_out(mb)) {
         m->log = realloc(m->log, (size_t)(m->nlog + 1) * sizeof *m->log);
         m->log[m->nlog].signal = mb->signal0;
         m->log[m->nlog].element = -1;

@@ -31,6 +31,14 @@ typedef struct fdc_build_options {
 /* NULL after reporting every error found to diag. */
 fdc_model *fdc_build(const fdc_loader *l, const fdc_build_options *opt, fdc_diag *diag);
 
+/*
+ * Checks an experiment's times once they are final (after the diagram is
+ * read, and again after the command line's --start, --stop, --dt-out) and
+ * sets dt_out to its default unless dt_out_given. 0, or -1 after an error
+ * located at file:line (file NULL: the command line).
+ */
+int fdc_experiment_check(fdc_experiment *x, fdc_diag *diag, const char *file, long line);
+
 /* Loads and builds in one call (extra library dirs as for the loader). */
 fdc_model *fdc_model_load(const char *path, const char *const *lib_dirs, int nlib_dirs,
                           const fdc_build_options *opt, fdc_diag *diag);

@@ -152,26 +152,24 @@ fdc_model *fdc_cli_load(fdc_cli *cli, fdc_diag *diag) {
   fdc_model *m = fdc_model_load(cli->diagram, cli->lib_dirs, cli->nlib_dirs, &opt, diag);
   if (!m) return NULL;
   fdc_experiment *x = &m->exp;
-  double span = x->stop - x->start;
-  int dt_was_default = x->dt_out == span / 100.0;
   if (cli->has_start) x->start = cli->start;
   if (cli->has_stop) x->stop = cli->stop;
   if (cli->has_rtol) x->rtol = cli->rtol;
   if (cli->has_atol) x->atol = cli->atol;
   if (cli->has_step) x->step = cli->step;
-  if (cli->has_dt_out)
+  if (cli->has_dt_out) {
     x->dt_out = cli->dt_out;
-  else if (dt_was_default && (cli->has_start || cli->has_stop))
-    x->dt_out = (x->stop - x->start) / 100.0;
+    x->dt_out_given = 1;
+  }
   char err[300];
   if (cli->method && fdc_method_parse(cli->method, x, err, sizeof err) != 0) {
     fdc_error_at(diag, NULL, 0, "--method '%s': %s", cli->method, err);
     fdc_model_free(m);
     return NULL;
   }
-  if (!(x->stop > x->start)) {
-    fdc_error_at(diag, NULL, 0, "stop time %g is not after start time %g", x->stop,
-                 x->start);
+  /* The diagram's times were checked as it was built; with the command
+     line's in place they are checked again, the same way. */
+  if (fdc_experiment_check(x, diag, NULL, 0) != 0) {
     fdc_model_free(m);
     return NULL;
   }

@@ -47,19 +47,15 @@ void fdc_model_outputs(fdc_model *m, double t, const double *x) {
 void fdc_model_derivatives(fdc_model *m, double t, const double *x, double *dx) {
   bind_states(m, x, dx);
   copy_states_out(m, x);
-  for (int k = 0; k < m->nderivative_ins; k++) {
-    const fdc_state_copy *d = &m->derivative_ins[k];
-    if (d->writer) *d->writer = dx + d->x_offset;
-  }
+  for (int k = 0; k < m->nwriters; k++)
+    *m->writers[k].slot = dx + m->writers[k].x_offset;
   const fdc_call *c = m->rhs_calls, *end = c + m->nrhs_calls;
   for (; c < end; c++)
     c->fn(c->b, t);
+  for (int k = 0; k < m->nwriters; k++)
+    *m->writers[k].slot = m->writers[k].home;
   for (int k = 0; k < m->nderivative_ins; k++) {
-    const fdc_state_copy *d = &m->derivative_ins[k];
-    if (d->writer) {
-      *d->writer = (double *)d->in;
-      continue;
-    }
+    const fdc_derivative_copy *d = &m->derivative_ins[k];
     const double *from = d->in;
     double *to = dx + d->x_offset;
     for (int i = 0; i < d->n; i++)
@@ -134,11 +130,16 @@ void fdc_element_name(const fdc_signal *s, int k, char *buf, size_t len) {
   fdc_element_name_as(s, s->name, k, buf, len);
 }
 
+char *fdc_element_name_dup(const fdc_signal *s, int k) {
+  const char *el = s->elements ? s->elements[k] : NULL;
+  size_t len = strlen(s->name) + (el ? strlen(el) : 0) + 16; /* "." or "[k]" */
+  char *buf = malloc(len);
+  if (buf) fdc_element_name(s, k, buf, len);
+  return buf;
+}
+
 int fdc_model_find_state(const fdc_model *m, const char *name) {
-  if (m->state_ix.n > 0) return fdc_name_find(&m->state_ix, name);
-  for (int i = 0; i < m->nx; i++)
-    if (strcmp(m->state_names[i], name) == 0) return i;
-  return -1;
+  return fdc_name_find(&m->state_ix, name);
 }
 
 fdc_model_block *fdc_model_find_block(const fdc_model *m, const char *path) {
@@ -147,19 +148,11 @@ fdc_model_block *fdc_model_find_block(const fdc_model *m, const char *path) {
   return NULL;
 }
 
-/* Whole-signal names: aliases first, then "block.port". */
+/* Whole-signal names: aliases first, then "block.port" (fdc_build indexes
+   them before anything is looked up). */
 static int lookup_whole(const fdc_model *m, const char *name) {
-  if (m->signal_ix.n > 0) return fdc_name_find(&m->signal_ix, name);
-  for (int i = 0; i < m->naliases; i++)
-    if (strcmp(m->aliases[i].name, name) == 0) return m->aliases[i].signal;
-  for (int i = 0; i < m->nsignals; i++)
-    if (strcmp(m->signals[i].name, name) == 0) return i;
-  return -1;
+  return fdc_name_find(&m->signal_ix, name);
 }
-
-typedef struct name_list {
-  const fdc_model *m;
-} name_list;
 
 static const char *candidate(int i, const void *ctx) {
   const fdc_model *m = ctx;
@@ -167,10 +160,9 @@ static const char *candidate(int i, const void *ctx) {
   return m->signals[i - m->naliases].name;
 }
 
-int fdc_model_find_signal(const fdc_model *m, const char *ref, int *signal, int *element,
-                          char *err, size_t len) {
-  char name[512];
-  snprintf(name, sizeof name, "%s", ref);
+/* fdc_model_find_signal with name, a copy of ref it may cut up. */
+static int find_signal(const fdc_model *m, const char *ref, char *name, int *signal,
+                       int *element, char *err, size_t len) {
   int index = -1;
   char *bracket = strchr(name, '[');
   if (bracket) {
@@ -221,6 +213,21 @@ int fdc_model_find_signal(const fdc_model *m, const char *ref, int *signal, int 
   return -1;
 }
 
+int fdc_model_find_signal(const fdc_model *m, const char *ref, int *signal, int *element,
+                          char *err, size_t len) {
+  /* On the heap: a name cut to fit a buffer could be another signal's. */
+  size_t n = strlen(ref) + 1;
+  char *name = malloc(n);
+  if (!name) {
+    snprintf(err, len, "out of memory");
+    return -1;
+  }
+  memcpy(name, ref, n);
+  int rc = find_signal(m, ref, name, signal, element, err, len);
+  free(name);
+  return rc;
+}
+
 void fdc_model_free(fdc_model *m) {
   if (!m) return;
   for (int i = 0; i < m->nblocks; i++) {
@@ -247,11 +254,11 @@ void fdc_model_free(fdc_model *m) {
   free(m->aliases);
   free(m->sig);
   free(m->order);
-  free(m->rhs_order);
   free(m->out_calls);
   free(m->rhs_calls);
   free(m->state_outs);
   free(m->derivative_ins);
+  free(m->writers);
   free(m->stateful);
   free(m->evented);
   free(m->x0);

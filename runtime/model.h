@@ -46,7 +46,11 @@ typedef struct fdc_experiment {
   double step;     /* > 0: fixed step */
   double max_step; /* 0: unlimited */
   long max_steps;
+  /* The output interval. Given (dt-out=, --dt-out), it stays when the
+     span changes; not given, fdc_experiment_check makes it a 100th of the
+     span, again for each new span. */
   double dt_out;
+  int dt_out_given;
 } fdc_experiment;
 
 /* One logged quantity: a signal, or one element of it. */
@@ -72,17 +76,27 @@ typedef struct fdc_call {
   fdc_block *b;
 } fdc_call;
 
-/* A copy the runtime makes itself instead of calling a block: the states
-   into an integrator's output, or its input into the derivatives. */
+/* The runtime's own copies in place of calling an integrator: its states
+   into its output, and its input into its derivatives. */
 typedef struct fdc_state_copy {
-  double *out;      /* output signal (states) or NULL (derivatives) */
-  const double *in; /* input signal (derivatives) or NULL (states) */
+  double *out; /* the output signal */
   int x_offset, n;
-  /* Derivatives whose only writer is one block's output that nothing else
-     evaluated for the derivatives reads: during fdc_model_derivatives that
-     output points into dx itself (no copy), and back at `in` after. */
-  double **writer;
 } fdc_state_copy;
+
+typedef struct fdc_derivative_copy {
+  const double *in; /* the input signal */
+  int x_offset, n;
+} fdc_derivative_copy;
+
+/* An integrator's input whose only writer is one block's output that
+   nothing else evaluated for the derivatives reads: during
+   fdc_model_derivatives that output points into dx itself (no copy), and
+   back home after. */
+typedef struct fdc_writer {
+  double **slot; /* the writer's output pointer, b->y[o] */
+  double *home;  /* where it points otherwise: its signal */
+  int x_offset;  /* the integrator's derivatives in dx */
+} fdc_writer;
 
 /* Another name for a signal: a subsystem port it passes through. */
 typedef struct fdc_alias {
@@ -93,17 +107,18 @@ typedef struct fdc_alias {
 typedef struct fdc_model {
   fdc_model_block *blocks;
   int nblocks;
-  int *order;     /* evaluation order: indices into blocks */
-  int *rhs_order; /* the blocks the derivatives depend on, in that order */
-  int nrhs;
+  int *order;          /* evaluation order: indices into blocks */
+  int nrhs;            /* how many blocks the derivatives depend on */
   fdc_call *out_calls; /* every block's output, in evaluation order */
   int nout_calls;
   fdc_call *rhs_calls; /* outputs the derivatives need, then the derivatives */
   int nrhs_calls;
   fdc_state_copy *state_outs; /* done before the calls of either list */
   int nstate_outs;
-  fdc_state_copy *derivative_ins; /* done after rhs_calls */
+  fdc_derivative_copy *derivative_ins; /* done after rhs_calls */
   int nderivative_ins;
+  fdc_writer *writers; /* pointed into dx around rhs_calls */
+  int nwriters;
   int *stateful; /* blocks with states, in evaluation order */
   int nstateful;
   int *evented; /* blocks with next_event */
@@ -154,9 +169,12 @@ const fdc_model_block *fdc_model_find_nonfinite(fdc_model *m, double t, const do
                                                 char *what, size_t len);
 
 /*
- * Looks up "path.port", "path.port.element", "path.port[3]" (1-based) or a
- * state's name. Sets *signal and *element (-1 for the whole signal) and
- * returns 0, or -1 with a message (nearest name suggested).
+ * Looks up a signal by any of its names or aliases: "path.port",
+ * "path.port.element", "path.port[3]" (1-based). Not a state's name as
+ * such (fdc_model_find_state): a state named after its output's element
+ * ("ac.x.V") is found as that element, "ss.x[2]" is not found. Sets
+ * *signal and *element (-1 for the whole signal) and returns 0, or -1
+ * with a message (nearest name suggested).
  */
 int fdc_model_find_signal(const fdc_model *m, const char *ref, int *signal, int *element,
                           char *err, size_t len);
@@ -169,6 +187,8 @@ fdc_model_block *fdc_model_find_block(const fdc_model *m, const char *path);
 
 /* Name of signal element k for headers: "ac.x.V", or "y[3]" (1-based). */
 void fdc_element_name(const fdc_signal *s, int k, char *buf, size_t len);
+/* The same on the heap, however long (NULL when out of memory). */
+char *fdc_element_name_dup(const fdc_signal *s, int k);
 /* The same with another name for the whole signal (an alias). */
 void fdc_element_name_as(const fdc_signal *s, const char *name, int k, char *buf,
                          size_t len);

@@ -10,6 +10,9 @@
  * allocates nothing. It reads b->u, b->y, b->x and b->dx afresh in each
  * call and keeps none of them: the runtime may point them elsewhere between
  * calls (an output straight into the solver's derivative vector, say).
+ * So output() writes every element of every output and never reads what
+ * y held before: y may point into the solver's dx, which holds whatever
+ * the solver left there, not the block's last output.
  *
  * Life of a block instance:
  *   setup(b)          shapes from parameters: number of inputs (variadic

@@ -233,7 +233,8 @@ static void per_block(bench *bn, double total) {
     printf("  %-28s %-10s %7.1f ns%s\n", c->b->path, c->b->type->name, ns,
            c->fn == c->b->type->derivative ? " (derivative)" : "");
   }
-  int skipped = m->nrhs - (m->nrhs_calls - m->nstateful + m->nderivative_ins);
+  int skipped =
+      m->nrhs - (m->nrhs_calls - m->nstateful + m->nderivative_ins + m->nwriters);
   printf(
       "  not called: %d of the %d blocks (Constants read in place, Muxes their drivers\n"
       "  write into, pass-throughs, and %d integrator(s), whose states and derivatives\n"

@@ -7,7 +7,7 @@
  * tests/runtime/diagrams/pass_through.xml and xfix_fixed.xml: a constant
  * rate c = [1 -2 3] through xfix into an integrator, and a gain of 2 on the
  * states, so that xdot = c (less the fixed states) and twice.y = 2 x at
- * any x; and rate_read_twice.xml.
+ * any x; rate_read_twice.xml; and sole_writer_statespace.xml.
  */
 #define _POSIX_C_SOURCE 200809L
 #include "harness.h"
@@ -147,14 +147,40 @@ static void test_sole_writer_writes_into_dx(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "xfix_fixed.xml", NULL);
   assert_non_null(m);
-  assert_int_equal(m->nderivative_ins, 1);
+  assert_int_equal(m->nwriters, 1);
+  assert_int_equal(m->nderivative_ins, 0);
   fdc_model_block *fix = fdc_model_find_block(m, "fix");
-  assert_true(m->derivative_ins[0].writer == &fix->b.y[0]);
+  assert_true(m->writers[0].slot == &fix->b.y[0]);
   const double x[3] = {0, 0, 0}, want[3] = {1, 0, 3};
   double dx[3] = {9, 9, 9};
   fdc_model_derivatives(m, 0.0, x, dx);
   assert_values(dx, want, 3);
   assert_true(fix->b.y[0] == output_of(m, "fix")->data);
+  fdc_model_free(m);
+}
+
+/* A StateSpace's derivative() among the calls leaves the gain the
+   integrator input's one writer: dx = [6, -x + 1] (see
+   sole_writer_statespace.xml). */
+static void test_sole_writer_beside_a_derivative_call(void **state) {
+  (void)state;
+  fdc_model *m = rt_load(DIAGRAMS "sole_writer_statespace.xml", NULL);
+  assert_non_null(m);
+  fdc_model_block *g = fdc_model_find_block(m, "g");
+  assert_int_equal(m->nwriters, 1);
+  assert_int_equal(m->nderivative_ins, 0);
+  assert_true(m->writers[0].slot == &g->b.y[0]);
+  int i = fdc_model_find_block(m, "i")->x_offset,
+      ss = fdc_model_find_block(m, "ss")->x_offset;
+  double x[2], dx[2] = {9, 9};
+  x[i] = 4;
+  x[ss] = 0.25;
+  fdc_model_derivatives(m, 0.0, x, dx);
+  assert_true(dx[i] == 6.0);
+  assert_true(dx[ss] == -0.25 + 1);
+  assert_true(g->b.y[0] == output_of(m, "g")->data);
+  fdc_model_outputs(m, 0.0, x);
+  assert_true(output_of(m, "g")->data[0] == 6.0);
   fdc_model_free(m);
 }
 
@@ -166,8 +192,7 @@ static void test_rates_read_twice_are_copied(void **state) {
   fdc_model *m = rt_load(DIAGRAMS "rate_read_twice.xml", NULL);
   assert_non_null(m);
   assert_int_equal(m->nderivative_ins, 3);
-  for (int n = 0; n < 3; n++)
-    assert_null(m->derivative_ins[n].writer);
+  assert_int_equal(m->nwriters, 0);
   int i = fdc_model_find_block(m, "i")->x_offset,
       j = fdc_model_find_block(m, "j")->x_offset;
   int k = fdc_model_find_block(m, "k")->x_offset;
@@ -190,6 +215,7 @@ int main(void) {
       cmocka_unit_test(test_run_ramps),
       cmocka_unit_test(test_sole_writer_writes_into_dx),
       cmocka_unit_test(test_rates_read_twice_are_copied),
+      cmocka_unit_test(test_sole_writer_beside_a_derivative_call),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -8,7 +8,11 @@
  *   - element names declared on subsystem ports in signal and state
  *     names (ac.x.V), the CSV header (time first, ac.x.V, c3.y[3]), --log;
  *   - fdcrun check (the evaluation order), blocks, help, --version, and
- *     the exit code 2 for every kind of command-line mistake.
+ *     the exit code 2 for every kind of command-line mistake;
+ *   - --start, --stop, --dt-out held to the diagram's rules, and a
+ *     diagram's dt-out kept when --stop moves the stop;
+ *   - signal, state and --set names some 700 characters long, ten
+ *     subsystems deep, kept whole.
  *
  * The diagrams are in tests/runtime/diagrams/ (hierarchy.xml states the
  * closed form it is checked against).
@@ -19,6 +23,7 @@
 
 #include "fdc/registry.h"
 #include "fdc/status.h"
+#include "cli.h"
 #include "instance.h"
 
 #define DIAGRAMS  "tests/runtime/diagrams/"
@@ -485,6 +490,174 @@ static void test_usage_errors(void **state) {
   rt_run_free(&r);
 }
 
+/* ---- the experiment's times from the command line --------------------- */
+
+/* fdc_cli_load of `fdcrun DIAGRAM ARGS...`; NULL with the error in d. */
+static fdc_model *load_with(const char *diagram, const char *const *args, fdc_diag *d) {
+  char *argv[16] = {"fdcrun", (char *)diagram};
+  int argc = 2;
+  for (; args[argc - 2]; argc++)
+    argv[argc] = (char *)args[argc - 2];
+  fdc_cli cli;
+  assert_int_equal(fdc_cli_parse(&cli, argc, argv), 0);
+  fdc_diag_init(d, NULL);
+  fdc_model *m = fdc_cli_load(&cli, d);
+  fdc_cli_free(&cli);
+  return m;
+}
+
+/* A dt-out the diagram gives is kept when --stop moves the stop; without
+   one, the default (a 100th of the span) follows the span given. */
+static void test_cli_times_and_dt_out(void **state) {
+  (void)state;
+  fdc_diag d;
+  fdc_model *m =
+      load_with(DIAGRAMS "dt_out_given.xml", (const char *[]){"--stop", "20", NULL}, &d);
+  assert_non_null(m);
+  assert_true(m->exp.stop == 20.0);
+  assert_true(m->exp.dt_out == 0.1);
+  fdc_model_free(m);
+
+  m = load_with(DIAGRAMS "dt_out_default.xml", (const char *[]){NULL}, &d);
+  assert_non_null(m);
+  assert_true(m->exp.dt_out == 10.0 / 100);
+  fdc_model_free(m);
+  m = load_with(DIAGRAMS "dt_out_default.xml", (const char *[]){"--stop", "20", NULL},
+                &d);
+  assert_non_null(m);
+  assert_true(m->exp.dt_out == 20.0 / 100);
+  fdc_model_free(m);
+  m = load_with(DIAGRAMS "dt_out_default.xml", (const char *[]){"--start", "5", NULL},
+                &d);
+  assert_non_null(m);
+  assert_true(m->exp.dt_out == (10.0 - 5.0) / 100);
+  fdc_model_free(m);
+  m = load_with(DIAGRAMS "dt_out_default.xml",
+                (const char *[]){"--stop", "20", "--dt-out", "0.5", NULL}, &d);
+  assert_non_null(m);
+  assert_true(m->exp.dt_out == 0.5);
+  fdc_model_free(m);
+
+  /* Through fdcrun: t = 0, 0.1, ..., 20 is 201 rows after the header. */
+  char dir[1024], csv[1200], args[3000], line[200];
+  rt_scratch("loader_dt_out", dir, sizeof dir);
+  snprintf(csv, sizeof csv, "%s/clock.csv", dir);
+  snprintf(args, sizeof args, "'%s' -o '%s' --stop 20", DIAGRAMS "dt_out_given.xml", csv);
+  rt_run_result r = rt_fdcrun(dir, args);
+  assert_int_equal(r.status, 0);
+  rt_run_free(&r);
+  char *text = rt_read_file(csv);
+  assert_non_null(text);
+  assert_int_equal(rt_count_lines(text), 1 + 201);
+  double t, y;
+  assert_int_equal(rt_line(text, 2, line, sizeof line), 0);
+  assert_int_equal(sscanf(line, "%lf,%lf", &t, &y), 2);
+  assert_true(t == 0.1 && y == 0.1);
+  assert_int_equal(rt_line(text, 201, line, sizeof line), 0);
+  assert_int_equal(sscanf(line, "%lf,%lf", &t, &y), 2);
+  assert_true(t == 20.0 && y == 20.0);
+  free(text);
+  remove(csv);
+}
+
+/* Times from the command line are held to the diagram's rules, in the
+   same words: a stop after the start, a finite span, at most 1e8 rows. */
+static void test_cli_times_checked(void **state) {
+  (void)state;
+  static const struct {
+    const char *args[5];
+    const char *first;
+  } cases[] = {
+      {{"--stop", "1e6", "--dt-out", "1e-6", NULL},
+       "fdcrun: error: dt-out='1e-06' asks for 1e+12 output rows; at most 1e8"},
+      {{"--dt-out", "1e-8", NULL},
+       "fdcrun: error: dt-out='1e-08' asks for 1e+09 output rows; at most 1e8"},
+      {{"--stop", "1e300", NULL}, NULL}, /* the default interval: 100 rows */
+      {{"--start", "20", NULL}, "fdcrun: error: stop (10) must be after start (20)"},
+      {{"--start", "-1e308", "--stop", "1e308", NULL},
+       "fdcrun: error: the time span from start (-1e+308) to stop (1e+308) is not a "
+       "finite number"},
+  };
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    fdc_diag d;
+    fdc_model *m = load_with(DIAGRAMS "dt_out_default.xml", cases[i].args, &d);
+    if (!cases[i].first) {
+      assert_non_null(m);
+      assert_true(m->exp.dt_out == 1e300 / 100);
+      fdc_model_free(m);
+      continue;
+    }
+    assert_null(m);
+    assert_int_equal(d.errors, 1);
+    assert_string_equal(d.first, cases[i].first);
+  }
+  /* fdcrun refuses before running (exit 3, nothing written). */
+  char dir[1024], args[3000];
+  rt_scratch("loader_times", dir, sizeof dir);
+  snprintf(args, sizeof args, "'%s' -o /dev/null --stop 1e6 --dt-out 1e-6",
+           DIAGRAMS "dt_out_default.xml");
+  rt_run_result r = rt_fdcrun(dir, args);
+  assert_int_equal(r.status, FDC_ERR_DIAGRAM);
+  assert_non_null(strstr(r.err, "asks for 1e+12 output rows; at most 1e8"));
+  rt_run_free(&r);
+}
+
+/* ---- long names nested deep --------------------------------------------- */
+
+/* A name of long_names.xml: prefix, '_', then x up to 64 characters. */
+static void name64(char *out, const char *prefix) {
+  size_t n = strlen(prefix);
+  memcpy(out, prefix, n);
+  out[n] = '_';
+  memset(out + n + 1, 'x', 63 - n);
+  out[64] = '\0';
+}
+
+/* Signal, state and --set names 700 characters long are kept whole: two
+   ports that differ only at the end are two signals and two states, and a
+   --set reaches a parameter that deep (see long_names.xml). */
+static void test_long_names_nested_deep(void **state) {
+  (void)state;
+  char path[1000] = "", part[65], level[8], pa[1100], pb[1100], key[1100];
+  for (int k = 1; k <= 10; k++) {
+    snprintf(level, sizeof level, "n%02d", k);
+    name64(part, level);
+    if (k > 1) strcat(path, ".");
+    strcat(path, part);
+  }
+  assert_int_equal(strlen(path), 10 * 65 - 1);
+  name64(part, "pa");
+  snprintf(pa, sizeof pa, "%s.%s", path, part);
+  name64(part, "pb");
+  snprintf(pb, sizeof pb, "%s.%s", path, part);
+  name64(part, "ia");
+  snprintf(key, sizeof key, "%s.%s.x0", path, part);
+
+  fdc_override set = {key, "5", 0};
+  fdc_build_options opt = {&set, 1, NULL, 0};
+  fdc_model *m = rt_load(DIAGRAMS "long_names.xml", &opt);
+  assert_non_null(m);
+  assert_true(set.used);
+  int sa, sb, ea, eb;
+  char err[600];
+  assert_int_equal(fdc_model_find_signal(m, pa, &sa, &ea, err, sizeof err), 0);
+  assert_int_equal(fdc_model_find_signal(m, pb, &sb, &eb, err, sizeof err), 0);
+  assert_true(sa != sb);
+  assert_string_equal(m->signals[sa].name, pa);
+  assert_string_equal(m->signals[sb].name, pb);
+  assert_int_equal(m->nx, 2);
+  int xa = fdc_model_find_state(m, pa), xb = fdc_model_find_state(m, pb);
+  assert_true(xa >= 0 && xb >= 0 && xa != xb);
+  assert_string_equal(m->state_names[xa], pa);
+  assert_string_equal(m->state_names[xb], pb);
+  /* ia.x0 = 5 from --set, ib.x0 = 0; rates 1 and 2. */
+  assert_true(m->x0[xa] == 5.0 && m->x0[xb] == 0.0);
+  double dx[2];
+  fdc_model_derivatives(m, 0.0, m->x0, dx);
+  assert_true(dx[xa] == 1.0 && dx[xb] == 2.0);
+  fdc_model_free(m);
+}
+
 /* An error in a subsystem's definition is followed by a note naming the
    instance it is in (the definition is shared by both). */
 static void test_error_names_the_instance(void **state) {
@@ -531,6 +704,9 @@ int main(void) {
       cmocka_unit_test(test_help_prints_comment),
       cmocka_unit_test(test_version),
       cmocka_unit_test(test_usage_errors),
+      cmocka_unit_test(test_cli_times_and_dt_out),
+      cmocka_unit_test(test_cli_times_checked),
+      cmocka_unit_test(test_long_names_nested_deep),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
