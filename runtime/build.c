@@ -90,13 +90,6 @@ typedef struct builder {
   long param_text;         /* bytes of parameter text taken in so far */
 } builder;
 
-static char *dup_str(const char *s) {
-  size_t n = strlen(s) + 1;
-  char *d = malloc(n);
-  if (d) memcpy(d, s, n);
-  return d;
-}
-
 static char *join_path(const char *a, const char *b) {
   size_t n = strlen(a) + strlen(b) + 2;
   char *p = malloc(n);
@@ -221,7 +214,7 @@ static int new_scope(builder *bd) {
 
 static char *node_text(const xmlNode *n) {
   xmlChar *c = xmlNodeGetContent((xmlNode *)n);
-  char *s = dup_str(c ? (const char *)c : "");
+  char *s = strdup(c ? (const char *)c : "");
   xmlFree(c);
   return s;
 }
@@ -249,7 +242,7 @@ static char *resolve_ref(builder *bd, int s, const char *ref, const xmlNode **wh
       int i = fdc_name_find(&sc->param_ix, ref);
       if (i >= 0 && sc->params[i].text) {
         *where = sc->params[i].where;
-        return dup_str(sc->params[i].text);
+        return strdup(sc->params[i].text);
       }
     }
   }
@@ -380,7 +373,7 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
   fdc_model_block *mb = &bd->m->blocks[bi];
   bd->block_scope[bi] = s;
   mb->path = join_path(sc->path, name);
-  mb->file = dup_str(fdc_node_file(el));
+  mb->file = strdup(fdc_node_file(el));
   mb->line = fdc_node_line(el);
   mb->values = calloc((size_t)type->nparams + 1, sizeof *mb->values);
   unsigned char *given = calloc((size_t)type->nparams + 1, 1);
@@ -406,7 +399,7 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
       fdc_override *ov = find_override(bd, mb->path, pname);
       if (ov) {
         free(text);
-        text = dup_str(ov->value);
+        text = strdup(ov->value);
         ov->used = 1;
         where = p;
       }
@@ -501,7 +494,7 @@ static int add_ports(builder *bd, int s, const xmlNode *def) {
     char *name = fdc_attr(n, "name");
     sc = &bd->scopes[s];
     sc->in_names = room_for(sc->in_names, sc->nin, sizeof(char *));
-    sc->in_names[sc->nin] = dup_str(name);
+    sc->in_names[sc->nin] = strdup(name);
     if (fdc_name_add(&sc->in_ix, sc->in_names[sc->nin], sc->nin) >= 0) {
       ERR(n, "inport '%s' is declared twice", name);
       rc = -1;
@@ -521,7 +514,7 @@ static int add_ports(builder *bd, int s, const xmlNode *def) {
     char *name = fdc_attr(n, "name");
     sc = &bd->scopes[s];
     sc->out_names = room_for(sc->out_names, sc->nout, sizeof(char *));
-    sc->out_names[sc->nout] = dup_str(name);
+    sc->out_names[sc->nout] = strdup(name);
     if (fdc_name_add(&sc->out_ix, sc->out_names[sc->nout], sc->nout) >= 0) {
       ERR(n, "outport '%s' is declared twice", name);
       rc = -1;
@@ -645,7 +638,7 @@ static int make_subsystem(builder *bd, int s, const xmlNode *el, const xmlNode *
     fdc_override *ov = find_override(bd, cs->path, cs->params[i].name);
     if (ov) {
       free(cs->params[i].text);
-      cs->params[i].text = dup_str(ov->value);
+      cs->params[i].text = strdup(ov->value);
       cs->params[i].where = el;
       ov->used = 1;
     }
@@ -835,7 +828,7 @@ static int instantiate(builder *bd, int s, int depth) {
     sc = &bd->scopes[s];
     sc->children = room_for(sc->children, sc->nchildren, sizeof *sc->children);
     child *ch = &sc->children[sc->nchildren++];
-    ch->name = dup_str(name);
+    ch->name = strdup(name);
     ch->is_sub = is_sub;
     ch->index = index;
     ch->el = el;
@@ -1225,7 +1218,7 @@ static int make_aliases(builder *bd) {
     if (dc < ds || (dc == ds && strlen(cand) < strlen(sg->name))) {
       /* Keep the block-port name reachable as an alias. */
       char *old = sg->name;
-      sg->name = dup_str(cand);
+      sg->name = strdup(cand);
       free(m->aliases[a].name);
       m->aliases[a].name = old;
     }
@@ -1756,7 +1749,7 @@ static int add_log(builder *bd, const char *ref, const xmlNode *where) {
   m->log = realloc(m->log, (size_t)(m->nlog + 1) * sizeof *m->log);
   fdc_model_find_signal(m, ref, &m->log[m->nlog].signal, &m->log[m->nlog].element, err,
                         sizeof err);
-  m->log[m->nlog].name = dup_str(known ? whole : m->signals[m->log[m->nlog].signal].name);
+  m->log[m->nlog].name = strdup(known ? whole : m->signals[m->log[m->nlog].signal].name);
   m->nlog++;
   return 0;
 }
@@ -1788,7 +1781,7 @@ static int read_log(builder *bd, const xmlNode *top) {
         m->log = realloc(m->log, (size_t)(m->nlog + 1) * sizeof *m->log);
         m->log[m->nlog].signal = mb->signal0;
         m->log[m->nlog].element = -1;
-        m->log[m->nlog].name = dup_str(m->signals[mb->signal0].name);
+        m->log[m->nlog].name = strdup(m->signals[mb->signal0].name);
         m->nlog++;
       }
     }
@@ -1834,7 +1827,7 @@ static int read_stops(builder *bd, const xmlNode *top) {
       char text[600];
       snprintf(text, sizeof text, "%s %s %g", ref, c->above ? "above" : "below",
                c->threshold);
-      c->text = dup_str(text);
+      c->text = strdup(text);
     }
     xmlFree(ref);
   }
@@ -1884,11 +1877,11 @@ fdc_model *fdc_build(const fdc_loader *l, const fdc_build_options *opt, fdc_diag
   bd->diag = diag;
   bd->m = calloc(1, sizeof *bd->m);
   fdc_model *m = bd->m;
-  m->diagram_path = dup_str(fdc_node_file(l->top));
+  m->diagram_path = strdup(fdc_node_file(l->top));
   int top = new_scope(bd);
   bd->scopes[top].parent = -1;
   bd->scopes[top].def = l->top;
-  bd->scopes[top].path = dup_str("");
+  bd->scopes[top].path = strdup("");
   int rc = instantiate(bd, top, 0);
   for (int i = 0; rc == 0 && i < bd->opt->noverrides; i++) {
     if (!bd->opt->overrides[i].used) {

@@ -1,4 +1,5 @@
 /* lin.c: linear models and their modes (see lin.h). */
+#define _POSIX_C_SOURCE 200809L /* strdup */
 #include "lin.h"
 
 #include <errno.h>
@@ -9,13 +10,6 @@
 #include <string.h>
 
 #include <lapacke.h>
-
-static char *dup_str(const char *s) {
-  size_t n = strlen(s) + 1;
-  char *d = malloc(n);
-  if (d) memcpy(d, s, n);
-  return d;
-}
 
 static int push_output(fdc_lin_output **list, int *n, int state, int signal, int element,
                        const char *name) {
@@ -123,15 +117,15 @@ int fdc_linearise(fdc_model *m, const int *states, int nx, const fdc_input_list 
   }
   for (int i = 0; i < nx; i++) {
     lin->xstate[i] = states[i];
-    lin->xname[i] = dup_str(m->state_names[states[i]]);
+    lin->xname[i] = strdup(m->state_names[states[i]]);
     lin->x0[i] = m->x0[states[i]];
   }
   for (int i = 0; i < nu; i++) {
-    lin->uname[i] = dup_str(inputs->name[i]);
+    lin->uname[i] = strdup(inputs->name[i]);
     lin->u0[i] = *inputs->slot[i];
   }
   for (int i = 0; i < ny; i++)
-    lin->yname[i] = dup_str(outputs[i].name);
+    lin->yname[i] = strdup(outputs[i].name);
   memcpy(x, m->x0, N * sizeof(double));
   evaluate(m, lin, outputs, x, dx, lin->f0, lin->y0);
   for (int i = 0; i < nx; i++)

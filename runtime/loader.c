@@ -28,13 +28,6 @@ char *fdc_attr(const xmlNode *n, const char *name) {
   return (char *)xmlGetProp((xmlNode *)n, (const xmlChar *)name);
 }
 
-static char *dup_str(const char *s) {
-  size_t n = strlen(s) + 1;
-  char *d = malloc(n);
-  if (d) memcpy(d, s, n);
-  return d;
-}
-
 /* ---- libxml2 error capture ------------------------------------------- */
 
 typedef struct capture {
@@ -228,14 +221,14 @@ static int add_root(fdc_loader *l, const char *dir) {
   char **grown = realloc(l->roots, (size_t)(l->nroots + 1) * sizeof *grown);
   if (!grown) return -1;
   l->roots = grown;
-  l->roots[l->nroots++] = dup_str(real);
+  l->roots[l->nroots++] = strdup(real);
   return 0;
 }
 
 static char *dir_of(const char *path) {
   const char *slash = strrchr(path, '/');
-  if (!slash) return dup_str(".");
-  if (slash == path) return dup_str("/");
+  if (!slash) return strdup(".");
+  if (slash == path) return strdup("/");
   size_t n = (size_t)(slash - path);
   char *d = malloc(n + 1);
   memcpy(d, path, n);
@@ -244,7 +237,7 @@ static char *dir_of(const char *path) {
 }
 
 static char *join(const char *dir, const char *name) {
-  if (name[0] == '/') return dup_str(name);
+  if (name[0] == '/') return strdup(name);
   size_t n = strlen(dir) + strlen(name) + 2;
   char *p = malloc(n);
   snprintf(p, n, "%s/%s", dir, name);
@@ -326,7 +319,7 @@ char *fdc_loader_file_path(const fdc_loader *l, const char *base_file, const cha
     path = join(dir, name);
     free(dir);
   } else {
-    path = dup_str(name);
+    path = strdup(name);
   }
   char real[PATH_MAX];
   struct stat st;
@@ -347,7 +340,7 @@ char *fdc_loader_file_path(const fdc_loader *l, const char *base_file, const cha
     snprintf(err, errlen, "file '%s' is %lld bytes; at most %ld are read", name,
              (long long)st.st_size, FDC_MAX_FILE_BYTES);
   } else {
-    out = dup_str(real);
+    out = strdup(real);
   }
   free(path);
   return out;
@@ -364,7 +357,7 @@ static int add_named(fdc_named_node **list, int *n, fdc_name_index *ix, const ch
     grown = realloc(*list, (size_t)(*n ? 2 * *n : 1) * sizeof *grown);
   if (!grown) return -1;
   *list = grown;
-  grown[*n].name = dup_str(name);
+  grown[*n].name = strdup(name);
   grown[*n].node = node;
   if (fdc_name_add(ix, grown[*n].name, *n) == -2) return -1;
   (*n)++;
@@ -393,7 +386,7 @@ static int keep_doc(fdc_loader *l, xmlDoc *doc, const char *real) {
   if (!r) return -1;
   l->doc_real = r;
   l->docs[l->ndocs] = doc;
-  l->doc_real[l->ndocs] = dup_str(real);
+  l->doc_real[l->ndocs] = strdup(real);
   l->ndocs++;
   return 0;
 }
@@ -553,10 +546,10 @@ int fdc_loader_load(fdc_loader *l, const char *diagram_path,
                    extra_lib_dirs[i]);
       return -1;
     }
-    l->lib_dirs[l->nlib_dirs++] = dup_str(extra_lib_dirs[i]);
+    l->lib_dirs[l->nlib_dirs++] = strdup(extra_lib_dirs[i]);
   }
   for (int i = 0; i < ndefault; i++) {
-    if (add_root(l, defaults[i]) == 0) l->lib_dirs[l->nlib_dirs++] = dup_str(defaults[i]);
+    if (add_root(l, defaults[i]) == 0) l->lib_dirs[l->nlib_dirs++] = strdup(defaults[i]);
   }
   char *dir = dir_of(diagram_path);
   int ok = add_root(l, dir);

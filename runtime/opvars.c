@@ -1,4 +1,5 @@
 /* opvars.c: states and inputs of an operating point by name (see opvars.h). */
+#define _POSIX_C_SOURCE 200809L /* strdup */
 #include "opvars.h"
 
 #include <stdio.h>
@@ -7,13 +8,6 @@
 
 const char *const fdc_flight_element[FDC_FL_COUNT] = {
     "V", "alpha", "beta", "p", "q", "r", "psi", "theta", "phi", "xe", "ye", "H"};
-
-static char *dup_str(const char *s) {
-  size_t n = strlen(s) + 1;
-  char *d = malloc(n);
-  if (d) memcpy(d, s, n);
-  return d;
-}
 
 /* Fills fl->idx for prefix; returns how many of V .. phi exist. */
 static int flight_with_prefix(const fdc_model *m, const char *prefix, fdc_flight *fl) {
@@ -158,7 +152,7 @@ static int list_add(fdc_input_list *list, double *slot, const char *name) {
   if (!nm) return -1;
   list->name = nm;
   list->slot[list->n] = slot;
-  list->name[list->n] = dup_str(name);
+  list->name[list->n] = strdup(name);
   if (!list->name[list->n]) return -1;
   list->n++;
   return 0;

@@ -1,6 +1,7 @@
 /*
  * value.c: parameter text to numbers, with shape checks.
  */
+#define _POSIX_C_SOURCE 200809L /* strdup */
 #include "value.h"
 
 #include <ctype.h>
@@ -10,13 +11,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static char *copy_text(const char *text) {
-  size_t n = strlen(text);
-  char *s = malloc(n + 1);
-  if (s) memcpy(s, text, n + 1);
-  return s;
-}
-
 static int is_separator(char c) { return isspace((unsigned char)c) || c == ','; }
 
 int fdc_value_parse(const char *text, fdc_param_kind kind, fdc_value *out, char *err,
@@ -24,7 +18,7 @@ int fdc_value_parse(const char *text, fdc_param_kind kind, fdc_value *out, char 
   memset(out, 0, sizeof *out);
   if (!text) text = "";
   if (kind != FDC_NUMBER) {
-    out->text = copy_text(text);
+    out->text = strdup(text);
     out->rows = out->cols = out->count = 1;
     return out->text ? 0 : -1;
   }
@@ -113,14 +107,14 @@ int fdc_value_parse(const char *text, fdc_param_kind kind, fdc_value *out, char 
   out->cols = cols;
   out->count = (int)count;
   out->v = values;
-  out->text = copy_text(text);
+  out->text = strdup(text);
   return 0;
 }
 
 int fdc_value_copy(const fdc_value *v, fdc_value *out) {
   *out = *v;
   out->v = NULL;
-  out->text = v->text ? copy_text(v->text) : NULL;
+  out->text = v->text ? strdup(v->text) : NULL;
   if (v->v) {
     double *d = malloc((size_t)v->count * sizeof *d);
     if (!d) return -1;
