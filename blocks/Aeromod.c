@@ -29,16 +29,15 @@
 #include <stdlib.h>
 
 #include "fdc/block.h"
+#include "signals.h"
 
 enum { P_AM };
 enum { IN_X, IN_YDL, IN_UAERO };
-enum { X_ALPHA = 1, X_BETA = 2 };
 enum { U_DE, U_DA, U_DR, U_DF };
 enum { NCOEF = 6, NREG = 19 };
 
 static const fdc_port_spec inputs[] = {
-    {"x", 12, "V alpha beta p q r psi theta phi xe ye H", 1,
-     "aircraft state (uses alpha, beta)"},
+    {"x", X_WIDTH, X_ELEMENTS, 1, "aircraft state (uses alpha, beta)"},
     {"ydl", 3, "pb2V qcV rb2V", 1, "dimensionless body rates"},
     {"uaero", 4, "de da dr df", 1, "control surface deflections"},
 };

@@ -17,19 +17,19 @@
 #include <math.h>
 
 #include "fdc/block.h"
+#include "signals.h"
 
 enum { P_GAMMA, P_R };
 enum { IN_YATM, IN_X };
-enum { ATM_RHO = 0, ATM_T = 2 };
-enum { X_V = 0 };
 
 static const fdc_port_spec inputs[] = {
-    {"yatm", 5, "rho ps T mu g", 1, "atmosphere (uses rho and T)"},
-    {"x", 12, "V alpha beta p q r psi theta phi xe ye H", 1, "aircraft state (uses V)"},
+    {"yatm", YATM_WIDTH, YATM_ELEMENTS, 1, "atmosphere (uses rho and T)"},
+    {"x", X_WIDTH, X_ELEMENTS, 1, "aircraft state (uses V)"},
 };
 
 static const fdc_port_spec outputs[] = {
-    {"yad1", 3, "a M qdyn", 0, "speed of sound, Mach number, dynamic pressure"},
+    {"yad1", YAD1_WIDTH, YAD1_ELEMENTS, 0,
+     "speed of sound, Mach number, dynamic pressure"},
 };
 
 static const fdc_param_spec params[] = {
@@ -50,11 +50,11 @@ static void output(fdc_block *b, double t) {
   (void)t;
   const double *atm = b->u[IN_YATM];
   const double V = b->u[IN_X][X_V];
-  const double a = sqrt(b->p[P_GAMMA].v[0] * b->p[P_R].v[0] * atm[ATM_T]);
+  const double a = sqrt(b->p[P_GAMMA].v[0] * b->p[P_R].v[0] * atm[YATM_T]);
   double *y = b->y[0];
-  y[0] = a;
-  y[1] = V / a;
-  y[2] = 0.5 * atm[ATM_RHO] * V * V;
+  y[YAD1_A] = a;
+  y[YAD1_M] = V / a;
+  y[YAD1_QDYN] = 0.5 * atm[YATM_RHO] * V * V;
 }
 
 const fdc_block_type fdc_block_Airdata1 = {

@@ -20,17 +20,15 @@
 #include <math.h>
 
 #include "fdc/block.h"
+#include "signals.h"
 
 enum { P_P0, P_RHO0, P_GAMMA };
 enum { IN_YATM, IN_YAD1, IN_X };
-enum { ATM_RHO = 0, ATM_PS = 1 };
-enum { AD1_M = 1 };
-enum { X_V = 0 };
 
 static const fdc_port_spec inputs[] = {
-    {"yatm", 5, "rho ps T mu g", 1, "atmosphere (uses rho and ps)"},
-    {"yad1", 3, "a M qdyn", 1, "air data 1 (uses M)"},
-    {"x", 12, "V alpha beta p q r psi theta phi xe ye H", 1, "aircraft state (uses V)"},
+    {"yatm", YATM_WIDTH, YATM_ELEMENTS, 1, "atmosphere (uses rho and ps)"},
+    {"yad1", YAD1_WIDTH, YAD1_ELEMENTS, 1, "air data 1 (uses M)"},
+    {"x", X_WIDTH, X_ELEMENTS, 1, "aircraft state (uses V)"},
 };
 
 static const fdc_port_spec outputs[] = {
@@ -59,13 +57,13 @@ static void output(fdc_block *b, double t) {
   const double p0 = b->p[P_P0].v[0], rho0 = b->p[P_RHO0].v[0];
   const double gamma = b->p[P_GAMMA].v[0];
   const double *atm = b->u[IN_YATM];
-  const double M = b->u[IN_YAD1][AD1_M];
+  const double M = b->u[IN_YAD1][YAD1_M];
   const double V = b->u[IN_X][X_V];
   const double k = (gamma - 1) / gamma;
-  const double qc = atm[ATM_PS] * (pow(1 + 0.5 * (gamma - 1) * M * M, 1 / k) - 1);
+  const double qc = atm[YATM_PS] * (pow(1 + 0.5 * (gamma - 1) * M * M, 1 / k) - 1);
   double *y = b->y[0];
   y[0] = qc;
-  y[1] = V * sqrt(atm[ATM_RHO] / rho0);
+  y[1] = V * sqrt(atm[YATM_RHO] / rho0);
   y[2] = sqrt(2 / k * p0 / rho0 * (pow(1 + qc / p0, k) - 1));
 }
 

@@ -20,17 +20,15 @@
 
 #include "fdc/block.h"
 #include "gm1.h"
+#include "signals.h"
 
 enum { P_GM1, P_GAMMA };
 enum { IN_YATM, IN_YAD1, IN_X };
-enum { ATM_RHO = 0, ATM_T = 2, ATM_MU = 3 };
-enum { AD1_M = 1 };
-enum { X_V = 0 };
 
 static const fdc_port_spec inputs[] = {
-    {"yatm", 5, "rho ps T mu g", 1, "atmosphere (uses rho, T and mu)"},
-    {"yad1", 3, "a M qdyn", 1, "air data 1 (uses M)"},
-    {"x", 12, "V alpha beta p q r psi theta phi xe ye H", 1, "aircraft state (uses V)"},
+    {"yatm", YATM_WIDTH, YATM_ELEMENTS, 1, "atmosphere (uses rho, T and mu)"},
+    {"yad1", YAD1_WIDTH, YAD1_ELEMENTS, 1, "air data 1 (uses M)"},
+    {"x", X_WIDTH, X_ELEMENTS, 1, "aircraft state (uses V)"},
 };
 
 static const fdc_port_spec outputs[] = {
@@ -54,11 +52,11 @@ static int setup(fdc_block *b) {
 static void output(fdc_block *b, double t) {
   (void)t;
   const double *atm = b->u[IN_YATM];
-  const double M = b->u[IN_YAD1][AD1_M];
+  const double M = b->u[IN_YAD1][YAD1_M];
   const double V = b->u[IN_X][X_V];
-  const double re = atm[ATM_RHO] * V / atm[ATM_MU];
+  const double re = atm[YATM_RHO] * V / atm[YATM_MU];
   double *y = b->y[0];
-  y[0] = atm[ATM_T] * (1 + 0.5 * (b->p[P_GAMMA].v[0] - 1) * M * M);
+  y[0] = atm[YATM_T] * (1 + 0.5 * (b->p[P_GAMMA].v[0] - 1) * M * M);
   y[1] = re;
   y[2] = re * b->p[P_GM1].v[GM1_CBAR];
 }

@@ -31,17 +31,16 @@
 #include <stddef.h>
 
 #include "fdc/block.h"
+#include "signals.h"
 
 enum { P_T0, P_LAMBDA, P_P0, P_R, P_G0, P_REARTH, P_BETA_S, P_S };
-enum { X_H = 11 };
-enum { Y_RHO, Y_PS, Y_T, Y_MU, Y_G };
 
 static const fdc_port_spec inputs[] = {
-    {"x", 12, "V alpha beta p q r psi theta phi xe ye H", 1, "aircraft state (uses H)"},
+    {"x", X_WIDTH, X_ELEMENTS, 1, "aircraft state (uses H)"},
 };
 
 static const fdc_port_spec outputs[] = {
-    {"yatm", 5, "rho ps T mu g", 0,
+    {"yatm", YATM_WIDTH, YATM_ELEMENTS, 0,
      "air density, static pressure, temperature, dynamic viscosity, gravity"},
 };
 
@@ -82,12 +81,12 @@ static void output(fdc_block *b, double t) {
   const double ratio = Re / (Re + H);
   const double g = par(b, P_G0) * ratio * ratio;
   const double ps = par(b, P_P0) * pow(T / T0, -g / (lambda * R));
-  y[Y_RHO] = ps / (R * T);
-  y[Y_PS] = ps;
-  y[Y_T] = T;
+  y[YATM_RHO] = ps / (R * T);
+  y[YATM_PS] = ps;
+  y[YATM_T] = T;
   /* T sqrt(T), not pow(T, 1.5): equal to rounding, and several times cheaper. */
-  y[Y_MU] = par(b, P_BETA_S) * T * sqrt(T) / (T + par(b, P_S));
-  y[Y_G] = g;
+  y[YATM_MU] = par(b, P_BETA_S) * T * sqrt(T) / (T + par(b, P_S));
+  y[YATM_G] = g;
 }
 
 const fdc_block_type fdc_block_Atmosph = {

@@ -18,13 +18,12 @@
 
 #include "fdc/block.h"
 #include "gm1.h"
+#include "signals.h"
 
 enum { P_GM1 };
-enum { X_V = 0, X_P = 3, X_Q = 4, X_R = 5 };
 
 static const fdc_port_spec inputs[] = {
-    {"x", 12, "V alpha beta p q r psi theta phi xe ye H", 1,
-     "aircraft state (uses V, p, q, r)"},
+    {"x", X_WIDTH, X_ELEMENTS, 1, "aircraft state (uses V, p, q, r)"},
 };
 
 static const fdc_port_spec outputs[] = {

@@ -18,16 +18,15 @@
 #include <stddef.h>
 
 #include "fdc/block.h"
+#include "signals.h"
 
 enum { P_EM };
 enum { IN_X, IN_YPOW };
-enum { X_ALPHA = 1 };
 enum { POW_DPT = 0 };
 enum { NCOEF = 6, NREG = 4 };
 
 static const fdc_port_spec inputs[] = {
-    {"x", 12, "V alpha beta p q r psi theta phi xe ye H", 1,
-     "aircraft state (uses alpha)"},
+    {"x", X_WIDTH, X_ELEMENTS, 1, "aircraft state (uses alpha)"},
     {"ypow", 2, "dpt P", 1, "engine output (uses dpt)"},
 };
 

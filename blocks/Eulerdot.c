@@ -22,14 +22,13 @@
  * No parameters.
  */
 #include "fdc/block.h"
+#include "signals.h"
 #include "yhlp.h"
 
 enum { IN_X, IN_YHLP };
-enum { X_P = 3, X_Q = 4, X_R = 5 };
 
 static const fdc_port_spec inputs[] = {
-    {"x", 12, "V alpha beta p q r psi theta phi xe ye H", 1,
-     "aircraft state (uses p, q, r)"},
+    {"x", X_WIDTH, X_ELEMENTS, 1, "aircraft state (uses p, q, r)"},
     {"yhlp", YHLP_WIDTH, YHLP_ELEMENTS, 1,
      "sines and cosines from Hlpfcn (uses sintheta, costheta, sinphi, cosphi)"},
 };

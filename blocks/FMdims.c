@@ -19,13 +19,13 @@
 
 #include "fdc/block.h"
 #include "gm1.h"
+#include "signals.h"
 
 enum { P_GM1 };
 enum { IN_YAD1, IN_C };
-enum { AD1_QDYN = 2 };
 
 static const fdc_port_spec inputs[] = {
-    {"yad1", 3, "a M qdyn", 1, "air data 1 (uses qdyn)"},
+    {"yad1", YAD1_WIDTH, YAD1_ELEMENTS, 1, "air data 1 (uses qdyn)"},
     {"C", 6, "CX CY CZ Cl Cm Cn", 1, "force and moment coefficients"},
 };
 
@@ -47,7 +47,7 @@ static void output(fdc_block *b, double t) {
   (void)t;
   const double *gm1 = b->p[P_GM1].v;
   const double *C = b->u[IN_C];
-  const double qS = b->u[IN_YAD1][AD1_QDYN] * gm1[GM1_S];
+  const double qS = b->u[IN_YAD1][YAD1_QDYN] * gm1[GM1_S];
   /* Inputs into locals before the first store: y may alias them as far as
      the compiler knows, and would otherwise reload each one. */
   const double X = C[0] * qS, Y = C[1] * qS, Z = C[2] * qS;

@@ -31,16 +31,13 @@
 #include <stddef.h>
 
 #include "fdc/block.h"
+#include "signals.h"
 
 enum { P_ALPHA0, P_G0 };
-enum { X_V = 0, X_BETA = 2, X_PSI = 6, X_THETA = 7, X_PHI = 8 };
-enum { XD_VDOT = 0, XD_XEDOT = 9, XD_YEDOT = 10, XD_HDOT = 11 };
 
 static const fdc_port_spec inputs[] = {
-    {"x", 12, "V alpha beta p q r psi theta phi xe ye H", 1, "aircraft state"},
-    {"xdot", 12,
-     "Vdot alphadot betadot pdot qdot rdot psidot thetadot phidot xedot yedot Hdot", 1,
-     "state derivative"},
+    {"x", X_WIDTH, X_ELEMENTS, 1, "aircraft state"},
+    {"xdot", XDOT_WIDTH, XDOT_ELEMENTS, 1, "state derivative"},
 };
 
 static const fdc_port_spec outputs[] = {
@@ -72,10 +69,10 @@ static void output(fdc_block *b, double t) {
   (void)t;
   const double *x = b->u[0], *xd = b->u[1];
   double alpha0 = b->p[P_ALPHA0].v[0], g0 = b->p[P_G0].v[0];
-  double xedot = xd[XD_XEDOT], yedot = xd[XD_YEDOT], hdot = xd[XD_HDOT];
+  double xedot = xd[XDOT_XEDOT], yedot = xd[XDOT_YEDOT], hdot = xd[XDOT_HDOT];
   double *fp = b->y[0], *gnd = b->y[1];
   fp[0] = asin_clamped(hdot / x[X_V]);
-  fp[1] = xd[XD_VDOT] / g0;
+  fp[1] = xd[XDOT_VDOT] / g0;
   fp[2] = x[X_PSI] + x[X_BETA];
   fp[3] = x[X_PHI] * cos(x[X_THETA] - alpha0);
   double vg = sqrt(xedot * xedot + yedot * yedot + hdot * hdot);

@@ -22,15 +22,14 @@
 
 #include "fdc/block.h"
 #include "gm1.h"
+#include "signals.h"
 
 enum { P_GM1 };
 enum { IN_X, IN_UWIND };
-enum { X_P = 3, X_Q = 4, X_R = 5 };
 enum { W_U, W_V, W_W, W_UDOT, W_VDOT, W_WDOT };
 
 static const fdc_port_spec inputs[] = {
-    {"x", 12, "V alpha beta p q r psi theta phi xe ye H", 1,
-     "aircraft state (uses p, q, r)"},
+    {"x", X_WIDTH, X_ELEMENTS, 1, "aircraft state (uses p, q, r)"},
     {"uwind", 6, "uw vw ww uwdot vwdot wwdot", 1,
      "wind velocity along the body axes and its time derivative"},
 };

@@ -25,15 +25,15 @@
 
 #include "fdc/block.h"
 #include "gm1.h"
+#include "signals.h"
 #include "yhlp.h"
 
 enum { P_GM1 };
 enum { IN_YATM, IN_X, IN_YHLP };
-enum { ATM_G = 4 };
 
 static const fdc_port_spec inputs[] = {
-    {"yatm", 5, "rho ps T mu g", 1, "atmosphere (uses g)"},
-    {"x", 12, "V alpha beta p q r psi theta phi xe ye H", 0,
+    {"yatm", YATM_WIDTH, YATM_ELEMENTS, 1, "atmosphere (uses g)"},
+    {"x", X_WIDTH, X_ELEMENTS, 0,
      "aircraft state (not read: the angles enter through yhlp)"},
     {"yhlp", YHLP_WIDTH, YHLP_ELEMENTS, 1,
      "sines and cosines from Hlpfcn (uses sintheta, costheta, sinphi, cosphi)"},
@@ -51,7 +51,7 @@ static int setup(fdc_block *b) { return gm1_require_positive(b, P_GM1, GM1_M); }
 
 static void output(fdc_block *b, double t) {
   (void)t;
-  const double W = b->p[P_GM1].v[GM1_M] * b->u[IN_YATM][ATM_G];
+  const double W = b->p[P_GM1].v[GM1_M] * b->u[IN_YATM][YATM_G];
   const double *h = b->u[IN_YHLP];
   const double Wcos = W * h[YHLP_COSTHETA];
   const double X = -W * h[YHLP_SINTHETA], Y = Wcos * h[YHLP_SINPHI];

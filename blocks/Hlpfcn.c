@@ -20,13 +20,11 @@
 #include <math.h>
 
 #include "fdc/block.h"
+#include "signals.h"
 #include "yhlp.h"
 
-enum { X_ALPHA = 1, X_BETA = 2, X_PSI = 6, X_THETA = 7, X_PHI = 8 };
-
 static const fdc_port_spec inputs[] = {
-    {"x", 12, "V alpha beta p q r psi theta phi xe ye H", 1,
-     "aircraft state (uses alpha, beta, psi, theta, phi)"},
+    {"x", X_WIDTH, X_ELEMENTS, 1, "aircraft state (uses alpha, beta, psi, theta, phi)"},
 };
 
 static const fdc_port_spec outputs[] = {

@@ -27,16 +27,15 @@
 #include <stddef.h>
 
 #include "fdc/block.h"
+#include "signals.h"
 
 enum { P_PCOEF, P_DPTCOEF, P_RHO0 };
 enum { IN_YATM, IN_X, IN_UPROP };
-enum { ATM_RHO = 0 };
-enum { X_V = 0 };
 enum { U_N, U_PZ };
 
 static const fdc_port_spec inputs[] = {
-    {"yatm", 5, "rho ps T mu g", 1, "atmosphere (uses rho)"},
-    {"x", 12, "V alpha beta p q r psi theta phi xe ye H", 1, "aircraft state (uses V)"},
+    {"yatm", YATM_WIDTH, YATM_ELEMENTS, 1, "atmosphere (uses rho)"},
+    {"x", X_WIDTH, X_ELEMENTS, 1, "aircraft state (uses V)"},
     {"uprop", 2, "n pz", 1, "engine speed [RPM] and manifold pressure [inches Hg]"},
 };
 
@@ -62,7 +61,7 @@ static void output(fdc_block *b, double t) {
   (void)t;
   const double *c = b->p[P_PCOEF].v;
   const double *d = b->p[P_DPTCOEF].v;
-  const double rho = b->u[IN_YATM][ATM_RHO];
+  const double rho = b->u[IN_YATM][YATM_RHO];
   const double V = b->u[IN_X][X_V];
   const double n = b->u[IN_UPROP][U_N], pz = b->u[IN_UPROP][U_PZ];
   const double P = c[0] * (c[1] + (c[2] * (pz + c[3]) * (n + c[4]) +

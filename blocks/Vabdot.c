@@ -29,15 +29,14 @@
 
 #include "fdc/block.h"
 #include "gm1.h"
+#include "signals.h"
 #include "yhlp.h"
 
 enum { P_GM1 };
 enum { IN_X, IN_YHLP, IN_FTOT };
-enum { X_V = 0, X_P = 3, X_Q = 4, X_R = 5 };
 
 static const fdc_port_spec inputs[] = {
-    {"x", 12, "V alpha beta p q r psi theta phi xe ye H", 1,
-     "aircraft state (uses V, p, q, r)"},
+    {"x", X_WIDTH, X_ELEMENTS, 1, "aircraft state (uses V, p, q, r)"},
     {"yhlp", YHLP_WIDTH, YHLP_ELEMENTS, 1,
      "sines and cosines from Hlpfcn (uses cosa, sina, cosb, sinb, tanb)"},
     {"Ftot", 3, "Fx Fy Fz", 1, "total force along the body axes [N]"},

@@ -33,9 +33,9 @@
 
 #include "fdc/block.h"
 #include "gm1.h"
+#include "signals.h"
 
 enum { P_GM1 };
-enum { X_P = 3, X_Q = 4, X_R = 5 };
 /* Column order of one coefficient row (FDC's GM2 order within P, Q, R). */
 enum { K_L, K_M, K_N, K_PP, K_PQ, K_PR, K_QQ, K_QR, K_RR, K_COUNT };
 
@@ -44,7 +44,7 @@ typedef struct gm2 {
 } gm2;
 
 static const fdc_port_spec inputs[] = {
-    {"x", 12, "V alpha beta p q r psi theta phi xe ye H", 1, "aircraft state"},
+    {"x", X_WIDTH, X_ELEMENTS, 1, "aircraft state"},
     {"Mtot", 3, "L M N", 1, "total moment about the body axes [N m]"},
 };
 

@@ -19,13 +19,13 @@
  * No parameters.
  */
 #include "fdc/block.h"
+#include "signals.h"
 #include "yhlp.h"
 
 enum { IN_X, IN_YHLP, IN_UWIND };
-enum { X_V = 0 };
 
 static const fdc_port_spec inputs[] = {
-    {"x", 12, "V alpha beta p q r psi theta phi xe ye H", 1, "aircraft state (uses V)"},
+    {"x", X_WIDTH, X_ELEMENTS, 1, "aircraft state (uses V)"},
     {"yhlp", YHLP_WIDTH, YHLP_ELEMENTS, 1,
      "sines and cosines from Hlpfcn (uses cosa, sina, cosb, sinb)"},
     {"uwind", 6, "uw vw ww uwdot vwdot wwdot", 1,

@@ -45,26 +45,23 @@
 
 #include "fdc/block.h"
 #include "gm1.h"
+#include "signals.h"
 #include "yhlp.h"
 
 enum { P_GM1, P_AM };
 enum { AM_ROWS = 6, AM_COLS = 19, AM_ROW_CY = 1, AM_COL_BDOT = 18 };
 enum { IN_XDOT, IN_YATM, IN_X, IN_YHLP };
-enum { XD_BETADOT = 2, YATM_RHO = 0, N_X = 12 };
-
-#define XDOT_ELEMENTS                                                                    \
-  "Vdot alphadot betadot pdot qdot rdot psidot thetadot phidot xedot yedot Hdot"
 
 static const fdc_port_spec inputs[] = {
-    {"xdot", N_X, XDOT_ELEMENTS, 1, "state derivative with the uncorrected betadot*"},
-    {"yatm", 5, "rho ps T mu g", 1, "atmosphere; rho is used"},
-    {"x", N_X, "V alpha beta p q r psi theta phi xe ye H", 0,
-     "aircraft state (not read: beta enters through yhlp)"},
+    {"xdot", XDOT_WIDTH, XDOT_ELEMENTS, 1,
+     "state derivative with the uncorrected betadot*"},
+    {"yatm", YATM_WIDTH, YATM_ELEMENTS, 1, "atmosphere; rho is used"},
+    {"x", X_WIDTH, X_ELEMENTS, 0, "aircraft state (not read: beta enters through yhlp)"},
     {"yhlp", YHLP_WIDTH, YHLP_ELEMENTS, 1, "sines and cosines from Hlpfcn (uses cosb)"},
 };
 
 static const fdc_port_spec outputs[] = {
-    {"xdot", N_X, XDOT_ELEMENTS, 0, "state derivative with betadot corrected"},
+    {"xdot", XDOT_WIDTH, XDOT_ELEMENTS, 0, "state derivative with betadot corrected"},
 };
 
 static const fdc_param_spec params[] = {
@@ -102,12 +99,12 @@ static void output(fdc_block *b, double t) {
   double cybdot = b->p[P_AM].v[AM_ROW_CY * AM_COLS + AM_COL_BDOT];
   double k = yatm[YATM_RHO] * gm1[GM1_S] * gm1[GM1_B] / (4.0 * gm1[GM1_M]);
   double *y = b->y[0];
-  const double betadot = xdot[XD_BETADOT] / (1.0 - k * cybdot * h[YHLP_COSB]);
+  const double betadot = xdot[XDOT_BETADOT] / (1.0 - k * cybdot * h[YHLP_COSB]);
   /* Element by element, not memcpy: the 12 ODEs have just written xdot one
      value at a time, and wider loads of them would wait for the stores. */
-  for (int i = 0; i < N_X; i++)
+  for (int i = 0; i < XDOT_WIDTH; i++)
     y[i] = xdot[i];
-  y[XD_BETADOT] = betadot;
+  y[XDOT_BETADOT] = betadot;
 }
 
 const fdc_block_type fdc_block_xdotcorr = {

@@ -26,12 +26,13 @@
  * No parameters.
  */
 #include "fdc/block.h"
+#include "signals.h"
 #include "yhlp.h"
 
 enum { IN_X, IN_YHLP, IN_YBVEL };
 
 static const fdc_port_spec inputs[] = {
-    {"x", 12, "V alpha beta p q r psi theta phi xe ye H", 0,
+    {"x", X_WIDTH, X_ELEMENTS, 0,
      "aircraft state (not read: the angles enter through yhlp)"},
     {"yhlp", YHLP_WIDTH, YHLP_ELEMENTS, 1,
      "sines and cosines from Hlpfcn (uses those of psi, theta, phi)"},
