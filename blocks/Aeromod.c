@@ -29,12 +29,12 @@
 #include <stdlib.h>
 
 #include "fdc/block.h"
+#include "am.h"
 #include "signals.h"
 
 enum { P_AM };
 enum { IN_X, IN_YDL, IN_UAERO };
 enum { U_DE, U_DA, U_DR, U_DF };
-enum { NCOEF = 6, NREG = 19 };
 
 static const fdc_port_spec inputs[] = {
     {"x", X_WIDTH, X_ELEMENTS, 1, "aircraft state (uses alpha, beta)"},
@@ -47,7 +47,7 @@ static const fdc_port_spec outputs[] = {
 };
 
 static const fdc_param_spec params[] = {
-    {"AM", FDC_NUMBER, NCOEF, NREG, NULL, "",
+    {"AM", FDC_NUMBER, AM_ROWS, AM_COLS, NULL, "",
      "aerodynamic model: rows CX CY CZ Cl Cm Cn over the 19-element regressor"},
 };
 
@@ -60,8 +60,8 @@ static const fdc_param_spec params[] = {
  */
 typedef struct column_am {
   int ncols;
-  int col[NREG - 1];
-  double coef[NREG - 1][NCOEF]; /* coef[k][i] = AM(i, col[k]) */
+  int col[AM_COL_BDOT];
+  double coef[AM_COL_BDOT][AM_ROWS]; /* coef[k][i] = AM(i, col[k]) */
 } column_am;
 
 static int init(fdc_block *b, double *x0) {
@@ -70,13 +70,13 @@ static int init(fdc_block *b, double *x0) {
   if (!w) return fdc_block_fail(b, "out of memory");
   const double *am = b->p[P_AM].v;
   w->ncols = 0;
-  for (int j = 0; j < NREG - 1; j++) {
+  for (int j = 0; j < AM_COL_BDOT; j++) {
     int used = 0;
-    for (int i = 0; i < NCOEF; i++)
-      used |= am[i * NREG + j] != 0.0;
+    for (int i = 0; i < AM_ROWS; i++)
+      used |= am[i * AM_COLS + j] != 0.0;
     if (!used) continue;
-    for (int i = 0; i < NCOEF; i++)
-      w->coef[w->ncols][i] = am[i * NREG + j];
+    for (int i = 0; i < AM_ROWS; i++)
+      w->coef[w->ncols][i] = am[i * AM_COLS + j];
     w->col[w->ncols++] = j;
   }
   b->work = w;
@@ -93,25 +93,25 @@ static void output(fdc_block *b, double t) {
   const double a = b->u[IN_X][X_ALPHA], be = b->u[IN_X][X_BETA];
   const double *dl = b->u[IN_YDL];
   const double *c = b->u[IN_UAERO];
-  /* Without bdot^ (see the header): init picks columns 0 .. NREG-2 only. */
-  const double r[NREG - 1] = {1,
-                              a,
-                              a * a,
-                              a * a * a,
-                              be,
-                              be * be,
-                              be * be * be,
-                              dl[0],
-                              dl[1],
-                              dl[2],
-                              c[U_DE],
-                              c[U_DF],
-                              c[U_DA],
-                              c[U_DR],
-                              a * c[U_DF],
-                              a * c[U_DR],
-                              a * c[U_DA],
-                              c[U_DE] * be * be};
+  /* Without bdot^ (see the header): init picks the columns before it only. */
+  const double r[AM_COL_BDOT] = {1,
+                                 a,
+                                 a * a,
+                                 a * a * a,
+                                 be,
+                                 be * be,
+                                 be * be * be,
+                                 dl[0],
+                                 dl[1],
+                                 dl[2],
+                                 c[U_DE],
+                                 c[U_DF],
+                                 c[U_DA],
+                                 c[U_DR],
+                                 a * c[U_DF],
+                                 a * c[U_DR],
+                                 a * c[U_DA],
+                                 c[U_DE] * be * be};
   const column_am *w = b->work;
   /* Written out over the six rows so that the sums stay in registers. */
   double e0 = 0, e1 = 0, e2 = 0, e3 = 0, e4 = 0, e5 = 0;

@@ -44,12 +44,12 @@
 #include <string.h>
 
 #include "fdc/block.h"
+#include "am.h"
 #include "gm1.h"
 #include "signals.h"
 #include "yhlp.h"
 
 enum { P_GM1, P_AM };
-enum { AM_ROWS = 6, AM_COLS = 19, AM_ROW_CY = 1, AM_COL_BDOT = 18 };
 enum { IN_XDOT, IN_YATM, IN_X, IN_YHLP };
 
 static const fdc_port_spec inputs[] = {
