@@ -23,6 +23,7 @@
 
 #include "fdc/block.h"
 #include "gm1.h"
+#include "isa.h"
 
 enum { P_GM1, P_G0 };
 
@@ -38,7 +39,7 @@ static const fdc_port_spec outputs[] = {
 
 static const fdc_param_spec params[] = {
     GM1_PARAM_SPEC,
-    {"g0", FDC_NUMBER, 1, 1, "9.80665", "m/s^2", "unit of the outputs"},
+    ISA_G0_PARAM_SPEC("unit of the outputs"),
 };
 
 static int setup(fdc_block *b) {

@@ -17,6 +17,7 @@
 #include <math.h>
 
 #include "fdc/block.h"
+#include "isa.h"
 #include "signals.h"
 
 enum { P_GAMMA, P_R };
@@ -33,8 +34,8 @@ static const fdc_port_spec outputs[] = {
 };
 
 static const fdc_param_spec params[] = {
-    {"gamma", FDC_NUMBER, 1, 1, "1.4", "", "ratio of specific heats of air"},
-    {"R", FDC_NUMBER, 1, 1, "287.053", "J/(kg K)", "gas constant of air"},
+    ISA_GAMMA_PARAM_SPEC,
+    ISA_R_PARAM_SPEC,
 };
 
 static int setup(fdc_block *b) {

@@ -20,6 +20,7 @@
 #include <math.h>
 
 #include "fdc/block.h"
+#include "isa.h"
 #include "signals.h"
 
 enum { P_P0, P_RHO0, P_GAMMA };
@@ -36,9 +37,9 @@ static const fdc_port_spec outputs[] = {
 };
 
 static const fdc_param_spec params[] = {
-    {"p0", FDC_NUMBER, 1, 1, "101325", "Pa", "sea-level pressure"},
-    {"rho0", FDC_NUMBER, 1, 1, "1.225", "kg/m^3", "sea-level air density"},
-    {"gamma", FDC_NUMBER, 1, 1, "1.4", "", "ratio of specific heats of air"},
+    ISA_P0_PARAM_SPEC,
+    ISA_RHO0_PARAM_SPEC,
+    ISA_GAMMA_PARAM_SPEC,
 };
 
 static int setup(fdc_block *b) {

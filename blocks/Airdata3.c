@@ -20,6 +20,7 @@
 
 #include "fdc/block.h"
 #include "gm1.h"
+#include "isa.h"
 #include "signals.h"
 
 enum { P_GM1, P_GAMMA };
@@ -38,7 +39,7 @@ static const fdc_port_spec outputs[] = {
 
 static const fdc_param_spec params[] = {
     GM1_PARAM_SPEC,
-    {"gamma", FDC_NUMBER, 1, 1, "1.4", "", "ratio of specific heats of air"},
+    ISA_GAMMA_PARAM_SPEC,
 };
 
 static int setup(fdc_block *b) {

@@ -31,6 +31,7 @@
 #include <stddef.h>
 
 #include "fdc/block.h"
+#include "isa.h"
 #include "signals.h"
 
 enum { P_T0, P_LAMBDA, P_P0, P_R, P_G0, P_REARTH, P_BETA_S, P_S };
@@ -47,9 +48,9 @@ static const fdc_port_spec outputs[] = {
 static const fdc_param_spec params[] = {
     {"T0", FDC_NUMBER, 1, 1, "288.15", "K", "sea-level temperature"},
     {"lambda", FDC_NUMBER, 1, 1, "-0.0065", "K/m", "temperature gradient"},
-    {"p0", FDC_NUMBER, 1, 1, "101325", "Pa", "sea-level pressure"},
-    {"R", FDC_NUMBER, 1, 1, "287.053", "J/(kg K)", "gas constant of air"},
-    {"g0", FDC_NUMBER, 1, 1, "9.80665", "m/s^2", "gravity at sea level"},
+    ISA_P0_PARAM_SPEC,
+    ISA_R_PARAM_SPEC,
+    ISA_G0_PARAM_SPEC("gravity at sea level"),
     {"Rearth", FDC_NUMBER, 1, 1, "6371020", "m", "Earth radius"},
     {"beta_s", FDC_NUMBER, 1, 1, "1.458e-6", "kg/(m s K^0.5)", "Sutherland constant"},
     {"S", FDC_NUMBER, 1, 1, "110.4", "K", "Sutherland temperature"},

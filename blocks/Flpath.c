@@ -31,6 +31,7 @@
 #include <stddef.h>
 
 #include "fdc/block.h"
+#include "isa.h"
 #include "signals.h"
 
 enum { P_ALPHA0, P_G0 };
@@ -48,7 +49,7 @@ static const fdc_port_spec outputs[] = {
 
 static const fdc_param_spec params[] = {
     {"alpha0", FDC_NUMBER, 1, 1, "0", "rad", "initial angle of attack"},
-    {"g0", FDC_NUMBER, 1, 1, "9.80665", "m/s^2", "unit of fpa"},
+    ISA_G0_PARAM_SPEC("unit of fpa"),
 };
 
 static int setup(fdc_block *b) {

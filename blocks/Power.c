@@ -27,6 +27,7 @@
 #include <stddef.h>
 
 #include "fdc/block.h"
+#include "isa.h"
 #include "signals.h"
 
 enum { P_PCOEF, P_DPTCOEF, P_RHO0 };
@@ -47,7 +48,7 @@ static const fdc_port_spec outputs[] = {
 static const fdc_param_spec params[] = {
     {"Pcoef", FDC_NUMBER, 1, 7, NULL, "", "engine power fit c1 .. c7 (P in kW)"},
     {"dptcoef", FDC_NUMBER, 1, 2, NULL, "", "C1 C2 of dpt = C1 + C2 P / (0.5 rho V^3)"},
-    {"rho0", FDC_NUMBER, 1, 1, "1.225", "kg/m^3", "sea-level air density"},
+    ISA_RHO0_PARAM_SPEC,
 };
 
 static int setup(fdc_block *b) {
