@@ -24,6 +24,7 @@
 #include "fdc/block.h"
 #include "gm1.h"
 #include "isa.h"
+#include "param.h"
 
 enum { P_GM1, P_G0 };
 
@@ -43,10 +44,8 @@ static const fdc_param_spec params[] = {
 };
 
 static int setup(fdc_block *b) {
-  double g0 = b->p[P_G0].v[0];
   if (gm1_require_positive(b, P_GM1, GM1_M) != 0) return -1;
-  if (!(g0 > 0.0)) return fdc_block_fail(b, "g0 must be positive, got %g", g0);
-  return 0;
+  return param_require_above(b, P_G0, 0);
 }
 
 static void output(fdc_block *b, double t) {

@@ -18,6 +18,7 @@
 
 #include "fdc/block.h"
 #include "isa.h"
+#include "param.h"
 #include "signals.h"
 
 enum { P_GAMMA, P_R };
@@ -39,12 +40,8 @@ static const fdc_param_spec params[] = {
 };
 
 static int setup(fdc_block *b) {
-  if (!(b->p[P_GAMMA].v[0] > 1))
-    return fdc_block_fail(b, "parameter 'gamma' must be greater than 1, got %g",
-                          b->p[P_GAMMA].v[0]);
-  if (!(b->p[P_R].v[0] > 0))
-    return fdc_block_fail(b, "parameter 'R' must be positive, got %g", b->p[P_R].v[0]);
-  return 0;
+  if (param_require_above(b, P_GAMMA, 1) != 0) return -1;
+  return param_require_above(b, P_R, 0);
 }
 
 static void output(fdc_block *b, double t) {

@@ -21,6 +21,7 @@
 
 #include "fdc/block.h"
 #include "isa.h"
+#include "param.h"
 #include "signals.h"
 
 enum { P_P0, P_RHO0, P_GAMMA };
@@ -43,14 +44,9 @@ static const fdc_param_spec params[] = {
 };
 
 static int setup(fdc_block *b) {
-  for (int k = P_P0; k <= P_RHO0; k++)
-    if (!(b->p[k].v[0] > 0))
-      return fdc_block_fail(b, "parameter '%s' must be positive, got %g", params[k].name,
-                            b->p[k].v[0]);
-  if (!(b->p[P_GAMMA].v[0] > 1))
-    return fdc_block_fail(b, "parameter 'gamma' must be greater than 1, got %g",
-                          b->p[P_GAMMA].v[0]);
-  return 0;
+  if (param_require_above(b, P_P0, 0) != 0 || param_require_above(b, P_RHO0, 0) != 0)
+    return -1;
+  return param_require_above(b, P_GAMMA, 1);
 }
 
 static void output(fdc_block *b, double t) {

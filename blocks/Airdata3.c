@@ -21,6 +21,7 @@
 #include "fdc/block.h"
 #include "gm1.h"
 #include "isa.h"
+#include "param.h"
 #include "signals.h"
 
 enum { P_GM1, P_GAMMA };
@@ -44,10 +45,7 @@ static const fdc_param_spec params[] = {
 
 static int setup(fdc_block *b) {
   if (gm1_require_positive(b, P_GM1, GM1_CBAR) != 0) return -1;
-  if (!(b->p[P_GAMMA].v[0] > 1))
-    return fdc_block_fail(b, "parameter 'gamma' must be greater than 1, got %g",
-                          b->p[P_GAMMA].v[0]);
-  return 0;
+  return param_require_above(b, P_GAMMA, 1);
 }
 
 static void output(fdc_block *b, double t) {

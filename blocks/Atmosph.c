@@ -32,6 +32,7 @@
 
 #include "fdc/block.h"
 #include "isa.h"
+#include "param.h"
 #include "signals.h"
 
 enum { P_T0, P_LAMBDA, P_P0, P_R, P_G0, P_REARTH, P_BETA_S, P_S };
@@ -61,9 +62,7 @@ static double par(const fdc_block *b, int k) { return b->p[k].v[0]; }
 static int setup(fdc_block *b) {
   static const int positive[] = {P_T0, P_P0, P_R, P_G0, P_REARTH, P_BETA_S};
   for (int i = 0; i < (int)(sizeof positive / sizeof positive[0]); i++)
-    if (!(par(b, positive[i]) > 0))
-      return fdc_block_fail(b, "parameter '%s' must be positive, got %g",
-                            params[positive[i]].name, par(b, positive[i]));
+    if (param_require_above(b, positive[i], 0) != 0) return -1;
   if (par(b, P_LAMBDA) == 0)
     return fdc_block_fail(b, "parameter 'lambda' must be nonzero: the troposphere "
                              "pressure formula divides by it");

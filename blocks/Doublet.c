@@ -20,6 +20,7 @@
 #include <stddef.h>
 
 #include "fdc/block.h"
+#include "param.h"
 
 enum { P_START, P_WIDTH, P_AMPLITUDE };
 
@@ -33,11 +34,7 @@ static const fdc_param_spec params[] = {
     {"amplitude", FDC_NUMBER, 1, 1, "1", "", "height of the halves"},
 };
 
-static int setup(fdc_block *b) {
-  if (!(b->p[P_WIDTH].v[0] > 0))
-    return fdc_block_fail(b, "width must be positive, got %g", b->p[P_WIDTH].v[0]);
-  return 0;
-}
+static int setup(fdc_block *b) { return param_require_above(b, P_WIDTH, 0); }
 
 /* The edges, computed in one place so that output compares the segment
    start against exactly the times next_event handed to the solver. */

@@ -32,6 +32,7 @@
 
 #include "fdc/block.h"
 #include "isa.h"
+#include "param.h"
 #include "signals.h"
 
 enum { P_ALPHA0, P_G0 };
@@ -52,11 +53,7 @@ static const fdc_param_spec params[] = {
     ISA_G0_PARAM_SPEC("unit of fpa"),
 };
 
-static int setup(fdc_block *b) {
-  double g0 = b->p[P_G0].v[0];
-  if (!(g0 > 0.0)) return fdc_block_fail(b, "g0 must be positive, got %g", g0);
-  return 0;
-}
+static int setup(fdc_block *b) { return param_require_above(b, P_G0, 0); }
 
 /* |Hdot| can exceed the speed by a rounding error in a vertical climb; a NaN
    (from a NaN input) is passed on, not hidden. */

@@ -28,6 +28,7 @@
 
 #include "fdc/block.h"
 #include "isa.h"
+#include "param.h"
 #include "signals.h"
 
 enum { P_PCOEF, P_DPTCOEF, P_RHO0 };
@@ -51,12 +52,7 @@ static const fdc_param_spec params[] = {
     ISA_RHO0_PARAM_SPEC,
 };
 
-static int setup(fdc_block *b) {
-  if (!(b->p[P_RHO0].v[0] > 0))
-    return fdc_block_fail(b, "parameter 'rho0' must be positive, got %g",
-                          b->p[P_RHO0].v[0]);
-  return 0;
-}
+static int setup(fdc_block *b) { return param_require_above(b, P_RHO0, 0); }
 
 static void output(fdc_block *b, double t) {
   (void)t;

@@ -19,6 +19,7 @@
 #include <stddef.h>
 
 #include "fdc/block.h"
+#include "param.h"
 
 enum { P_START, P_WIDTH, P_AMPLITUDE, P_BASE };
 
@@ -33,11 +34,7 @@ static const fdc_param_spec params[] = {
     {"base", FDC_NUMBER, 1, 1, "0", "", "value outside the pulse"},
 };
 
-static int setup(fdc_block *b) {
-  if (!(b->p[P_WIDTH].v[0] > 0))
-    return fdc_block_fail(b, "width must be positive, got %g", b->p[P_WIDTH].v[0]);
-  return 0;
-}
+static int setup(fdc_block *b) { return param_require_above(b, P_WIDTH, 0); }
 
 /* Output and next_event must compute the trailing edge identically, so the
    segment the solver starts there compares equal to it. */
