@@ -29,7 +29,6 @@
 #include <string.h>
 
 #include "fdc/block.h"
-#include "instance.h"
 
 enum { P_FILE };
 

@@ -5,7 +5,6 @@
 #define FDC_BLOCKS_WIDTHS_H
 
 #include "fdc/block.h"
-#include "instance.h"
 
 /*
  * Checks w (one integer from 1 to FDC_MAX_WIDTH per port, at most

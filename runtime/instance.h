@@ -11,8 +11,8 @@
 
 /* Most states one block may declare (a guard against absurd parameters). */
 #define FDC_MAX_BLOCK_STATES 100000
-/* Widest port a block may declare or be given. */
-#define FDC_MAX_WIDTH 100000
+/* The widest port, FDC_MAX_WIDTH, is in fdc/block.h: blocks check
+   their parameters against it too. */
 
 /* Clears b and fills in what the type's static description says. */
 void fdc_block_begin(fdc_block *b, const fdc_block_type *type, const char *path);

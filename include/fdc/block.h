@@ -44,6 +44,8 @@ extern "C" {
 
 /* Most ports a block may have on either side. */
 #define FDC_MAX_PORTS 32
+/* Widest port a block may declare or be given. */
+#define FDC_MAX_WIDTH 100000
 
 /* Input width: take whatever width the driver has. */
 #define FDC_WIDTH_ANY (-1)
