@@ -29,6 +29,7 @@
 #include <string.h>
 
 #include "fdc/block.h"
+#include "interval.h"
 
 enum { P_FILE };
 
@@ -210,14 +211,8 @@ static void output(fdc_block *b, double t) {
     memcpy(y, v + (size_t)(n - 1) * c + 1, (size_t)(c - 1) * sizeof *y);
     return;
   }
-  int lo = 0, hi = n - 1; /* v[lo] <= t < v[hi], in time */
-  while (hi - lo > 1) {
-    int mid = lo + (hi - lo) / 2;
-    if (v[(size_t)mid * c] <= t)
-      lo = mid;
-    else
-      hi = mid;
-  }
+  /* The rows around t: the time column is every c-th value, from v[0]. */
+  int lo = interval_find(v, (size_t)c, n, t), hi = lo + 1;
   const double *a = v + (size_t)lo * c, *z = v + (size_t)hi * c;
   double s = (t - a[0]) / (z[0] - a[0]);
   for (int k = 1; k < c; k++)

@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "fdc/block.h"
+#include "interval.h"
 
 enum { P_X, P_Y, P_EXTRAPOLATE };
 
@@ -60,15 +61,8 @@ static double lookup(const double *x, const double *y, int n, int linear, double
     if (u <= x[0]) return y[0];
     if (u >= x[n - 1]) return y[n - 1];
   }
-  /* Interval i with x[i] <= u < x[i+1]; the end intervals extend outward. */
-  int lo = 0, hi = n - 1;
-  while (hi - lo > 1) {
-    int mid = lo + (hi - lo) / 2;
-    if (x[mid] <= u)
-      lo = mid;
-    else
-      hi = mid;
-  }
+  /* The end intervals extend outward, which is the "linear" extrapolation. */
+  int lo = interval_find(x, 1, n, u), hi = lo + 1;
   return y[lo] + (y[hi] - y[lo]) * (u - x[lo]) / (x[hi] - x[lo]);
 }
 
