@@ -164,8 +164,8 @@ static void test_trim_holds_for_60_s(void **state) {
   (void)state;
   fdc_model *m = mu_load("diagrams/beaver.xml", NULL);
   assert_near(m->exp.stop, 60.0, 0.0);
-  mu_record r;
-  mu_record_init(&r, m, (const char *const[]){"beaver.x.V", "beaver.x.H", NULL});
+  rt_record r;
+  rt_record_signals(&r, m, (const char *const[]){"beaver.x.V", "beaver.x.H", NULL});
   mu_run(m, &r);
   assert_int_equal(r.rows, 601);
   double dv = 0, dh = 0;
@@ -175,7 +175,7 @@ static void test_trim_holds_for_60_s(void **state) {
   }
   if (dv > 0.01 || dh > 0.5)
     fail_msg("max |V - 35| = %g m/s, max |H - 609.6| = %g m", dv, dh);
-  mu_record_free(&r);
+  rt_record_free(&r);
   fdc_model_free(m);
 }
 
@@ -191,8 +191,8 @@ static void test_xfix_holds_V_through_an_elevator_step(void **state) {
       mu_load("diagrams/examples/elevator_step.xml",
               (const char *const[]){"beaver.xfix", "0 1 1 1 1 1 1 1 1 1 1 1", NULL});
   m->exp.stop = 10;
-  mu_record r;
-  mu_record_init(&r, m, refs);
+  rt_record r;
+  rt_record_signals(&r, m, refs);
   mu_run(m, &r);
   for (int k = 0; k < r.rows; k++) {
     if (r.v[3 * k] != 35.0)
@@ -200,17 +200,17 @@ static void test_xfix_holds_V_through_an_elevator_step(void **state) {
     if (r.v[3 * k + 2] != 0.0) fail_msg("Vdot = %g at t = %g", r.v[3 * k + 2], r.t[k]);
   }
   /* The step pitched the nose up by more than a degree. */
-  assert_true(mu_at(&r, 1, 10.0) - 0.218893146 > 0.0175);
-  mu_record_free(&r);
+  assert_true(rt_at_time(&r, 10.0, 1) - 0.218893146 > 0.0175);
+  rt_record_free(&r);
   fdc_model_free(m);
 
   /* The same run with every state free loses speed. */
   m = mu_load("diagrams/examples/elevator_step.xml", NULL);
   m->exp.stop = 10;
-  mu_record_init(&r, m, refs);
+  rt_record_signals(&r, m, refs);
   mu_run(m, &r);
-  assert_true(35.0 - mu_at(&r, 0, 5.0) > 0.5);
-  mu_record_free(&r);
+  assert_true(35.0 - rt_at_time(&r, 5.0, 0) > 0.5);
+  rt_record_free(&r);
   fdc_model_free(m);
 }
 

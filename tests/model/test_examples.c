@@ -10,9 +10,9 @@
 #include "model_util.h"
 
 /* Loads and runs it; the record holds the signals named (NULL: none). */
-static void fly(const char *rel, const char *const *refs, mu_record *r) {
+static void fly(const char *rel, const char *const *refs, rt_record *r) {
   fdc_model *m = mu_load(rel, NULL);
-  mu_record_init(r, m, refs ? refs : (const char *const[]){NULL});
+  rt_record_signals(r, m, refs ? refs : (const char *const[]){NULL});
   mu_run(m, r);
   fdc_model_free(m);
 }
@@ -30,15 +30,15 @@ static void test_every_example_flies(void **state) {
     char rel[512];
     snprintf(rel, sizeof rel, "diagrams/examples/%s", e->d_name);
     fdc_model *m = mu_load(rel, NULL);
-    mu_record r;
-    mu_record_init(&r, m, (const char *const[]){NULL});
+    rt_record r;
+    rt_record_signals(&r, m, (const char *const[]){NULL});
     mu_run(m, &r);
     /* Every output time from start to stop, every logged value finite. */
     assert_int_equal(r.rows,
                      (int)floor((m->exp.stop - m->exp.start) / m->exp.dt_out + 0.5) + 1);
     for (int k = 0; k < m->nsig; k++)
       if (!isfinite(m->sig[k])) fail_msg("%s: a signal is %g at the end", rel, m->sig[k]);
-    mu_record_free(&r);
+    rt_record_free(&r);
     fdc_model_free(m);
     n++;
   }
@@ -49,60 +49,61 @@ static void test_every_example_flies(void **state) {
 /* Elevator up (de more negative): Cmde < 0, the nose rises. */
 static void test_elevator_step_pitches_up(void **state) {
   (void)state;
-  mu_record r;
+  rt_record r;
   fly("diagrams/examples/elevator_step.xml",
       (const char *const[]){"beaver.x.q", "beaver.x.theta", "beaver.x.V", NULL}, &r);
-  assert_near(mu_at(&r, 0, 0.5), 0.0, 1e-6); /* trimmed until the step */
-  assert_true(mu_at(&r, 0, 1.5) > 0.01);
-  assert_true(mu_at(&r, 1, 3.0) > 0.218893146 + 0.01);
-  assert_true(mu_at(&r, 2, 5.0) < 35.0 - 0.5); /* and trades speed for it */
-  mu_record_free(&r);
+  assert_near(rt_at_time(&r, 0.5, 0), 0.0, 1e-6); /* trimmed until the step */
+  assert_true(rt_at_time(&r, 1.5, 0) > 0.01);
+  assert_true(rt_at_time(&r, 3.0, 1) > 0.218893146 + 0.01);
+  assert_true(rt_at_time(&r, 5.0, 2) < 35.0 - 0.5); /* and trades speed for it */
+  rt_record_free(&r);
 }
 
 /* Aileron doublet: Clda < 0, so +da rolls left first. */
 static void test_aileron_doublet_rolls_left_first(void **state) {
   (void)state;
-  mu_record r;
+  rt_record r;
   fly("diagrams/examples/aileron_doublet.xml", (const char *const[]){"beaver.x.p", NULL},
       &r);
-  assert_true(mu_at(&r, 0, 1.5) < -0.01);
-  mu_record_free(&r);
+  assert_true(rt_at_time(&r, 1.5, 0) < -0.01);
+  rt_record_free(&r);
 }
 
 /* Rudder doublet: Cndr < 0, so +dr yaws left first. */
 static void test_rudder_doublet_yaws_left_first(void **state) {
   (void)state;
-  mu_record r;
+  rt_record r;
   fly("diagrams/examples/rudder_doublet.xml",
       (const char *const[]){"beaver.x.r", "beaver.x.beta", NULL}, &r);
-  assert_true(mu_at(&r, 0, 1.5) < -0.01);
-  assert_true(mu_at(&r, 1, 1.5) > -0.0225956102 + 0.003);
-  mu_record_free(&r);
+  assert_true(rt_at_time(&r, 1.5, 0) < -0.01);
+  assert_true(rt_at_time(&r, 1.5, 1) > -0.0225956102 + 0.003);
+  rt_record_free(&r);
 }
 
 /* Flaps down: more lift (CZdf < 0) and nose up (Cmdf > 0), it balloons. */
 static void test_flap_step_balloons(void **state) {
   (void)state;
-  mu_record r;
+  rt_record r;
   fly("diagrams/examples/flap_step.xml",
       (const char *const[]){"beaver.x.q", "beaver.x.H", NULL}, &r);
-  assert_true(mu_at(&r, 0, 1.5) > 0.01);
-  assert_true(mu_at(&r, 1, 5.0) > 609.6 + 3);
-  mu_record_free(&r);
+  assert_true(rt_at_time(&r, 1.5, 0) > 0.01);
+  assert_true(rt_at_time(&r, 5.0, 1) > 609.6 + 3);
+  rt_record_free(&r);
 }
 
 /* More manifold pressure: more power, the aircraft climbs. */
 static void test_power_step_climbs(void **state) {
   (void)state;
-  mu_record r;
+  rt_record r;
   fly("diagrams/examples/power_step.xml",
       (const char *const[]){"beaver.x.H", "beaver.ypow.P", NULL}, &r);
   /* Power: dP/dpz = c1 c3 (n + c5) = 0.7355 * 0.00412 * 3810 = 11.545 kW
      per inch Hg, so the 3 inch step adds 34.64 kW (P does not depend on V,
      and rho hardly changes in 0.2 s). */
-  assert_near(mu_at(&r, 1, 1.1) - mu_at(&r, 1, 0.9), 3 * 0.7355 * 0.00412 * 3810, 0.01);
-  assert_true(mu_at(&r, 0, 60.0) > 609.6 + 10);
-  mu_record_free(&r);
+  assert_near(rt_at_time(&r, 1.1, 1) - rt_at_time(&r, 0.9, 1),
+              3 * 0.7355 * 0.00412 * 3810, 0.01);
+  assert_true(rt_at_time(&r, 60.0, 0) > 609.6 + 10);
+  rt_record_free(&r);
 }
 
 /*
@@ -114,19 +115,19 @@ static void test_power_step_climbs(void **state) {
  */
 static void test_constant_wind_slows_the_ground_speed(void **state) {
   (void)state;
-  mu_record r;
+  rt_record r;
   fly("diagrams/examples/constant_wind.xml",
       (const char *const[]){"beaver.xdot.xedot", "beaver.xdot.Hdot", "beaver.x.V", NULL},
       &r);
-  assert_near(mu_at(&r, 0, 0.0), 35 * cos(-0.0225956102) - 5, 1e-8);
-  assert_near(mu_at(&r, 1, 0.0), 0.0, 1e-8);
+  assert_near(rt_at_time(&r, 0.0, 0), 35 * cos(-0.0225956102) - 5, 1e-8);
+  assert_near(rt_at_time(&r, 0.0, 1), 0.0, 1e-8);
   for (int k = 0; k < r.rows; k++)
     assert_near(r.v[3 * k + 2], 35.0, 0.01);
-  mu_record_free(&r);
+  rt_record_free(&r);
   /* The same in still air, for comparison. */
   fly("diagrams/beaver.xml", (const char *const[]){"beaver.xdot.xedot", NULL}, &r);
-  assert_near(mu_at(&r, 0, 0.0), 35 * cos(-0.0225956102), 1e-8);
-  mu_record_free(&r);
+  assert_near(rt_at_time(&r, 0.0, 0), 35 * cos(-0.0225956102), 1e-8);
+  rt_record_free(&r);
 }
 
 /*
@@ -142,17 +143,17 @@ static void test_hierarchy_matches_the_closed_form(void **state) {
   assert_int_equal(m->nblocks, 5);
   assert_int_equal(m->nx, 2);
   assert_non_null(fdc_model_find_block(m, "osc.force.spring"));
-  mu_record r;
-  mu_record_init(&r, m, (const char *const[]){"osc.x", "osc.v", NULL});
+  rt_record r;
+  rt_record_signals(&r, m, (const char *const[]){"osc.x", "osc.v", NULL});
   mu_run(m, &r);
-  assert_near(mu_at(&r, 0, 20.0), -0.0076640458287025159, 1e-8);
-  assert_near(mu_at(&r, 1, 20.0), -0.031772590121624533, 1e-8);
+  assert_near(rt_at_time(&r, 20.0, 0), -0.0076640458287025159, 1e-8);
+  assert_near(rt_at_time(&r, 20.0, 1), -0.031772590121624533, 1e-8);
   for (int k = 0; k < r.rows; k++) {
     double t = r.t[k], wd = 2 * sqrt(0.99);
     double x = exp(-0.2 * t) * (cos(wd * t) + 0.2 / wd * sin(wd * t));
     assert_near(r.v[2 * k], x, 1e-8);
   }
-  mu_record_free(&r);
+  rt_record_free(&r);
   fdc_model_free(m);
 }
 

@@ -1,7 +1,8 @@
 /*
  * analysis_support.h: what the trim and lin tests share: a scratch
- * directory made by the group setup and removed by its teardown, paths in
- * it, and loading a diagram that must load.
+ * directory (rt_common.h's rt_tmpdir) made by the group setup and removed
+ * by its teardown, and paths in it. Diagrams that must load are loaded
+ * with rt_load.
  *
  *   #define SCRATCH_NAME "trim"
  *   #include "analysis_support.h"
@@ -13,6 +14,7 @@
 #include <stdlib.h>
 
 #include "harness.h"
+#include "rt_common.h"
 
 #include "build.h"
 
@@ -29,23 +31,13 @@ static const char *tmp_path(char buf[TMP_PATH_MAX], const char *name) {
 
 static int setup(void **state) {
   (void)state;
-  snprintf(tmpdir, sizeof tmpdir, "/tmp/fdc_test_" SCRATCH_NAME "_XXXXXX");
-  return mkdtemp(tmpdir) ? 0 : -1;
+  rt_tmpdir(SCRATCH_NAME, tmpdir, sizeof tmpdir);
+  return 0;
 }
 
 static int teardown(void **state) {
   (void)state;
-  char cmd[600];
-  snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-  return system(cmd) == 0 ? 0 : -1;
-}
-
-static fdc_model *load(const char *path) {
-  fdc_diag d;
-  fdc_diag_init(&d, stderr);
-  fdc_model *m = fdc_model_load(path, NULL, 0, NULL, &d);
-  if (!m) fail_msg("%s: %s", path, d.first);
-  return m;
+  return rt_rm_rf(tmpdir);
 }
 
 #endif

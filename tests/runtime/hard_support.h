@@ -1,8 +1,9 @@
 /*
  * hard_support.h: small helpers for the untrusted-input tests
- * (test_untrusted_*.c, test_run_endings.c): a private scratch directory,
- * files written into it, a diagram loaded with its first error kept, and
- * fdcrun run as a child process with its output captured.
+ * (test_untrusted_*.c, test_run_endings.c), on top of rt_common.h (whose
+ * rt_tmpdir and rt_rm_rf give them a private scratch directory): files
+ * written into a directory by name, a diagram loaded with its first error
+ * kept, and fdcrun run as a child process with its output captured.
  */
 #ifndef FDC_HARD_SUPPORT_H
 #define FDC_HARD_SUPPORT_H
@@ -26,33 +27,18 @@
 
 #include <cmocka.h>
 
+#include "rt_common.h"
+
 #include "build.h"
 #include "oppoint.h"
-
-/* A fresh directory /tmp/fdc-<name>-XXXXXX (path into buf). */
-static inline const char *hs_tmpdir(const char *name, char *buf, size_t len) {
-  snprintf(buf, len, "/tmp/fdc-%s-XXXXXX", name);
-  assert_non_null(mkdtemp(buf));
-  return buf;
-}
 
 /* Writes text to dir/name (sub-directories must exist); returns the path
    in a static buffer that the next call reuses. */
 static inline const char *hs_write(const char *dir, const char *name, const char *text) {
   static char path[1024];
   snprintf(path, sizeof path, "%s/%s", dir, name);
-  FILE *f = fopen(path, "w");
-  assert_non_null(f);
-  assert_int_equal(fputs(text, f) < 0, 0);
-  assert_int_equal(fclose(f), 0);
+  rt_write_file(path, text);
   return path;
-}
-
-static inline void hs_rm_rf(const char *dir) {
-  char cmd[1200];
-  if (strncmp(dir, "/tmp/fdc-", 9) != 0) return;
-  snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-  if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", dir);
 }
 
 /* Loads and builds dir/name with -I dirs; returns the model (or NULL) and

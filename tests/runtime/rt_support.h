@@ -1,7 +1,8 @@
 /*
- * rt_support.h: small helpers shared by the runtime tests: reading files,
- * running the fdcrun binary with its output captured, scratch directories,
- * and loading a diagram with every diagnostic kept.
+ * rt_support.h: small helpers shared by the runtime tests, on top of
+ * rt_common.h (files, scratch directories, rt_load, the recording sink):
+ * running the fdcrun binary with its output captured, lines of text, and
+ * loading a diagram with every diagnostic kept.
  *
  * Include after harness.h. The tests run with the source tree as their
  * working directory (tests/CMakeLists.txt), so diagram paths are written
@@ -18,28 +19,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "rt_common.h"
+
 #include "build.h"
 #include "diag.h"
-
-/* The whole file as a NUL-terminated string (caller frees), or NULL. */
-static inline char *rt_read_file(const char *path) {
-  FILE *f = fopen(path, "rb");
-  if (!f) return NULL;
-  size_t cap = 4096, n = 0;
-  char *buf = malloc(cap);
-  for (;;) {
-    if (n + 1 >= cap) {
-      cap *= 2;
-      buf = realloc(buf, cap);
-    }
-    size_t got = fread(buf + n, 1, cap - n - 1, f);
-    n += got;
-    if (got == 0) break;
-  }
-  fclose(f);
-  buf[n] = '\0';
-  return buf;
-}
 
 static inline int rt_exists(const char *path) {
   struct stat st;
@@ -47,7 +30,8 @@ static inline int rt_exists(const char *path) {
 }
 
 /* A scratch directory in the build tree for test `name` (made if it is
-   missing); each test removes the files it writes there. */
+   missing); each test removes the files it writes there. Only
+   test_loader.c still uses it; the other tests take rt_tmpdir. */
 static inline const char *rt_scratch(const char *name, char *buf, size_t len) {
   snprintf(buf, len, "%s/tests/scratch", FDC_BINARY_DIR);
   mkdir(buf, 0777);
@@ -154,15 +138,6 @@ static inline const char *rt_load_fails(const char *path, rt_diag *rd) {
   assert_null(m);
   assert_int_equal(rd->d.errors, 1);
   return rt_diag_text(rd);
-}
-
-/* Loads a diagram that must build; prints what went wrong otherwise. */
-static inline fdc_model *rt_load(const char *path, const fdc_build_options *opt) {
-  fdc_diag d;
-  fdc_diag_init(&d, stderr);
-  fdc_model *m = fdc_model_load(path, NULL, 0, opt, &d);
-  if (!m) fprintf(stderr, "rt_load: %s did not build (%d errors)\n", path, d.errors);
-  return m;
 }
 
 #endif

@@ -86,16 +86,13 @@ static int parse_expectation(const char *name, const char *first_line, expectati
   return 1;
 }
 
-/* The first line of a file, at most len - 1 bytes of it. */
+/* The first line of a file, at most len - 1 bytes of it ("" for an empty
+   file); -1 if it cannot be read. */
 static int first_line_of(const char *path, char *buf, size_t len) {
-  FILE *f = fopen(path, "rb");
-  if (!f) return -1;
-  size_t n = 0;
-  int c;
-  while (n + 1 < len && (c = fgetc(f)) != EOF && c != '\n')
-    buf[n++] = (char)c;
-  buf[n] = '\0';
-  fclose(f);
+  char *text = rt_read_file(path);
+  if (!text) return -1;
+  if (rt_line(text, 0, buf, len) != 0) buf[0] = '\0';
+  free(text);
   return 0;
 }
 
@@ -221,7 +218,7 @@ static void test_fdcrun_refuses(void **state) {
       "wrong_root.xml",         "width_mismatch.xml", "no_driver_subsystem_inport.xml",
   };
   char dir[1024], out[1200], args[3000];
-  rt_scratch("bad_corpus", dir, sizeof dir);
+  rt_tmpdir("bad_corpus", dir, sizeof dir);
   snprintf(out, sizeof out, "%s/out.csv", dir);
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
     char path[600], line1[4096], err[300], prefix[700];
@@ -251,24 +248,23 @@ static void test_fdcrun_refuses(void **state) {
     assert_int_equal(strncmp(r.err, prefix, strlen(prefix)), 0);
     rt_run_free(&r);
   }
+  rt_rm_rf(dir);
 }
 
 /* A file of zero bytes cannot carry an expect comment: made here. */
 static void test_empty_file(void **state) {
   (void)state;
   char dir[1024], path[1200];
-  rt_scratch("bad_corpus_empty", dir, sizeof dir);
+  rt_tmpdir("bad_corpus_empty", dir, sizeof dir);
   snprintf(path, sizeof path, "%s/empty.xml", dir);
-  FILE *f = fopen(path, "w");
-  assert_non_null(f);
-  fclose(f);
+  rt_write_file(path, "");
   fdc_diag d;
   fdc_diag_init(&d, NULL);
   assert_null(fdc_model_load(path, NULL, 0, NULL, &d));
   char want[1300];
   snprintf(want, sizeof want, "%s:1: error: Document is empty", path);
   assert_string_equal(d.first, want);
-  remove(path);
+  rt_rm_rf(dir);
 }
 
 static void test_missing_file(void **state) {

@@ -43,7 +43,6 @@ static void assert_values(const double *got, const double *want, int n) {
 static void test_free_xfix_passes_through(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "pass_through.xml", NULL);
-  assert_non_null(m);
   assert_false(called(m, "fix"));
   assert_true(output_of(m, "fix")->data == output_of(m, "c")->data);
 
@@ -61,7 +60,6 @@ static void test_free_xfix_passes_through(void **state) {
 static void test_pass_through_follows_its_input(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "pass_through.xml", NULL);
-  assert_non_null(m);
   double *slot;
   char err[300];
   assert_int_equal(fdc_input_slot(m, "c.y[2]", &slot, err, sizeof err), 0);
@@ -78,7 +76,6 @@ static void test_pass_through_follows_its_input(void **state) {
 static void test_fixed_state_zeroed(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "xfix_fixed.xml", NULL);
-  assert_non_null(m);
   assert_true(called(m, "fix"));
   const double x[3] = {1, 2, 3}, want[3] = {1, 0, 3};
   double dx[3] = {9, 9, 9};
@@ -96,7 +93,6 @@ static void test_fixed_state_zeroed(void **state) {
 static void test_integrator_copies(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "pass_through.xml", NULL);
-  assert_non_null(m);
   assert_false(called(m, "i"));
   const double a[3] = {10, 20, 30}, b[3] = {-1.5, 0.25, 1e6};
   const double twice_a[3] = {20, 40, 60}, twice_b[3] = {-3, 0.5, 2e6};
@@ -117,7 +113,7 @@ static void test_integrator_copies(void **state) {
 static void test_run_ramps(void **state) {
   (void)state;
   char dir[1024], args[3000];
-  rt_scratch("evaluation", dir, sizeof dir);
+  rt_tmpdir("evaluation", dir, sizeof dir);
   snprintf(args, sizeof args, DIAGRAMS "xfix_fixed.xml -o '%s/fixed.csv'", dir);
   rt_run_result r = rt_fdcrun(dir, args);
   assert_int_equal(r.status, 0);
@@ -137,7 +133,7 @@ static void test_run_ramps(void **state) {
   assert_true(x2 == 20.0);
   assert_near(x3, 30 + 3 * 2.0, 1e-12);
   free(csv);
-  remove(path);
+  rt_rm_rf(dir);
 }
 
 /* The xfix that fixes a state is the integrator input's one writer: it
@@ -146,7 +142,6 @@ static void test_run_ramps(void **state) {
 static void test_sole_writer_writes_into_dx(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "xfix_fixed.xml", NULL);
-  assert_non_null(m);
   assert_int_equal(m->nwriters, 1);
   assert_int_equal(m->nderivative_ins, 0);
   fdc_model_block *fix = fdc_model_find_block(m, "fix");
@@ -165,7 +160,6 @@ static void test_sole_writer_writes_into_dx(void **state) {
 static void test_sole_writer_beside_a_derivative_call(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "sole_writer_statespace.xml", NULL);
-  assert_non_null(m);
   fdc_model_block *g = fdc_model_find_block(m, "g");
   assert_int_equal(m->nwriters, 1);
   assert_int_equal(m->nderivative_ins, 0);
@@ -190,7 +184,6 @@ static void test_sole_writer_beside_a_derivative_call(void **state) {
 static void test_rates_read_twice_are_copied(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "rate_read_twice.xml", NULL);
-  assert_non_null(m);
   assert_int_equal(m->nderivative_ins, 3);
   assert_int_equal(m->nwriters, 0);
   int i = fdc_model_find_block(m, "i")->x_offset,

@@ -24,13 +24,6 @@
 #include "opvars.h"
 #include "trim.h"
 
-static void write_file(const char *path, const char *text) {
-  FILE *f = fopen(path, "w");
-  assert_non_null(f);
-  fputs(text, f);
-  fclose(f);
-}
-
 /* A 3-state, 2-input, 2-output system with feedthrough; x0 and u are off
    zero so that nothing depends on linearising at the origin. */
 static const double Ass[3][3] = {{-1, 0.5, 0}, {0.25, -2, 1}, {0, -0.75, -0.3}};
@@ -74,8 +67,8 @@ static void test_state_space_matrices(void **state) {
   (void)state;
   char path[TMP_PATH_MAX];
   tmp_path(path, "ss.xml");
-  write_file(path, ss_diagram);
-  fdc_model *m = load(path);
+  rt_write_file(path, ss_diagram);
+  fdc_model *m = rt_load(path, NULL);
   fdc_flight fl;
   char err[600];
   assert_int_equal(fdc_flight_find(m, NULL, &fl, err, sizeof err), 0);
@@ -162,7 +155,7 @@ static void test_state_space_command(void **state) {
   tmp_path(script, "lin.m");
   tmp_path(prefix, "ss");
   tmp_path(out, "lin.out");
-  write_file(path, ss_diagram);
+  rt_write_file(path, ss_diagram);
   char cmd[4096];
   snprintf(cmd, sizeof cmd, "%s lin %s --outputs ss.y -o %s --txt %s > %s", FDCRUN, path,
            script, prefix, out);
@@ -185,17 +178,14 @@ static void test_state_space_command(void **state) {
     for (int j = 0; j < 2; j++)
       assert_near(v[i * 2 + j], Dss[i][j], 1e-8);
   /* The Octave script names everything. */
-  FILE *f = fopen(script, "r");
-  assert_non_null(f);
-  char text[8192];
-  size_t n = fread(text, 1, sizeof text - 1, f);
-  text[n] = '\0';
-  fclose(f);
+  char *text = rt_read_file(script);
+  assert_non_null(text);
   assert_non_null(strstr(text, "state_names = {'ss.x[1]'; 'ss.x[2]'; 'ss.x[3]'};"));
   assert_non_null(strstr(text, "input_names = {'u.y[1]'; 'u.y[2]'};"));
   assert_non_null(strstr(text, "output_names = {'ss.y[1]'; 'ss.y[2]'};"));
   assert_non_null(strstr(text, "A = [\n"));
   assert_non_null(strstr(text, "D = [\n"));
+  free(text);
   /* -o must be an Octave script; the diagram is the one that just worked. */
   char err[TMP_PATH_MAX];
   tmp_path(err, "lin.err");
@@ -203,12 +193,10 @@ static void test_state_space_command(void **state) {
            tmp_path(txt, "lin.txt"), err);
   int rc = system(cmd);
   assert_true(WIFEXITED(rc) && WEXITSTATUS(rc) == FDC_ERR_USAGE);
-  f = fopen(err, "r");
-  assert_non_null(f);
-  n = fread(text, 1, sizeof text - 1, f);
-  text[n] = '\0';
-  fclose(f);
+  text = rt_read_file(err);
+  assert_non_null(text);
   assert_non_null(strstr(text, "needs a name ending in .m"));
+  free(text);
   assert_int_equal(access(txt, F_OK), -1);
 }
 
@@ -219,17 +207,18 @@ static void test_output_names(void **state) {
   (void)state;
   char path[TMP_PATH_MAX];
   tmp_path(path, "two.xml");
-  write_file(path, "<diagram name=\"two\">\n"
-                   "  <block type=\"Constant\" name=\"u\"><param "
-                   "name=\"value\">1</param></block>\n"
-                   "  <block type=\"StateSpace\" name=\"a\"><param name=\"A\">-1</param>"
-                   "<param name=\"B\">1</param><param name=\"C\">1</param></block>\n"
-                   "  <block type=\"StateSpace\" name=\"b\"><param name=\"A\">-2</param>"
-                   "<param name=\"B\">1</param><param name=\"C\">1</param></block>\n"
-                   "  <connect from=\"u.y\" to=\"a.u\"/>\n"
-                   "  <connect from=\"u.y\" to=\"b.u\"/>\n"
-                   "</diagram>\n");
-  fdc_model *m = load(path);
+  rt_write_file(path,
+                "<diagram name=\"two\">\n"
+                "  <block type=\"Constant\" name=\"u\"><param "
+                "name=\"value\">1</param></block>\n"
+                "  <block type=\"StateSpace\" name=\"a\"><param name=\"A\">-1</param>"
+                "<param name=\"B\">1</param><param name=\"C\">1</param></block>\n"
+                "  <block type=\"StateSpace\" name=\"b\"><param name=\"A\">-2</param>"
+                "<param name=\"B\">1</param><param name=\"C\">1</param></block>\n"
+                "  <connect from=\"u.y\" to=\"a.u\"/>\n"
+                "  <connect from=\"u.y\" to=\"b.u\"/>\n"
+                "</diagram>\n");
+  fdc_model *m = rt_load(path, NULL);
   fdc_flight fl;
   char err[600];
   assert_int_equal(fdc_flight_find(m, NULL, &fl, err, sizeof err), 0);
@@ -257,7 +246,7 @@ static void test_modes_closed_form(void **state) {
   (void)state;
   char path[TMP_PATH_MAX];
   tmp_path(path, "osc.xml");
-  write_file(
+  rt_write_file(
       path,
       "<diagram name=\"oscillator\">\n"
       "  <block type=\"Constant\" name=\"u\"><param name=\"value\">0</param></block>\n"
@@ -268,7 +257,7 @@ static void test_modes_closed_form(void **state) {
       "  </block>\n"
       "  <connect from=\"u.y\" to=\"ss.u\"/>\n"
       "</diagram>\n");
-  fdc_model *m = load(path);
+  fdc_model *m = rt_load(path, NULL);
   int states[3] = {0, 1, 2};
   fdc_input_list in = {0};
   assert_int_equal(fdc_top_inputs(m, &in), 0);
@@ -313,7 +302,7 @@ static const fdc_mode *named(const fdc_mode *md, int n, const char *name) {
 /* The Beaver at FDC 1.4's published trim (35 m/s, 609.6 m). */
 static void test_beaver_modes(void **state) {
   (void)state;
-  fdc_model *m = load(FDC_SOURCE_DIR "/diagrams/beaver.xml");
+  fdc_model *m = rt_load(FDC_SOURCE_DIR "/diagrams/beaver.xml", NULL);
   fdc_trim_spec spec;
   fdc_trim_spec_init(&spec);
   spec.V = 35, spec.has_V = 1;
@@ -438,16 +427,13 @@ static void test_beaver_command(void **state) {
       ">/dev/null && %s lin diagrams/beaver.xml --init %s --long --inputs de,pz > %s",
       FDC_SOURCE_DIR, FDCRUN, op, FDCRUN, op, out);
   assert_int_equal(system(cmd), 0);
-  FILE *f = fopen(out, "r");
-  assert_non_null(f);
-  char text[8192];
-  size_t n = fread(text, 1, sizeof text - 1, f);
-  text[n] = '\0';
-  fclose(f);
+  char *text = rt_read_file(out);
+  assert_non_null(text);
   assert_non_null(strstr(text, "short period"));
   assert_non_null(strstr(text, "phugoid"));
   assert_non_null(strstr(text, "inputs: uaero.y.de uprop.y.pz"));
   assert_null(strstr(text, "not a steady state"));
+  free(text);
   /* The logged signals as outputs (--log replaces the diagram's log). */
   snprintf(
       cmd, sizeof cmd,
@@ -460,7 +446,7 @@ static void test_beaver_command(void **state) {
   assert_true(c[1] < -0.99 &&
               c[3] > 0.99); /* dgamma/dalpha, dgamma/dtheta: -+cos(beta) */
   int named_row = 0;
-  f = fopen(c_txt, "r");
+  FILE *f = fopen(c_txt, "r");
   assert_non_null(f);
   char line[512];
   while (fgets(line, sizeof line, f))
@@ -473,11 +459,10 @@ static void test_beaver_command(void **state) {
            FDC_SOURCE_DIR, FDCRUN, err);
   int rc = system(cmd);
   assert_true(WIFEXITED(rc) && WEXITSTATUS(rc) == FDC_ERR_USAGE);
-  f = fopen(err, "r");
-  n = fread(text, 1, sizeof text - 1, f);
-  text[n] = '\0';
-  fclose(f);
+  text = rt_read_file(err);
+  assert_non_null(text);
   assert_non_null(strstr(text, "gamma"));
+  free(text);
 }
 
 int main(void) {

@@ -16,56 +16,10 @@
 
 #define DIAGRAMS "tests/runtime/diagrams/"
 
-/* ---- a sink that keeps every row ------------------------------------- */
-
-typedef struct rows {
-  int n, cap, width; /* width: logged columns after time */
-  double *t;
-  double *v; /* n rows of width values */
-} rows;
-
-static int rows_begin(void *ctx, const fdc_model *m) {
-  rows *r = ctx;
-  r->width = 0;
-  for (int i = 0; i < m->nlog; i++)
-    r->width += m->log[i].element < 0 ? m->signals[m->log[i].signal].width : 1;
-  return 0;
-}
-
-static int rows_row(void *ctx, const fdc_model *m, double t) {
-  rows *r = ctx;
-  if (r->n == r->cap) {
-    r->cap = r->cap ? 2 * r->cap : 64;
-    r->t = realloc(r->t, (size_t)r->cap * sizeof *r->t);
-    r->v = realloc(r->v, (size_t)r->cap * (size_t)(r->width + 1) * sizeof *r->v);
-  }
-  r->t[r->n] = t;
-  double *v = r->v + (size_t)r->n * (size_t)r->width;
-  int k = 0;
-  for (int i = 0; i < m->nlog; i++) {
-    const fdc_signal *s = &m->signals[m->log[i].signal];
-    int first = m->log[i].element < 0 ? 0 : m->log[i].element;
-    int last = m->log[i].element < 0 ? s->width : m->log[i].element + 1;
-    for (int e = first; e < last; e++)
-      v[k++] = s->data[e];
-  }
-  r->n++;
-  return 0;
-}
-
-static double at(const rows *r, int row, int col) {
-  return r->v[(size_t)row * (size_t)r->width + (size_t)col];
-}
-
-static void rows_free(rows *r) {
-  free(r->t);
-  free(r->v);
-  memset(r, 0, sizeof *r);
-}
-
-static int run(fdc_model *m, rows *r, fdc_run_result *res) {
-  memset(r, 0, sizeof *r);
-  fdc_sink sink = {rows_begin, rows_row, r};
+/* Runs m with every logged column recorded into r (rt_common.h). */
+static int run(fdc_model *m, rt_record *r, fdc_run_result *res) {
+  rt_record_log(r, m);
+  fdc_sink sink = {NULL, rt_record_row, r};
   return fdc_simulate(m, NULL, &sink, NULL, res);
 }
 
@@ -81,24 +35,24 @@ static void oscillator_exact(double t, double *x, double *v) {
 
 /* Every row of a 0..20 s run at dt-out 0.1 agrees with the closed form. */
 static void check_oscillator(fdc_model *m, double tol, fdc_run_result *res) {
-  rows r;
+  rt_record r;
   assert_int_equal(run(m, &r, res), FDC_OK);
   assert_int_equal(res->exit_code, 0);
-  assert_int_equal(r.width, 2); /* pos.y, vel.y */
-  assert_int_equal(r.n, 201);
+  assert_int_equal(r.nvars, 2); /* pos.y, vel.y */
+  assert_int_equal(r.rows, 201);
   double worst = 0.0;
-  for (int i = 0; i < r.n; i++) {
+  for (int i = 0; i < r.rows; i++) {
     /* Output times are start + k dt-out, by product. */
     assert_near(r.t[i], i == 200 ? 20.0 : 0.1 * i, 0.0);
     double x, v;
     oscillator_exact(r.t[i], &x, &v);
-    assert_near(at(&r, i, 0), x, tol);
-    assert_near(at(&r, i, 1), v, tol);
-    if (fabs(at(&r, i, 0) - x) > worst) worst = fabs(at(&r, i, 0) - x);
+    assert_near(rt_at(&r, i, 0), x, tol);
+    assert_near(rt_at(&r, i, 1), v, tol);
+    if (fabs(rt_at(&r, i, 0) - x) > worst) worst = fabs(rt_at(&r, i, 0) - x);
   }
   fprintf(stderr, "largest position error %.3g (allowed %.3g), %ld steps\n", worst, tol,
           res->steps);
-  rows_free(&r);
+  rt_record_free(&r);
 }
 
 /* Spot values of the closed form itself (python3, math module):
@@ -117,7 +71,6 @@ static void test_oscillator_closed_form(void **state) {
 static void test_oscillator_adaptive(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "damped_oscillator.xml", NULL);
-  assert_non_null(m);
   assert_int_equal(m->exp.method, FDC_METHOD_ERK);
   assert_near(m->exp.rtol, 1e-11, 0.0);
   fdc_run_result res;
@@ -128,7 +81,6 @@ static void test_oscillator_adaptive(void **state) {
 static void test_oscillator_implicit(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "damped_oscillator.xml", NULL);
-  assert_non_null(m);
   /* What --method implicit --rtol 1e-8 --atol 1e-10 does. The error then
      is about 1e-9; 1e-6 is the looser bound the implicit method is held
      to (with the Newton matrix reused over 20 steps, as ARKODE does by
@@ -152,7 +104,6 @@ static void test_oscillator_implicit(void **state) {
 static void test_oscillator_fixed_step(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "damped_oscillator.xml", NULL);
-  assert_non_null(m);
   m->exp.step = 0.01;
   fdc_run_result res;
   check_oscillator(m, 1e-6, &res);
@@ -170,13 +121,13 @@ static void test_oscillator_fixed_step(void **state) {
  */
 static void check_step(fdc_model *m, const char *what) {
   const double T = 1.234567;
-  rows r;
+  rt_record r;
   fdc_run_result res;
   assert_int_equal(run(m, &r, &res), FDC_OK);
   int at_step = -1;
-  for (int i = 0; i < r.n; i++) {
+  for (int i = 0; i < r.rows; i++) {
     double t = r.t[i];
-    double s = at(&r, i, 0), y = at(&r, i, 1);
+    double s = rt_at(&r, i, 0), y = rt_at(&r, i, 1);
     if (t < T) {
       assert_near(s, 0.0, 0.0);
       assert_near(y, 0.0, 1e-12);
@@ -189,7 +140,7 @@ static void check_step(fdc_model *m, const char *what) {
     }
     if (t == T) at_step = i;
   }
-  rows_free(&r);
+  rt_record_free(&r);
   /* The row at the step time, when it is an output time, shows the step
      already taken (the block switches at t >= time). */
   if (m->exp.dt_out == 0.1234567) {
@@ -205,7 +156,6 @@ static void test_step_exact(void **state) {
   for (int k = 0; k < 2; k++) {
     for (int mode = 0; mode < 3; mode++) {
       fdc_model *m = rt_load(DIAGRAMS "step_ramp.xml", NULL);
-      assert_non_null(m);
       m->exp.dt_out = dts[k];
       if (mode == 1) m->exp.method = FDC_METHOD_IMPLICIT;
       if (mode == 2) m->exp.step = 0.05;
@@ -220,17 +170,16 @@ static void test_step_exact(void **state) {
 static void test_step_row(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "step_ramp.xml", NULL);
-  assert_non_null(m);
-  rows r;
+  rt_record r;
   fdc_run_result res;
   assert_int_equal(run(m, &r, &res), FDC_OK);
   assert_near(r.t[10], 1.234567, 0.0);
-  assert_near(at(&r, 10, 0), 1.0, 0.0);   /* s.y: after the step */
-  assert_near(at(&r, 10, 1), 0.0, 1e-12); /* i.y: nothing integrated yet */
-  assert_near(at(&r, 9, 0), 0.0, 0.0);    /* the row before */
+  assert_near(rt_at(&r, 10, 0), 1.0, 0.0);   /* s.y: after the step */
+  assert_near(rt_at(&r, 10, 1), 0.0, 1e-12); /* i.y: nothing integrated yet */
+  assert_near(rt_at(&r, 9, 0), 0.0, 0.0);    /* the row before */
   /* 11 x 0.1234567 - 1.234567 = 0.1234567 */
-  assert_near(at(&r, 11, 1), 0.1234567, 1e-12);
-  rows_free(&r);
+  assert_near(rt_at(&r, 11, 1), 0.1234567, 1e-12);
+  rt_record_free(&r);
   fdc_model_free(m);
 }
 
@@ -240,17 +189,16 @@ static void test_step_row(void **state) {
 static void test_stateless_rows(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "stateless.xml", NULL);
-  assert_non_null(m);
   assert_int_equal(m->nx, 0);
-  rows r;
+  rt_record r;
   fdc_run_result res;
   assert_int_equal(run(m, &r, &res), FDC_OK);
-  assert_int_equal(r.n, 5);
+  assert_int_equal(r.rows, 5);
   for (int i = 0; i < 5; i++) {
     assert_near(r.t[i], 0.25 * i, 0.0);
-    assert_near(at(&r, i, 0), 0.75 * i, 0.0);
+    assert_near(rt_at(&r, i, 0), 0.75 * i, 0.0);
   }
-  rows_free(&r);
+  rt_record_free(&r);
   fdc_model_free(m);
 }
 
@@ -316,31 +264,29 @@ static void test_algebraic_loop_paths(void **state) {
 static void test_failure_in_process(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "overflow.xml", NULL);
-  assert_non_null(m);
-  rows r;
+  rt_record r;
   fdc_run_result res;
   assert_int_equal(run(m, &r, &res), FDC_ERR_SOLVER);
   assert_int_equal(res.exit_code, FDC_ERR_SOLVER);
-  assert_int_equal(r.n, 6);
+  assert_int_equal(r.rows, 6);
   assert_int_equal(res.rows, 6);
   assert_near(res.t_end, 2.5, 0.0);
   for (int i = 0; i < 6; i++) {
     assert_near(r.t[i], 0.5 * i, 0.0);
-    assert_near(at(&r, i, 0), r.t[i] * r.t[i] / 2, 1e-9);
-    assert_near(at(&r, i, 1), 0.0, 0.0);
+    assert_near(rt_at(&r, i, 0), r.t[i] * r.t[i] / 2, 1e-9);
+    assert_near(rt_at(&r, i, 1), 0.0, 0.0);
   }
   assert_non_null(strstr(res.message, "block 'sq'"));
   assert_non_null(strstr(res.message, "output kept up to t = 2.5"));
-  rows_free(&r);
+  rt_record_free(&r);
   fdc_model_free(m);
 }
 
 static void test_failure_through_fdcrun(void **state) {
   (void)state;
   char dir[1024], csv[1200], args[3000];
-  rt_scratch("numerics_failure", dir, sizeof dir);
+  rt_tmpdir("numerics_failure", dir, sizeof dir);
   snprintf(csv, sizeof csv, "%s/overflow.csv", dir);
-  remove(csv);
   snprintf(args, sizeof args, "'%s' -o '%s'", DIAGRAMS "overflow.xml", csv);
   rt_run_result r = rt_fdcrun(dir, args);
   if (r.status != 4) fprintf(stderr, "stderr: %s\n", r.err);
@@ -374,7 +320,7 @@ static void test_failure_through_fdcrun(void **state) {
   /* Complete rows only: the file ends with a newline. */
   assert_int_equal(text[strlen(text) - 1], '\n');
   free(text);
-  remove(csv);
+  rt_rm_rf(dir);
 }
 
 /* ---- stop conditions ------------------------------------------------------- */
@@ -383,28 +329,27 @@ static void test_failure_through_fdcrun(void **state) {
 static void test_stop_above(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "ramp_stop.xml", NULL);
-  assert_non_null(m);
-  rows r;
+  rt_record r;
   fdc_run_result res;
   assert_int_equal(run(m, &r, &res), FDC_OK);
   assert_int_equal(res.stop_fired, 0);
   assert_int_equal(res.exit_code, 9);
   assert_near(res.t_end, 1.5, 1e-9);
   /* Rows at 0, 0.4, 0.8, 1.2, then the stop row. */
-  assert_int_equal(r.n, 5);
+  assert_int_equal(r.rows, 5);
   assert_near(r.t[4], 1.5, 1e-9);
-  assert_near(at(&r, 4, 0), 4.0, 1e-9);
+  assert_near(rt_at(&r, 4, 0), 4.0, 1e-9);
   for (int i = 0; i < 4; i++)
-    assert_true(at(&r, i, 0) < 4.0);
+    assert_true(rt_at(&r, i, 0) < 4.0);
   assert_non_null(strstr(res.message, "stop condition 'x.y above 4' reached at t = 1.5"));
-  rows_free(&r);
+  rt_record_free(&r);
   fdc_model_free(m);
 }
 
 static void test_stop_exit_code_through_fdcrun(void **state) {
   (void)state;
   char dir[1024], csv[1200], args[3000];
-  rt_scratch("numerics_stop", dir, sizeof dir);
+  rt_tmpdir("numerics_stop", dir, sizeof dir);
   snprintf(csv, sizeof csv, "%s/ramp.csv", dir);
   snprintf(args, sizeof args, "'%s' -o '%s'", DIAGRAMS "ramp_stop.xml", csv);
   rt_run_result r = rt_fdcrun(dir, args);
@@ -430,26 +375,25 @@ static void test_stop_exit_code_through_fdcrun(void **state) {
   assert_non_null(
       strstr(r.err, "stop condition 'pos.y below 0' reached at t = 0.785398163"));
   rt_run_free(&r);
-  remove(csv);
+  rt_rm_rf(dir);
 }
 
 /* cosine_stop.xml: cos 2t falls below 0 first at pi/4 = 0.7853981633974483. */
 static void test_stop_below(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "cosine_stop.xml", NULL);
-  assert_non_null(m);
-  rows r;
+  rt_record r;
   fdc_run_result res;
   assert_int_equal(run(m, &r, &res), FDC_OK);
   assert_int_equal(res.stop_fired, 0);
   assert_int_equal(res.exit_code, 0);
   assert_near(res.t_end, 0.7853981633974483, 1e-8);
-  assert_near(r.t[r.n - 1], 0.7853981633974483, 1e-8);
-  assert_near(at(&r, r.n - 1, 0), 0.0, 1e-8);
+  assert_near(r.t[r.rows - 1], 0.7853981633974483, 1e-8);
+  assert_near(rt_at(&r, r.rows - 1, 0), 0.0, 1e-8);
   /* Rows at 0, 0.25, 0.5, 0.75 before it: cos 1.5 = 0.0707372016677029. */
-  assert_int_equal(r.n, 5);
-  assert_near(at(&r, 3, 0), 0.0707372016677029, 1e-8);
-  rows_free(&r);
+  assert_int_equal(r.rows, 5);
+  assert_near(rt_at(&r, 3, 0), 0.0707372016677029, 1e-8);
+  rt_record_free(&r);
   fdc_model_free(m);
 }
 
@@ -459,10 +403,9 @@ static void test_last_of_many_stops(void **state) {
   (void)state;
   for (int implicit = 0; implicit < 2; implicit++) {
     fdc_model *m = rt_load(DIAGRAMS "many_stops.xml", NULL);
-    assert_non_null(m);
     assert_int_equal(m->nstops, 65);
     if (implicit) m->exp.method = FDC_METHOD_IMPLICIT;
-    rows r;
+    rt_record r;
     fdc_run_result res;
     assert_int_equal(run(m, &r, &res), FDC_OK);
     assert_int_equal(res.stop_fired, 64);
@@ -470,16 +413,17 @@ static void test_last_of_many_stops(void **state) {
     assert_near(res.t_end, 1.5, 1e-8);
     assert_non_null(
         strstr(res.message, "stop condition 'x.y above 4' reached at t = 1.5"));
-    rows_free(&r);
+    rt_record_free(&r);
     fdc_model_free(m);
   }
   char dir[1024], args[3000];
-  rt_scratch("numerics_many_stops", dir, sizeof dir);
+  rt_tmpdir("numerics_many_stops", dir, sizeof dir);
   snprintf(args, sizeof args, "'%s' -o /dev/null", DIAGRAMS "many_stops.xml");
   rt_run_result r = rt_fdcrun(dir, args);
   assert_int_equal(r.status, 7);
   assert_non_null(strstr(r.err, "stop condition 'x.y above 4' reached at t = 1.5"));
   rt_run_free(&r);
+  rt_rm_rf(dir);
 }
 
 /* A condition that already holds at the start ends the run at once, with
@@ -487,16 +431,15 @@ static void test_last_of_many_stops(void **state) {
 static void test_stop_at_start(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "ramp_stop.xml", NULL);
-  assert_non_null(m);
   assert_int_equal(m->nstops, 1);
   m->stops[0].threshold = 0.5; /* x(0) = 1 is above already */
-  rows r;
+  rt_record r;
   fdc_run_result res;
   assert_int_equal(run(m, &r, &res), FDC_OK);
   assert_int_equal(res.exit_code, 9);
-  assert_int_equal(r.n, 1);
+  assert_int_equal(r.rows, 1);
   assert_near(res.t_end, 0.0, 0.0);
-  rows_free(&r);
+  rt_record_free(&r);
   fdc_model_free(m);
 }
 

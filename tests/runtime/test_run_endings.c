@@ -19,7 +19,7 @@ static double time_in(const char *err, const char *after) {
 static void test_solver_failure_keeps_the_rows(void **state) {
   (void)state;
   char dir[256], diagram[512], csv[512];
-  hs_tmpdir("blowup", dir, sizeof dir);
+  rt_tmpdir("blowup", dir, sizeof dir);
   hs_write(
       dir, "d.xml",
       "<diagram name=\"x' = x^2 from x = 1: x = 1/(1 - t)\">\n"
@@ -51,7 +51,7 @@ static void test_solver_failure_keeps_the_rows(void **state) {
     if (t <= 0.9 + 1e-12) assert_true(fabs(x - 1.0 / (1.0 - t)) <= 1e-6 * x);
   }
   fclose(f);
-  hs_rm_rf(dir);
+  rt_rm_rf(dir);
 }
 
 /*
@@ -83,7 +83,7 @@ static const char *const pitching =
 static void check_stop(const char *name, const char *text, int status, const char *what,
                        double t_exact, double value_exact) {
   char dir[256], diagram[512], csv[512];
-  hs_tmpdir(name, dir, sizeof dir);
+  rt_tmpdir(name, dir, sizeof dir);
   hs_write(dir, "d.xml", text);
   snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
   snprintf(csv, sizeof csv, "%s/out.csv", dir);
@@ -101,7 +101,7 @@ static void check_stop(const char *name, const char *text, int status, const cha
   assert_int_equal(rows, (long)(t_exact / 0.3) + 2);
   assert_true(fabs(t_last - t_exact) < 1e-8);
   assert_true(fabs(v_last - value_exact) < 1e-8);
-  hs_rm_rf(dir);
+  rt_rm_rf(dir);
 }
 
 static void test_stop_below_found_exactly(void **state) {
@@ -117,7 +117,7 @@ static void test_stop_above_with_exit_code(void **state) {
 static void test_interrupt_keeps_the_rows(void **state) {
   (void)state;
   char dir[256], diagram[512], csv[512], errpath[512];
-  hs_tmpdir("sigint", dir, sizeof dir);
+  rt_tmpdir("sigint", dir, sizeof dir);
   /* A long run: 10^7 rows, written as they come (at least every 0.1 s). */
   hs_write(
       dir, "d.xml",
@@ -165,24 +165,22 @@ static void test_interrupt_keeps_the_rows(void **state) {
   }
   assert_true(WIFEXITED(status));
   assert_int_equal(WEXITSTATUS(status), 7);
-  char err[4096] = "";
-  FILE *f = fopen(errpath, "r");
-  size_t n = fread(err, 1, sizeof err - 1, f);
-  err[n] = '\0';
-  fclose(f);
+  char *err = rt_read_file(errpath);
+  assert_non_null(err);
   assert_non_null(strstr(err, "fdcrun: interrupted at t = "));
+  free(err);
   double t_last = NAN;
   long rows = hs_check_csv(csv, 0, &t_last, NULL);
   assert_true(rows > 10);
   /* Rows every 0.01 s from 0, none missing. */
   assert_true(fabs(t_last - 0.01 * (double)(rows - 1)) < 1e-9);
-  hs_rm_rf(dir);
+  rt_rm_rf(dir);
 }
 
 static void test_full_disk(void **state) {
   (void)state;
   char dir[256], diagram[512], csv[512];
-  hs_tmpdir("full", dir, sizeof dir);
+  rt_tmpdir("full", dir, sizeof dir);
   hs_write(dir, "d.xml", falling);
   snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
   /* Nothing can be written at all: a message, never a silent success. */
@@ -207,7 +205,7 @@ static void test_full_disk(void **state) {
   assert_null(strstr(r.err, "cut short"));
   long rows = hs_check_csv(csv, 0, NULL, NULL);
   assert_int_equal(rows, said);
-  hs_rm_rf(dir);
+  rt_rm_rf(dir);
 }
 
 int main(void) {

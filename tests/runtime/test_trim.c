@@ -110,7 +110,7 @@ static void assert_steady(const fdc_trim_result *r) {
 /* FDC 1.4: 35 m/s, 609.6 m, level, n = 1800, df = 0, pz free. */
 static void test_published_level_trim(void **st) {
   (void)st;
-  fdc_model *m = load(BEAVER);
+  fdc_model *m = rt_load(BEAVER, NULL);
   cold_start(m);
   fdc_trim_spec spec;
   beaver_spec(&spec, 35, 609.6);
@@ -185,7 +185,7 @@ static void fly(fdc_model *m, track *k) {
    --init's reader, flies a minute without drifting. */
 static void test_round_trip(void **st) {
   (void)st;
-  fdc_model *m = load(BEAVER);
+  fdc_model *m = rt_load(BEAVER, NULL);
   cold_start(m);
   fdc_trim_spec spec;
   beaver_spec(&spec, 45, 1828.8);
@@ -197,7 +197,7 @@ static void test_round_trip(void **st) {
   tmp_path(op, "op45.xml");
   assert_int_equal(fdc_trim_write(m, op, BEAVER, NULL, NULL), 0);
 
-  fdc_model *m2 = load(BEAVER);
+  fdc_model *m2 = rt_load(BEAVER, NULL);
   fdc_diag d;
   fdc_diag_init(&d, stderr);
   assert_int_equal(fdc_oppoint_apply(m2, op, &d), 0);
@@ -246,22 +246,19 @@ static void test_round_trip_command(void **st) {
   assert_true(dV < 1e-3);
   assert_true(dH < 0.05);
   /* The file is an operating point with 17-digit values. */
-  f = fopen(op, "r");
-  assert_non_null(f);
-  char text[8192];
-  size_t n = fread(text, 1, sizeof text - 1, f);
-  text[n] = '\0';
-  fclose(f);
+  char *text = rt_read_file(op);
+  assert_non_null(text);
   assert_non_null(strstr(text, "<operating-point"));
   assert_non_null(strstr(text, "<state name=\"beaver.x.alpha\" value=\""));
   assert_non_null(strstr(text, "<input name=\"uprop.y.pz\" value=\""));
   assert_non_null(strstr(text, "<input name=\"uwind.y.uw\" value=\"0\"/>"));
+  free(text);
 }
 
 /* A coordinated turn at 3 deg/s: psi grows at exactly that rate. */
 static void test_coordinated_turn(void **st) {
   (void)st;
-  fdc_model *m = load(BEAVER);
+  fdc_model *m = rt_load(BEAVER, NULL);
   cold_start(m);
   fdc_trim_spec spec;
   beaver_spec(&spec, 45, 1828.8);
@@ -297,7 +294,7 @@ static void test_coordinated_turn(void **st) {
    free flight-path angle at fixed manifold pressure. */
 static void test_climb_and_descent(void **st) {
   (void)st;
-  fdc_model *m = load(BEAVER);
+  fdc_model *m = rt_load(BEAVER, NULL);
   fdc_trim_spec spec;
   beaver_spec(&spec, 40, 1000);
   spec.climb_rate = 2, spec.has_climb_rate = 1;
@@ -339,7 +336,7 @@ static void test_climb_and_descent(void **st) {
 /* Pull-up and rolls: the body rates follow the Euler rates. */
 static void test_pullup_and_roll(void **st) {
   (void)st;
-  fdc_model *m = load(BEAVER);
+  fdc_model *m = rt_load(BEAVER, NULL);
   fdc_trim_spec spec;
   fdc_trim_result r;
   beaver_spec(&spec, 45, 1000);
@@ -375,13 +372,13 @@ static void test_pullup_and_roll(void **st) {
   fdc_model_free(m);
 }
 
-static char *read_all(const char *path) {
-  FILE *f = fopen(path, "r");
-  assert_non_null(f);
-  static char text[16384];
-  size_t n = fread(text, 1, sizeof text - 1, f);
-  text[n] = '\0';
-  fclose(f);
+/* The whole file, failing the test if there is none; valid until the next
+   call, so that a check can read a file in one expression. */
+static const char *read_all(const char *path) {
+  static char *text;
+  free(text);
+  text = rt_read_file(path);
+  if (!text) fail_msg("cannot read %s", path);
   return text;
 }
 
@@ -395,7 +392,7 @@ static int run(const char *cmd) {
    closest point and no file. */
 static void test_no_trim_below_stall(void **st) {
   (void)st;
-  fdc_model *m = load(BEAVER);
+  fdc_model *m = rt_load(BEAVER, NULL);
   fdc_trim_spec spec;
   beaver_spec(&spec, 15, 609.6);
   fdc_trim_result r;
@@ -426,7 +423,7 @@ static void test_no_trim_below_stall(void **st) {
 /* A steady state that exists only outside the accepted range of alpha. */
 static void test_no_trim_in_range(void **st) {
   (void)st;
-  fdc_model *m = load(BEAVER);
+  fdc_model *m = rt_load(BEAVER, NULL);
   fdc_trim_spec spec;
   beaver_spec(&spec, 35, 609.6);
   fdc_trim_range range = {"alpha", -5 * DEG, 10 * DEG, 0};
@@ -482,7 +479,7 @@ static void test_range_spelling(void **st) {
    with the point reported, not with states of some earlier evaluation. */
 static void test_no_trim_from_nan(void **st) {
   (void)st;
-  fdc_model *m = load(BEAVER);
+  fdc_model *m = rt_load(BEAVER, NULL);
   *input(m, "uaero.y.de") = NAN;
   fdc_trim_spec spec;
   beaver_spec(&spec, 35, 609.6);
@@ -498,7 +495,7 @@ static void test_no_trim_from_nan(void **st) {
 /* Asking for the wrong number of free inputs, and other bad requests. */
 static void test_bad_requests(void **st) {
   (void)st;
-  fdc_model *m = load(BEAVER);
+  fdc_model *m = rt_load(BEAVER, NULL);
   fdc_trim_spec spec;
   beaver_spec(&spec, 35, 609.6);
   spec.nfree = 3;
@@ -570,11 +567,8 @@ static void test_steady_state_space(void **st) {
   tmp_path(path, "ss.xml");
   tmp_path(op, "ss_op.xml");
   tmp_path(csv, "ss.csv");
-  FILE *f = fopen(path, "w");
-  assert_non_null(f);
-  fputs(ss_diagram, f);
-  fclose(f);
-  fdc_model *m = load(path);
+  rt_write_file(path, ss_diagram);
+  fdc_model *m = rt_load(path, NULL);
   fdc_trim_spec spec;
   fdc_trim_spec_init(&spec);
   fdc_trim_result r;
@@ -613,8 +607,7 @@ static void test_steady_state_space(void **st) {
            "%s trim %s -o %s >/dev/null && %s %s --init %s --stop 5 --log ss.y -o %s",
            FDCRUN, path, op, FDCRUN, path, op, csv);
   assert_int_equal(run(cmd), 0);
-  char *text = read_all(csv);
-  assert_non_null(strstr(text, "\n5,0.66666666666666"));
+  assert_non_null(strstr(read_all(csv), "\n5,0.66666666666666"));
 }
 
 int main(void) {

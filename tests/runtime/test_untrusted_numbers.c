@@ -2,10 +2,11 @@
  * test_untrusted_numbers.c: bad numbers and absurd sizes in diagrams,
  * data and operating-point files (docs/untrusted-diagrams.md). Each must
  * end in a located message, never in an allocation of what the file asks
- * for, a crash, or a build that runs for minutes. The single-line cases
- * (NaN, inf, empty values, negative and 10^9 widths, absurd experiment
- * settings) are tests/bad/hostile_*.xml; here are the ones that need a
- * generated file or the command line.
+ * for, a crash, or a build that runs for minutes. The cases one fixed
+ * file shows (NaN, inf, empty values, negative and 10^9 widths, absurd
+ * experiment settings, subsystems that multiply to 4^40 instances) are
+ * tests/bad/hostile_*.xml; here are the ones that need a generated file or
+ * the command line.
  */
 #include "hard_support.h"
 
@@ -37,7 +38,7 @@ static void put(gen *t, const char *fmt, ...) {
 static void test_huge_vectors(void **state) {
   (void)state;
   char dir[256];
-  hs_tmpdir("vectors", dir, sizeof dir);
+  rt_tmpdir("vectors", dir, sizeof dir);
   /* One number more than a parameter may hold (FDC_MAX_VALUE_COUNT). */
   gen t = {0};
   put(&t,
@@ -80,7 +81,7 @@ static void test_huge_vectors(void **state) {
                          "reuse.xml:11: error: the parameter values of all block "
                          "instances add up to more than 64 MiB of text"));
   free(t.s);
-  hs_rm_rf(dir);
+  rt_rm_rf(dir);
 }
 
 /*
@@ -93,7 +94,7 @@ static void test_huge_vectors(void **state) {
 static void test_large_diagrams_build(void **state) {
   (void)state;
   char dir[256];
-  hs_tmpdir("large", dir, sizeof dir);
+  rt_tmpdir("large", dir, sizeof dir);
   gen t = {0};
   fdc_diag d;
   fdc_model *m;
@@ -184,23 +185,8 @@ static void test_large_diagrams_build(void **state) {
   hs_write(dir, "typos.xml", t.s);
   hs_refused_at(dir, "typos.xml", "typos.xml", 3,
                 "block 'b0': unknown block type 'T0000");
-
-  /* 4^40 instances if nothing stopped it. */
-  t.n = 0;
-  put(&t, "<diagram>\n<subsystem type=\"S0\"><block type=\"Clock\" "
-          "name=\"t\"/></subsystem>\n");
-  for (int k = 1; k <= 40; k++)
-    put(&t,
-        "<subsystem type=\"S%d\"><block type=\"S%d\" name=\"a\"/><block type=\"S%d\" "
-        "name=\"b\"/><block type=\"S%d\" name=\"c\"/><block type=\"S%d\" name=\"d\"/>"
-        "</subsystem>\n",
-        k, k - 1, k - 1, k - 1, k - 1);
-  put(&t, "<block type=\"S40\" name=\"top\"/>\n</diagram>\n");
-  hs_write(dir, "expo.xml", t.s);
-  hs_refused_at(dir, "expo.xml", "expo.xml", 2,
-                "too many blocks (at most 100000 block and subsystem instances)");
   free(t.s);
-  hs_rm_rf(dir);
+  rt_rm_rf(dir);
 }
 
 static const char *const op_diagram =
@@ -214,7 +200,7 @@ static const char *const op_diagram =
 static void test_operating_point_numbers(void **state) {
   (void)state;
   char dir[256];
-  hs_tmpdir("oppoint", dir, sizeof dir);
+  rt_tmpdir("oppoint", dir, sizeof dir);
   hs_write(
       dir, "d.xml",
       "<diagram>\n"
@@ -260,13 +246,13 @@ static void test_operating_point_numbers(void **state) {
     assert_true(m->x0[0] == 600); /* nothing bad was applied */
   }
   fdc_model_free(m);
-  hs_rm_rf(dir);
+  rt_rm_rf(dir);
 }
 
 static void test_command_line_numbers(void **state) {
   (void)state;
   char dir[256], path[512];
-  hs_tmpdir("cli", dir, sizeof dir);
+  rt_tmpdir("cli", dir, sizeof dir);
   hs_write(dir, "d.xml", op_diagram);
   snprintf(path, sizeof path, "%s/d.xml", dir);
   hs_run r = hs_fdcrun((const char *[]){path, "--set", "g.K=nan", NULL}, 0);
@@ -281,7 +267,7 @@ static void test_command_line_numbers(void **state) {
   r = hs_fdcrun((const char *[]){path, "--dt-out", "-1", NULL}, 0);
   assert_int_equal(r.status, 2);
   assert_non_null(strstr(r.err, "--dt-out must be positive"));
-  hs_rm_rf(dir);
+  rt_rm_rf(dir);
 }
 
 int main(void) {

@@ -6,41 +6,25 @@
  * through FromFile's file parameter), loop through includes, nest them
  * without end, or make it read a huge file or a FIFO. Each refusal must
  * come with a message located at the element that asked for it.
+ *
+ * The cases one fixed file shows are in the bad-diagram corpus
+ * (tests/bad/hostile_*.xml, include_cycle.xml: entities, an external DTD
+ * or entity, XInclude, include, data and FromFile by absolute path or ../,
+ * /dev/zero, a directory, a cycle of two files). Here are the ones that
+ * need files made at run time: other DOCTYPE forms, a schema next to the
+ * diagram, paths relative to a fresh directory, lib=, -I, symbolic links,
+ * a file that includes itself, a 30-deep chain, sparse 100 MB files, a
+ * FIFO, and control characters in a data file.
  */
 #include "hard_support.h"
 
-static const char *const tiny_block =
-    "  <block type=\"Constant\" name=\"c\"><param name=\"value\">1</param></block>\n";
-
-static void test_billion_laughs(void **state) {
+static void test_dtd_forms_and_schema_hint(void **state) {
   (void)state;
   char dir[256];
-  hs_tmpdir("laughs", dir, sizeof dir);
-  /* Ten levels of ten: 10^10 'a's if anything expanded them. */
-  char text[4096] =
-      "<?xml version=\"1.0\"?>\n<!DOCTYPE diagram [\n <!ENTITY a0 \"aaaaaaaaaa\">\n";
-  for (int i = 1; i < 10; i++) {
-    char line[200];
-    snprintf(line, sizeof line,
-             " <!ENTITY a%d \"&a%d;&a%d;&a%d;&a%d;&a%d;&a%d;&a%d;&a%d;&a%d;&a%d;\">\n", i,
-             i - 1, i - 1, i - 1, i - 1, i - 1, i - 1, i - 1, i - 1, i - 1, i - 1);
-    strcat(text, line);
-  }
-  strcat(text, "]>\n<diagram name=\"&a9;\">\n");
-  strcat(text, tiny_block);
-  strcat(text, "</diagram>\n");
-  hs_write(dir, "main.xml", text);
-  /* Refused at the declaration: nothing is ever expanded. */
-  hs_refused_at(dir, "main.xml", "main.xml", 2,
-                "document type declarations (DTDs, entities) are not allowed");
-  hs_rm_rf(dir);
-}
-
-static void test_external_dtd_and_entities(void **state) {
-  (void)state;
-  char dir[256];
-  hs_tmpdir("dtd", dir, sizeof dir);
-  /* An external DTD, by file and by URL: never read, never fetched. */
+  rt_tmpdir("dtd", dir, sizeof dir);
+  /* An external DTD is never read, never fetched. The corpus has one by
+     http: URL in a SYSTEM id; here a file: URL (which XML_PARSE_NONET
+     would not stop) and a PUBLIC id. */
   hs_write(dir, "file.xml",
            "<!DOCTYPE diagram SYSTEM \"file:///etc/passwd\">\n<diagram/>\n");
   hs_refused_at(dir, "file.xml", "file.xml", 1, "DTDs, entities) are not allowed");
@@ -48,21 +32,6 @@ static void test_external_dtd_and_entities(void **state) {
       dir, "net.xml",
       "<!DOCTYPE diagram PUBLIC \"-//x//y\" \"http://127.0.0.1:9/x.dtd\">\n<diagram/>\n");
   hs_refused_at(dir, "net.xml", "net.xml", 1, "DTDs, entities) are not allowed");
-  /* An external entity, the classic file disclosure. */
-  hs_write(dir, "xxe.xml",
-           "<?xml version=\"1.0\"?>\n"
-           "<!DOCTYPE diagram [<!ENTITY pw SYSTEM \"file:///etc/passwd\">]>\n"
-           "<diagram name=\"&pw;\"/>\n");
-  hs_refused_at(dir, "xxe.xml", "xxe.xml", 2, "DTDs, entities) are not allowed");
-  /* An entity nobody declared is an error, not an empty string. */
-  hs_write(dir, "undeclared.xml", "<diagram name=\"&pw;\">\n</diagram>\n");
-  hs_refused_at(dir, "undeclared.xml", "undeclared.xml", 1, "Entity 'pw' not defined");
-  /* XInclude is not processed: the element is simply not in the schema. */
-  hs_write(dir, "xinclude.xml",
-           "<diagram xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
-           "  <xi:include href=\"/etc/passwd\" parse=\"text\"/>\n"
-           "</diagram>\n");
-  hs_refused_at(dir, "xinclude.xml", "xinclude.xml", 2, "This element is not expected");
   /* A schema hint is not followed: the file names a schema that would
      allow anything, and is still checked against fdc's own. */
   hs_write(
@@ -77,23 +46,14 @@ static void test_external_dtd_and_entities(void **state) {
            "  <anything/>\n</diagram>\n");
   hs_refused_at(dir, "hint.xml", "hint.xml", 3,
                 "Element 'anything': This element is not expected");
-  hs_rm_rf(dir);
+  rt_rm_rf(dir);
 }
 
 static void test_include_outside_the_tree(void **state) {
   (void)state;
   char dir[256];
-  hs_tmpdir("escape", dir, sizeof dir);
-  hs_write(dir, "abs.xml", "<diagram>\n  <include href=\"/etc/passwd\"/>\n</diagram>\n");
-  hs_refused_at(
-      dir, "abs.xml", "abs.xml", 2,
-      "include '/etc/passwd' lies outside the diagram's directory and the library "
-      "path; pass -I DIR to allow its directory");
+  rt_tmpdir("escape", dir, sizeof dir);
   /* /tmp/fdc-escape-XXXXXX/../../../../etc/passwd is /etc/passwd. */
-  hs_write(dir, "rel.xml",
-           "<diagram>\n  <include href=\"../../../../etc/passwd\"/>\n</diagram>\n");
-  hs_refused_at(dir, "rel.xml", "rel.xml", 2,
-                "include '../../../../etc/passwd' lies outside");
   hs_write(
       dir, "data.xml",
       "<diagram>\n  <data href=\"../../../../etc/passwd\" as=\"pw\"/>\n</diagram>\n");
@@ -108,19 +68,22 @@ static void test_include_outside_the_tree(void **state) {
   assert_non_null(strstr(d.first, "lib.xml:2: error: include"));
   assert_null(strstr(d.first, "root:")); /* nothing of the file was read */
 
-  /* With -I /etc the user allows the directory: then it is read, and
-     refused as what it is, not XML. */
+  /* Without -I an include of /etc/passwd is refused
+     (tests/bad/hostile_include_etc_passwd.xml). With -I /etc the user
+     allows the directory: then it is read, and refused as what it is, not
+     XML. */
+  hs_write(dir, "abs.xml", "<diagram>\n  <include href=\"/etc/passwd\"/>\n</diagram>\n");
   const char *inc[] = {"/etc"};
   m = hs_load(dir, "abs.xml", inc, 1, &d);
   assert_null(m);
   assert_non_null(strstr(d.first, "/etc/passwd:1: error: "));
-  hs_rm_rf(dir);
+  rt_rm_rf(dir);
 }
 
 static void test_symlink_out_of_the_tree(void **state) {
   (void)state;
   char dir[256];
-  hs_tmpdir("symlink", dir, sizeof dir);
+  rt_tmpdir("symlink", dir, sizeof dir);
   char link[512], sub[512];
   snprintf(link, sizeof link, "%s/lib.xml", dir);
   assert_int_equal(symlink("/etc/passwd", link), 0);
@@ -141,39 +104,20 @@ static void test_symlink_out_of_the_tree(void **state) {
   fdc_model *m = hs_load(dir, "ok.xml", NULL, 0, &d);
   assert_non_null(m);
   fdc_model_free(m);
-  hs_rm_rf(dir);
+  rt_rm_rf(dir);
 }
 
 static void test_fromfile_outside_the_tree(void **state) {
   (void)state;
   char dir[256], other[256];
-  hs_tmpdir("fromfile", dir, sizeof dir);
-  hs_tmpdir("fromfile-other", other, sizeof other);
+  rt_tmpdir("fromfile", dir, sizeof dir);
+  rt_tmpdir("fromfile-other", other, sizeof other);
   static const char *const form =
       "<diagram>\n  <block type=\"FromFile\" name=\"w\">\n"
       "    <param name=\"file\">%s</param>\n  </block>\n</diagram>\n";
   char text[1024];
-  snprintf(text, sizeof text, form, "/etc/passwd");
-  hs_write(dir, "abs.xml", text);
-  hs_refused_at(
-      dir, "abs.xml", "abs.xml", 3,
-      "block 'w': parameter 'file': file '/etc/passwd' lies outside the diagram's "
-      "directory and the library path; pass -I DIR to allow its directory");
-  snprintf(text, sizeof text, form, "../../../../etc/passwd");
-  hs_write(dir, "rel.xml", text);
-  hs_refused_at(dir, "rel.xml", "rel.xml", 3,
-                "file '../../../../etc/passwd' lies outside");
-  /* Devices and directories are not data files, even inside the tree. */
-  snprintf(text, sizeof text, form, "/dev/zero");
-  hs_write(dir, "dev.xml", text);
-  hs_refused_at(dir, "dev.xml", "dev.xml", 3, "file '/dev/zero' lies outside");
-  char sub[512];
-  snprintf(sub, sizeof sub, "%s/sub", dir);
-  assert_int_equal(mkdir(sub, 0755), 0);
-  snprintf(text, sizeof text, form, "sub");
-  hs_write(dir, "dir.xml", text);
-  hs_refused_at(dir, "dir.xml", "dir.xml", 3, "file 'sub' is not a regular file");
-  /* Through a symbolic link. */
+  /* By an absolute path, by ../, a device and a directory:
+     tests/bad/hostile_fromfile_*.xml. Through a symbolic link: */
   char link[512];
   snprintf(link, sizeof link, "%s/gust.csv", dir);
   assert_int_equal(symlink("/etc/passwd", link), 0);
@@ -183,6 +127,9 @@ static void test_fromfile_outside_the_tree(void **state) {
 
   /* Inside the tree, relative to the file that holds the text: here a data
      file in sub/ names wind.csv, which is sub/wind.csv. */
+  char sub[512];
+  snprintf(sub, sizeof sub, "%s/sub", dir);
+  assert_int_equal(mkdir(sub, 0755), 0);
   hs_write(sub, "wind.csv", "time,u\n0,2.5\n10,3.5\n");
   hs_write(sub, "wind.xml",
            "<parameters>\n  <param name=\"file\">wind.csv</param>\n</parameters>\n");
@@ -201,7 +148,6 @@ static void test_fromfile_outside_the_tree(void **state) {
 
   /* A file elsewhere is allowed once the user passes its directory. */
   hs_write(other, "far.csv", "time,u\n0,7\n1,8\n");
-  snprintf(text, sizeof text, form, "");
   char far[600];
   snprintf(far, sizeof far, "%s/far.csv", other);
   snprintf(text, sizeof text, form, far);
@@ -214,19 +160,16 @@ static void test_fromfile_outside_the_tree(void **state) {
   fdc_model_outputs(m, 0.0, m->x0);
   assert_true(m->signals[0].data[0] == 7.0);
   fdc_model_free(m);
-  hs_rm_rf(dir);
-  hs_rm_rf(other);
+  rt_rm_rf(dir);
+  rt_rm_rf(other);
 }
 
 static void test_include_cycle_and_depth(void **state) {
   (void)state;
   char dir[256];
-  hs_tmpdir("cycle", dir, sizeof dir);
-  hs_write(dir, "a.xml", "<library>\n  <include href=\"b.xml\"/>\n</library>\n");
-  hs_write(dir, "b.xml", "<library>\n  <include href=\"a.xml\"/>\n</library>\n");
-  hs_write(dir, "main.xml", "<diagram>\n  <include href=\"a.xml\"/>\n</diagram>\n");
-  hs_refused_at(dir, "main.xml", "b.xml", 2, "include cycle: a.xml -> b.xml -> a.xml");
-  /* A file that includes itself. */
+  rt_tmpdir("cycle", dir, sizeof dir);
+  /* A cycle of two files is tests/bad/include_cycle.xml; one file that
+     includes itself: */
   hs_write(dir, "self.xml", "<library>\n  <include href=\"self.xml\"/>\n</library>\n");
   hs_write(dir, "main2.xml", "<diagram>\n  <include href=\"self.xml\"/>\n</diagram>\n");
   hs_refused_at(dir, "main2.xml", "self.xml", 2, "include cycle: self.xml -> self.xml");
@@ -240,13 +183,13 @@ static void test_include_cycle_and_depth(void **state) {
   }
   hs_write(dir, "deep.xml", "<diagram>\n  <include href=\"l00.xml\"/>\n</diagram>\n");
   hs_refused_at(dir, "deep.xml", "l14.xml", 2, "includes nested more than 16 deep");
-  hs_rm_rf(dir);
+  rt_rm_rf(dir);
 }
 
 static void test_huge_files_refused_by_size(void **state) {
   (void)state;
   char dir[256];
-  hs_tmpdir("huge", dir, sizeof dir);
+  rt_tmpdir("huge", dir, sizeof dir);
   /* 100 MB, sparse: refused on its size before a byte is read (a read
      would also have to allocate 100 MB). */
   const char *big = hs_write(dir, "big.xml", "<library>\n");
@@ -272,7 +215,7 @@ static void test_huge_files_refused_by_size(void **state) {
   snprintf(want, sizeof want,
            "%s/many.xml:6: error: the diagram's files add up to more than 64 MiB", dir);
   assert_string_equal(d.last, want);
-  hs_rm_rf(dir);
+  rt_rm_rf(dir);
 }
 
 static void on_alarm(int sig) {
@@ -285,7 +228,7 @@ static void on_alarm(int sig) {
 static void test_fifo_is_not_waited_on(void **state) {
   (void)state;
   char dir[256], fifo[512];
-  hs_tmpdir("fifo", dir, sizeof dir);
+  rt_tmpdir("fifo", dir, sizeof dir);
   snprintf(fifo, sizeof fifo, "%s/lib.xml", dir);
   assert_int_equal(mkfifo(fifo, 0600), 0);
   hs_write(dir, "main.xml", "<diagram>\n  <include href=\"lib.xml\"/>\n</diagram>\n");
@@ -293,13 +236,13 @@ static void test_fifo_is_not_waited_on(void **state) {
   alarm(10);
   hs_refused_at(dir, "main.xml", "lib.xml", 0, "not a regular file");
   alarm(0);
-  hs_rm_rf(dir);
+  rt_rm_rf(dir);
 }
 
 static void test_control_characters_not_echoed(void **state) {
   (void)state;
   char dir[256];
-  hs_tmpdir("control", dir, sizeof dir);
+  rt_tmpdir("control", dir, sizeof dir);
   /* An escape sequence in a CSV cell, quoted by FromFile's message. */
   hs_write(dir, "esc.csv", "time,a\n0,\033[2J\033]0;owned\007\n");
   hs_write(dir, "main.xml",
@@ -310,13 +253,12 @@ static void test_control_characters_not_echoed(void **state) {
   assert_non_null(strstr(d.first, "column 2 is '?[2J?]0;owned?'"));
   for (const char *c = d.first; *c; c++)
     assert_true((unsigned char)*c >= 0x20 && *c != 0x7f);
-  hs_rm_rf(dir);
+  rt_rm_rf(dir);
 }
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_billion_laughs),
-      cmocka_unit_test(test_external_dtd_and_entities),
+      cmocka_unit_test(test_dtd_forms_and_schema_hint),
       cmocka_unit_test(test_include_outside_the_tree),
       cmocka_unit_test(test_symlink_out_of_the_tree),
       cmocka_unit_test(test_fromfile_outside_the_tree),
