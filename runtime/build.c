@@ -87,6 +87,7 @@ typedef struct builder {
   int *block_scope;        /* per block: the scope it was made in */
   int *drv_memo;           /* per endpoint: its primitive driver, once traced */
   int full;                /* an instance or text limit was hit: stop instancing */
+  int oom;                 /* memory ran out (said once) */
   long param_text;         /* bytes of parameter text taken in so far */
 } builder;
 
@@ -112,6 +113,13 @@ static int is_el(const xmlNode *n, const char *name) {
    otherwise keep it busy (and suggesting names) for hours. */
 static int stop_building(const builder *bd) {
   return bd->full || bd->diag->errors > MAX_ERRORS;
+}
+
+/* Memory ran out: said once, and building stops as at a limit. -1. */
+static int out_of_memory(builder *bd) {
+  if (!bd->oom) fdc_error_at(bd->diag, bd->m->diagram_path, 0, "out of memory");
+  bd->oom = bd->full = 1;
+  return -1;
 }
 
 /* Counts the parameter text an instance takes in (each use of a subsystem
@@ -143,7 +151,7 @@ static int new_endpoint(builder *bd, int kind, int owner, int port) {
   if (bd->neps == bd->cap_eps) {
     int cap = bd->cap_eps ? 2 * bd->cap_eps : 256;
     endpoint *e = realloc(bd->eps, (size_t)cap * sizeof *e);
-    if (!e) return -1;
+    if (!e) return out_of_memory(bd);
     bd->eps = e;
     bd->cap_eps = cap;
   }
@@ -170,7 +178,7 @@ static int new_block(builder *bd) {
     if (bs) bd->block_scope = bs;
     if (!b || !ib || !ob || !bs) {
       if (b) m->blocks = b;
-      return -1;
+      return out_of_memory(bd);
     }
     m->blocks = b;
     bd->cap_blocks = cap;
@@ -202,7 +210,7 @@ static int new_scope(builder *bd) {
   if (bd->nscopes == bd->cap_scopes) {
     int cap = bd->cap_scopes ? 2 * bd->cap_scopes : 16;
     scope *s = realloc(bd->scopes, (size_t)cap * sizeof *s);
-    if (!s) return -1;
+    if (!s) return out_of_memory(bd);
     bd->scopes = s;
     bd->cap_scopes = cap;
   }
@@ -212,10 +220,12 @@ static int new_scope(builder *bd) {
 
 /* ---- parameters -------------------------------------------------------- */
 
-static char *node_text(const xmlNode *n) {
+/* The element's text on the heap; NULL after reporting (out of memory). */
+static char *node_text(builder *bd, const xmlNode *n) {
   xmlChar *c = xmlNodeGetContent((xmlNode *)n);
   char *s = strdup(c ? (const char *)c : "");
   xmlFree(c);
+  if (!s) out_of_memory(bd);
   return s;
 }
 
@@ -233,7 +243,8 @@ static fdc_override *find_override(builder *bd, const char *path, const char *na
 /*
  * The text of a ref= as seen from scope s: a parameter of s or an
  * enclosing instance, else a data file entry. *where gets the element the
- * text came from. NULL if nothing of that name is in scope.
+ * text came from. NULL if nothing of that name is in scope (or, with
+ * bd->oom set, out of memory).
  */
 static char *resolve_ref(builder *bd, int s, const char *ref, const xmlNode **where) {
   if (!strchr(ref, '.')) {
@@ -242,14 +253,16 @@ static char *resolve_ref(builder *bd, int s, const char *ref, const xmlNode **wh
       int i = fdc_name_find(&sc->param_ix, ref);
       if (i >= 0 && sc->params[i].text) {
         *where = sc->params[i].where;
-        return strdup(sc->params[i].text);
+        char *text = strdup(sc->params[i].text);
+        if (!text) out_of_memory(bd);
+        return text;
       }
     }
   }
   xmlNode *d = fdc_loader_find_data(bd->l, ref);
   if (!d) return NULL;
   *where = d;
-  return node_text(d);
+  return node_text(bd, d);
 }
 
 typedef struct ref_names {
@@ -279,12 +292,17 @@ static const char *nearest_ref(builder *bd, int s, const char *ref) {
   return best;
 }
 
-/* The text a <param> element stands for, in scope s (caller frees). */
+/* The text a <param> element stands for, in scope s (caller frees); NULL
+   after reporting. */
 static char *param_text(builder *bd, int s, const xmlNode *p, const xmlNode **where) {
   char *ref = fdc_attr(p, "ref");
   *where = p;
-  if (!ref) return node_text(p);
-  char *own = node_text(p);
+  if (!ref) return node_text(bd, p);
+  char *own = node_text(bd, p);
+  if (!own) {
+    xmlFree(ref);
+    return NULL;
+  }
   int has_text = 0;
   for (const char *c = own; *c; c++)
     if (*c != ' ' && *c != '\t' && *c != '\n' && *c != '\r') has_text = 1;
@@ -297,7 +315,7 @@ static char *param_text(builder *bd, int s, const xmlNode *p, const xmlNode **wh
   char *btype = p->parent ? fdc_attr(p->parent, "type") : NULL;
   if (bname) {
     char *path = join_path(bd->scopes[s].path, bname);
-    snprintf(owner, sizeof owner, "block '%s': ", path);
+    snprintf(owner, sizeof owner, "block '%s': ", path ? path : bname);
     free(path);
   } else if (btype) {
     snprintf(owner, sizeof owner, "subsystem %s: ", btype);
@@ -308,7 +326,7 @@ static char *param_text(builder *bd, int s, const xmlNode *p, const xmlNode **wh
     ERR(p, "%sparameter '%s' has both ref='%s' and a value; give one", owner, name, ref);
   } else {
     out = resolve_ref(bd, s, ref, where);
-    if (!out) {
+    if (!out && !bd->oom) {
       char near[200] = "";
       const char *best = nearest_ref(bd, s, ref);
       if (best) snprintf(near, sizeof near, " (did you mean '%s'?)", best);
@@ -366,7 +384,9 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
   scope *sc = &bd->scopes[s];
   int bi = bd->m->nblocks + bd->nscopes < MAX_INSTANCES ? new_block(bd) : -1;
   if (bi < 0) {
-    ERR(el, "too many blocks (at most %d block and subsystem instances)", MAX_INSTANCES);
+    if (!bd->oom)
+      ERR(el, "too many blocks (at most %d block and subsystem instances)",
+          MAX_INSTANCES);
     bd->full = 1;
     return -1;
   }
@@ -377,6 +397,13 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
   mb->line = fdc_node_line(el);
   mb->values = calloc((size_t)type->nparams + 1, sizeof *mb->values);
   unsigned char *given = calloc((size_t)type->nparams + 1, 1);
+  if (!mb->path || !mb->file || !mb->values || !given) {
+    /* The model frees values through the block's type, not set yet. */
+    free(mb->values);
+    mb->values = NULL;
+    free(given);
+    return out_of_memory(bd);
+  }
   int rc = 0;
   for (const xmlNode *p = el->children; p; p = p->next) {
     if (!is_el(p, "param")) continue;
@@ -400,6 +427,7 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
       if (ov) {
         free(text);
         text = strdup(ov->value);
+        if (!text) out_of_memory(bd);
         ov->used = 1;
         where = p;
       }
@@ -471,10 +499,10 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
   }
   bd->in_base[bi] = bd->neps;
   for (int i = 0; rc == 0 && i < mb->b.nin; i++)
-    new_endpoint(bd, EP_PRIM_IN, bi, i);
+    if (new_endpoint(bd, EP_PRIM_IN, bi, i) < 0) rc = -1;
   bd->out_base[bi] = bd->neps;
   for (int i = 0; rc == 0 && i < mb->b.nout; i++)
-    new_endpoint(bd, EP_PRIM_OUT, bi, i);
+    if (new_endpoint(bd, EP_PRIM_OUT, bi, i) < 0) rc = -1;
   if (rc != 0) {
     mb->b.nin = mb->b.nout = 0;
     note_instances(bd, s);
@@ -493,14 +521,23 @@ static int add_ports(builder *bd, int s, const xmlNode *def) {
     if (!is_el(n, "inport")) continue;
     char *name = fdc_attr(n, "name");
     sc = &bd->scopes[s];
-    sc->in_names = room_for(sc->in_names, sc->nin, sizeof(char *));
-    sc->in_names[sc->nin] = strdup(name);
-    if (fdc_name_add(&sc->in_ix, sc->in_names[sc->nin], sc->nin) >= 0) {
+    char **names = room_for(sc->in_names, sc->nin, sizeof(char *));
+    if (names) sc->in_names = names;
+    char *copy = names && name ? strdup(name) : NULL;
+    int ep = copy ? new_endpoint(bd, EP_SUB_IN, s, sc->nin) : -1;
+    if (ep < 0) {
+      free(copy);
+      xmlFree(name);
+      return out_of_memory(bd);
+    }
+    sc->in_names[sc->nin] = copy;
+    int dup = fdc_name_add(&sc->in_ix, copy, sc->nin);
+    if (dup == -2) {
+      rc = out_of_memory(bd);
+    } else if (dup >= 0) {
       ERR(n, "inport '%s' is declared twice", name);
       rc = -1;
     }
-    int ep = new_endpoint(bd, EP_SUB_IN, s, sc->nin);
-    sc = &bd->scopes[s];
     if (sc->nin == 0) sc->in_base = ep;
     bd->eps[ep].decl = n;
     char *w = fdc_attr(n, "width");
@@ -513,14 +550,23 @@ static int add_ports(builder *bd, int s, const xmlNode *def) {
     if (!is_el(n, "outport")) continue;
     char *name = fdc_attr(n, "name");
     sc = &bd->scopes[s];
-    sc->out_names = room_for(sc->out_names, sc->nout, sizeof(char *));
-    sc->out_names[sc->nout] = strdup(name);
-    if (fdc_name_add(&sc->out_ix, sc->out_names[sc->nout], sc->nout) >= 0) {
+    char **names = room_for(sc->out_names, sc->nout, sizeof(char *));
+    if (names) sc->out_names = names;
+    char *copy = names && name ? strdup(name) : NULL;
+    int ep = copy ? new_endpoint(bd, EP_SUB_OUT, s, sc->nout) : -1;
+    if (ep < 0) {
+      free(copy);
+      xmlFree(name);
+      return out_of_memory(bd);
+    }
+    sc->out_names[sc->nout] = copy;
+    int dup = fdc_name_add(&sc->out_ix, copy, sc->nout);
+    if (dup == -2) {
+      rc = out_of_memory(bd);
+    } else if (dup >= 0) {
       ERR(n, "outport '%s' is declared twice", name);
       rc = -1;
     }
-    int ep = new_endpoint(bd, EP_SUB_OUT, s, sc->nout);
-    sc = &bd->scopes[s];
     if (sc->nout == 0) sc->out_base = ep;
     bd->eps[ep].decl = n;
     char *w = fdc_attr(n, "width");
@@ -578,19 +624,34 @@ static int make_subsystem(builder *bd, int s, const xmlNode *el, const xmlNode *
   cs->def = def;
   cs->use = el;
   cs->path = join_path(bd->scopes[s].path, name);
+  if (!cs->path) {
+    xmlFree(type);
+    return out_of_memory(bd);
+  }
   int rc = 0;
   /* Declared parameters with their defaults. */
   for (const xmlNode *p = def->children; p; p = p->next) {
     if (!is_el(p, "parameter")) continue;
     cs = &bd->scopes[c];
-    cs->params = room_for(cs->params, cs->nparams, sizeof *cs->params);
+    sparam *params = room_for(cs->params, cs->nparams, sizeof *cs->params);
+    if (!params) {
+      xmlFree(type);
+      return out_of_memory(bd);
+    }
+    cs->params = params;
     sparam *sp = &cs->params[cs->nparams++];
     sp->name = fdc_attr(p, "name");
-    if (fdc_name_add(&cs->param_ix, sp->name, cs->nparams - 1) >= 0) {
+    sp->text = NULL;
+    int dup = fdc_name_add(&cs->param_ix, sp->name, cs->nparams - 1);
+    char *text = dup == -2 ? NULL : node_text(bd, p);
+    if (!text) {
+      xmlFree(type);
+      return out_of_memory(bd);
+    }
+    if (dup >= 0) {
       ERR(p, "subsystem %s declares parameter '%s' twice", type, sp->name);
       rc = -1;
     }
-    char *text = node_text(p);
     char *ref = fdc_attr(p, "ref");
     int has_text = 0;
     for (const char *ch = text; *ch; ch++)
@@ -641,6 +702,7 @@ static int make_subsystem(builder *bd, int s, const xmlNode *el, const xmlNode *
       cs->params[i].text = strdup(ov->value);
       cs->params[i].where = el;
       ov->used = 1;
+      if (!cs->params[i].text) rc = out_of_memory(bd);
     }
     if (!cs->params[i].text && rc == 0) {
       ERR(el, "block '%s': subsystem %s needs parameter '%s'", cs->path, type,
@@ -826,13 +888,18 @@ static int instantiate(builder *bd, int s, int depth) {
     }
     if (index < 0) rc = -1;
     sc = &bd->scopes[s];
-    sc->children = room_for(sc->children, sc->nchildren, sizeof *sc->children);
-    child *ch = &sc->children[sc->nchildren++];
-    ch->name = strdup(name);
-    ch->is_sub = is_sub;
-    ch->index = index;
-    ch->el = el;
-    fdc_name_add(&sc->child_ix, ch->name, sc->nchildren - 1);
+    child *children = room_for(sc->children, sc->nchildren, sizeof *sc->children);
+    if (children) sc->children = children;
+    char *copy = children && name ? strdup(name) : NULL;
+    if (copy) {
+      child *ch = &sc->children[sc->nchildren++];
+      ch->name = copy;
+      ch->is_sub = is_sub;
+      ch->index = index;
+      ch->el = el;
+    }
+    if (!copy || fdc_name_add(&sc->child_ix, copy, sc->nchildren - 1) == -2)
+      rc = out_of_memory(bd);
     xmlFree(name);
     xmlFree(type);
   }
@@ -916,6 +983,7 @@ static int wire(builder *bd) {
   for (int b = 0; b < m->nblocks; b++)
     nsig += m->blocks[b].b.nout;
   m->signals = calloc((size_t)nsig + 1, sizeof *m->signals);
+  if (!m->signals) return out_of_memory(bd);
   m->nsignals = nsig;
   int k = 0;
   for (int b = 0; b < m->nblocks; b++) {
@@ -924,6 +992,7 @@ static int wire(builder *bd) {
     for (int o = 0; o < mb->b.nout; o++, k++) {
       char pb[64];
       m->signals[k].name = join_path(mb->path, fdc_output_name(&mb->b, o, pb, sizeof pb));
+      if (!m->signals[k].name) return out_of_memory(bd);
       m->signals[k].block = b;
       m->signals[k].port = o;
     }
@@ -986,7 +1055,12 @@ static int resolve_widths(builder *bd) {
      the longest chain. state: 0 not seen, 1 on this walk, 2 done. */
   int *state = calloc((size_t)m->nsignals + 1, sizeof *state);
   int *path = malloc(((size_t)m->nsignals + 1) * sizeof *path);
-  for (int s0 = 0; state && path && s0 < m->nsignals; s0++) {
+  if (!state || !path) {
+    free(state);
+    free(path);
+    return out_of_memory(bd);
+  }
+  for (int s0 = 0; s0 < m->nsignals; s0++) {
     int n = 0, s = s0, w = 0;
     for (;;) {
       if (state[s] == 1) break; /* a loop of "same as": no width */
@@ -1114,10 +1188,20 @@ static int count_dots(const char *s) {
   return n;
 }
 
+static void free_list(char **list, int n) {
+  for (int i = 0; i < n; i++)
+    free(list[i]);
+  free(list);
+}
+
+/* The words of text in *out (caller frees); their number, or -1 when out
+   of memory. */
 static int split_elements(const char *text, char ***out) {
   int n = 0, cap = 8;
   char **list = malloc((size_t)cap * sizeof *list);
   const char *c = text;
+  *out = NULL;
+  if (!list) return -1;
   while (*c) {
     while (*c == ' ' || *c == '\t' || *c == '\n' || *c == '\r')
       c++;
@@ -1126,22 +1210,25 @@ static int split_elements(const char *text, char ***out) {
     while (*c && *c != ' ' && *c != '\t' && *c != '\n' && *c != '\r')
       c++;
     if (n == cap) {
+      char **grown = realloc(list, (size_t)(2 * cap) * sizeof *list);
+      if (!grown) {
+        free_list(list, n);
+        return -1;
+      }
+      list = grown;
       cap *= 2;
-      list = realloc(list, (size_t)cap * sizeof *list);
     }
     list[n] = malloc((size_t)(c - start) + 1);
+    if (!list[n]) {
+      free_list(list, n);
+      return -1;
+    }
     memcpy(list[n], start, (size_t)(c - start));
     list[n][c - start] = '\0';
     n++;
   }
   *out = list;
   return n;
-}
-
-static void free_list(char **list, int n) {
-  for (int i = 0; i < n; i++)
-    free(list[i]);
-  free(list);
 }
 
 /* Subsystem ports become aliases of the signals they carry. */
@@ -1155,6 +1242,7 @@ static int make_aliases(builder *bd) {
     if (!el) continue;
     char **names;
     int n = split_elements(el, &names);
+    if (n < 0) return out_of_memory(bd);
     if (n == sg->width) {
       sg->elements = names;
     } else {
@@ -1162,6 +1250,7 @@ static int make_aliases(builder *bd) {
     }
   }
   m->aliases = calloc((size_t)bd->neps + 1, sizeof *m->aliases);
+  if (!m->aliases) return out_of_memory(bd);
   for (int e = 0; e < bd->neps; e++) {
     endpoint *ep = &bd->eps[e];
     if (ep->kind != EP_SUB_IN && ep->kind != EP_SUB_OUT) continue;
@@ -1172,7 +1261,7 @@ static int make_aliases(builder *bd) {
     int s = m->blocks[dp->owner].signal0 + dp->port;
     fdc_signal *sg = &m->signals[s];
     char *name = endpoint_name(bd, e);
-    if (!name) return -1;
+    if (!name) return out_of_memory(bd);
     if (ep->width > 0 && ep->width != sg->width) {
       /* An inport is given the wrong width by the connection that feeds it
          (where the subsystem is used); an outport by its definition. */
@@ -1193,6 +1282,11 @@ static int make_aliases(builder *bd) {
     if (el) {
       char **names;
       int n = split_elements(el, &names);
+      if (n < 0) {
+        xmlFree(el);
+        free(name);
+        return out_of_memory(bd);
+      }
       if (n != sg->width) {
         fdc_error_at(bd->diag, fdc_node_file(ep->decl), fdc_node_line(ep->decl),
                      "port '%s' names %d elements but carries width %d", name, n,
@@ -1217,8 +1311,9 @@ static int make_aliases(builder *bd) {
     int dc = count_dots(cand), ds = count_dots(sg->name);
     if (dc < ds || (dc == ds && strlen(cand) < strlen(sg->name))) {
       /* Keep the block-port name reachable as an alias. */
-      char *old = sg->name;
-      sg->name = strdup(cand);
+      char *old = sg->name, *copy = strdup(cand);
+      if (!copy) return out_of_memory(bd);
+      sg->name = copy;
       free(m->aliases[a].name);
       m->aliases[a].name = old;
     }
@@ -1265,6 +1360,16 @@ static int sort_blocks(builder *bd) {
       if (m->blocks[b].b.direct[i] && m->blocks[b].driver[i] >= 0) nedges++;
   int *edge_to = malloc(((size_t)nedges + 1) * sizeof(int));
   int *edge_next = malloc(((size_t)nedges + 1) * sizeof(int));
+  m->order = malloc(((size_t)n + 1) * sizeof(int));
+  int *heap = malloc(((size_t)n + 1) * sizeof *heap), nheap = 0, tail = 0;
+  if (!indeg || !first_reader || !edge_to || !edge_next || !m->order || !heap) {
+    free(indeg);
+    free(first_reader);
+    free(edge_to);
+    free(edge_next);
+    free(heap);
+    return out_of_memory(bd);
+  }
   for (int b = 0; b < n; b++)
     first_reader[b] = -1;
   int e = 0;
@@ -1279,12 +1384,10 @@ static int sort_blocks(builder *bd) {
       e++;
     }
   }
-  m->order = malloc(((size_t)n + 1) * sizeof(int));
   /* Of the blocks whose inputs are ready, the one declared first goes
      next (a min-heap on the block index, which follows the diagram's
      order, depth first through subsystems): the order is the diagram's
      wherever the data flow leaves it free, as FDC's groups expect. */
-  int *heap = malloc(((size_t)n + 1) * sizeof *heap), nheap = 0, tail = 0;
   for (int b = 0; b < n; b++)
     if (indeg[b] == 0) heap_push(heap, &nheap, b);
   while (nheap > 0) {
@@ -1295,14 +1398,16 @@ static int sort_blocks(builder *bd) {
   }
   free(heap);
   int rc = 0;
-  if (tail < n) {
+  int *seen = tail < n ? calloc((size_t)n + 1, sizeof *seen) : NULL;
+  int *path = tail < n ? malloc(((size_t)n + 1) * sizeof *path) : NULL;
+  if (tail < n && (!seen || !path)) {
+    rc = out_of_memory(bd);
+  } else if (tail < n) {
     /* What is left holds at least one cycle: walk back along unsorted
        drivers until a block repeats. */
     int start = -1;
     for (int b = 0; b < n && start < 0; b++)
       if (indeg[b] > 0) start = b;
-    int *seen = calloc((size_t)n + 1, sizeof *seen);
-    int *path = malloc(((size_t)n + 1) * sizeof *path);
     int len = 0, cur = start;
     while (!seen[cur]) {
       seen[cur] = len + 1;
@@ -1331,10 +1436,10 @@ static int sort_blocks(builder *bd) {
       fdc_note_at(bd->diag, m->blocks[path[i]].file, m->blocks[path[i]].line,
                   "'%s' (%s) is on the loop", m->blocks[path[i]].path,
                   m->blocks[path[i]].b.type->name);
-    free(seen);
-    free(path);
     rc = -1;
   }
+  free(seen);
+  free(path);
   free(indeg);
   free(first_reader);
   free(edge_to);
@@ -1499,7 +1604,8 @@ static int allocate(builder *bd) {
   m->work_x = calloc((size_t)nx + 1, sizeof(double));
   m->work_dx = calloc((size_t)nx + 1, sizeof(double));
   m->state_names = calloc((size_t)nx + 1, sizeof(char *));
-  if (!m->sig || !m->x0 || !m->work_x || !m->work_dx || !m->state_names) return -1;
+  if (!m->sig || !m->x0 || !m->work_x || !m->work_dx || !m->state_names)
+    return out_of_memory(bd);
   long off = 0;
   for (int s = 0; s < m->nsignals; s++) {
     m->signals[s].data = m->sig + off;
@@ -1523,6 +1629,7 @@ static int allocate(builder *bd) {
   int nstateful = 0, nevented = 0;
   m->stateful = malloc(((size_t)m->nblocks + 1) * sizeof(int));
   m->evented = malloc(((size_t)m->nblocks + 1) * sizeof(int));
+  if (!m->stateful || !m->evented) return out_of_memory(bd);
   for (int k = 0; k < m->nblocks; k++) {
     int b = m->order[k];
     fdc_model_block *mb = &m->blocks[b];
@@ -1544,7 +1651,7 @@ static int allocate(builder *bd) {
         name = malloc(len);
         if (name) snprintf(name, len, "%s.x[%d]", mb->path, i + 1);
       }
-      if (!name) return -1;
+      if (!name) return out_of_memory(bd);
       m->state_names[mb->x_offset + i] = name;
     }
   }
@@ -1559,7 +1666,7 @@ static int allocate(builder *bd) {
   if (!needed || !stack) {
     free(needed);
     free(stack);
-    return -1;
+    return out_of_memory(bd);
   }
   int top = 0;
   m->nrhs = nstateful;
@@ -1591,7 +1698,7 @@ static int allocate(builder *bd) {
   if (!m->out_calls || !m->rhs_calls || !m->state_outs || !m->derivative_ins ||
       !m->writers) {
     free(needed);
-    return -1;
+    return out_of_memory(bd);
   }
   m->nout_calls = m->nrhs_calls = m->nstate_outs = m->nderivative_ins = m->nwriters = 0;
   for (int k = 0; k < m->nblocks; k++) {
@@ -1745,11 +1852,15 @@ static int add_log(builder *bd, const char *ref, const xmlNode *where) {
     if (!cut) cut = strrchr(whole, '.');
     if (cut) *cut = '\0';
   }
-  int known = fdc_model_find_signal(m, whole, &s, &e, err, sizeof err) == 0;
-  m->log = realloc(m->log, (size_t)(m->nlog + 1) * sizeof *m->log);
-  fdc_model_find_signal(m, ref, &m->log[m->nlog].signal, &m->log[m->nlog].element, err,
-                        sizeof err);
-  m->log[m->nlog].name = strdup(known ? whole : m->signals[m->log[m->nlog].signal].name);
+  int ws, we;
+  int known = fdc_model_find_signal(m, whole, &ws, &we, err, sizeof err) == 0;
+  fdc_log_item *log = realloc(m->log, (size_t)(m->nlog + 1) * sizeof *log);
+  if (!log) return out_of_memory(bd);
+  m->log = log;
+  log[m->nlog].signal = s;
+  log[m->nlog].element = e;
+  log[m->nlog].name = strdup(known ? whole : m->signals[s].name);
+  if (!log[m->nlog].name) return out_of_memory(bd);
   m->nlog++;
   return 0;
 }
@@ -1778,10 +1889,13 @@ static int read_log(builder *bd, const xmlNode *top) {
     for (int k = 0; k < m->nstateful; k++) {
       fdc_model_block *mb = &m->blocks[m->stateful[k]];
       if (states_copied_out(mb)) {
-        m->log = realloc(m->log, (size_t)(m->nlog + 1) * sizeof *m->log);
-        m->log[m->nlog].signal = mb->signal0;
-        m->log[m->nlog].element = -1;
-        m->log[m->nlog].name = strdup(m->signals[mb->signal0].name);
+        fdc_log_item *log = realloc(m->log, (size_t)(m->nlog + 1) * sizeof *log);
+        if (!log) return out_of_memory(bd);
+        m->log = log;
+        log[m->nlog].signal = mb->signal0;
+        log[m->nlog].element = -1;
+        log[m->nlog].name = strdup(m->signals[mb->signal0].name);
+        if (!log[m->nlog].name) return out_of_memory(bd);
         m->nlog++;
       }
     }
@@ -1817,7 +1931,13 @@ static int read_stops(builder *bd, const xmlNode *top) {
       ERR(el, "stop: exit code %g is above 255", code);
       rc = -1;
     } else {
-      m->stops = realloc(m->stops, (size_t)(m->nstops + 1) * sizeof *m->stops);
+      fdc_stop_condition *stops =
+          realloc(m->stops, (size_t)(m->nstops + 1) * sizeof *stops);
+      if (!stops) {
+        xmlFree(ref);
+        return out_of_memory(bd);
+      }
+      m->stops = stops;
       fdc_stop_condition *c = &m->stops[m->nstops++];
       c->signal = s;
       c->element = e < 0 ? 0 : e;
@@ -1828,6 +1948,7 @@ static int read_stops(builder *bd, const xmlNode *top) {
       snprintf(text, sizeof text, "%s %s %g", ref, c->above ? "above" : "below",
                c->threshold);
       c->text = strdup(text);
+      if (!c->text) rc = out_of_memory(bd);
     }
     xmlFree(ref);
   }
@@ -1877,12 +1998,19 @@ fdc_model *fdc_build(const fdc_loader *l, const fdc_build_options *opt, fdc_diag
   bd->diag = diag;
   bd->m = calloc(1, sizeof *bd->m);
   fdc_model *m = bd->m;
+  if (!m) {
+    fdc_error_at(diag, fdc_node_file(l->top), 0, "out of memory");
+    return NULL;
+  }
   m->diagram_path = strdup(fdc_node_file(l->top));
-  int top = new_scope(bd);
-  bd->scopes[top].parent = -1;
-  bd->scopes[top].def = l->top;
-  bd->scopes[top].path = strdup("");
-  int rc = instantiate(bd, top, 0);
+  int top = m->diagram_path ? new_scope(bd) : out_of_memory(bd);
+  int rc = top;
+  if (top >= 0) {
+    bd->scopes[top].parent = -1;
+    bd->scopes[top].def = l->top;
+    bd->scopes[top].path = strdup("");
+    rc = bd->scopes[top].path ? instantiate(bd, top, 0) : out_of_memory(bd);
+  }
   for (int i = 0; rc == 0 && i < bd->opt->noverrides; i++) {
     if (!bd->opt->overrides[i].used) {
       fdc_error_at(diag, NULL, 0,
@@ -1897,10 +2025,7 @@ fdc_model *fdc_build(const fdc_loader *l, const fdc_build_options *opt, fdc_diag
   if (rc == 0) rc = check_input_widths(bd);
   if (rc == 0) rc = sort_blocks(bd);
   if (rc == 0) rc = allocate(bd);
-  if (rc == 0 && fdc_model_index_names(m) != 0) {
-    fdc_error_at(diag, m->diagram_path, 0, "out of memory");
-    rc = -1;
-  }
+  if (rc == 0 && fdc_model_index_names(m) != 0) rc = out_of_memory(bd);
   if (rc == 0) rc = read_experiment(bd, l->top);
   if (rc == 0) rc = read_log(bd, l->top);
   if (rc == 0) rc = read_stops(bd, l->top);

@@ -215,31 +215,55 @@ static int allowed(const fdc_loader *l, const char *real) {
   return 0;
 }
 
+/* -1 when dir cannot be resolved (errno says why), -2 after reporting
+   that memory ran out. */
 static int add_root(fdc_loader *l, const char *dir) {
   char real[PATH_MAX];
   if (!realpath(dir, real)) return -1;
   char **grown = realloc(l->roots, (size_t)(l->nroots + 1) * sizeof *grown);
-  if (!grown) return -1;
-  l->roots = grown;
-  l->roots[l->nroots++] = strdup(real);
+  if (grown) l->roots = grown;
+  char *copy = grown ? strdup(real) : NULL;
+  if (!copy) {
+    fdc_error_at(l->diag, NULL, 0, "out of memory");
+    return -2;
+  }
+  l->roots[l->nroots++] = copy;
   return 0;
 }
 
+/* dir on the library path, and a root: as add_root. */
+static int add_lib_dir(fdc_loader *l, const char *dir) {
+  int rc = add_root(l, dir);
+  if (rc != 0) return rc;
+  char *copy = strdup(dir);
+  if (!copy) {
+    fdc_error_at(l->diag, NULL, 0, "out of memory");
+    return -2;
+  }
+  l->lib_dirs[l->nlib_dirs++] = copy;
+  return 0;
+}
+
+/* The directory part of path; NULL when out of memory. */
 static char *dir_of(const char *path) {
   const char *slash = strrchr(path, '/');
   if (!slash) return strdup(".");
   if (slash == path) return strdup("/");
   size_t n = (size_t)(slash - path);
   char *d = malloc(n + 1);
+  if (!d) return NULL;
   memcpy(d, path, n);
   d[n] = '\0';
   return d;
 }
 
+/* dir/name, or name when it is absolute; NULL when dir is (out of memory). */
 static char *join(const char *dir, const char *name) {
   if (name[0] == '/') return strdup(name);
+  if (!dir) return NULL;
   size_t n = strlen(dir) + strlen(name) + 2;
   char *p = malloc(n);
+  if (!p) return NULL;
   snprintf(p, n, "%s/%s", dir, name);
   return p;
 }
@@ -268,21 +292,28 @@ static char *resolve(fdc_loader *l, const xmlNode *el) {
     char *dir = dir_of(fdc_node_file(el));
     path = join(dir, href);
     free(dir);
-    if (!file_exists(path)) {
+    if (!path) {
+      fdc_error_at(l->diag, fdc_node_file(el), fdc_node_line(el), "out of memory");
+    } else if (!file_exists(path)) {
       fdc_error_at(l->diag, fdc_node_file(el), fdc_node_line(el),
                    "%s '%s': file not found", what, href);
       free(path);
       path = NULL;
     }
   } else {
-    for (int i = 0; i < l->nlib_dirs && !path; i++) {
+    int oom = 0;
+    for (int i = 0; i < l->nlib_dirs && !path && !oom; i++) {
       char *p = join(l->lib_dirs[i], lib);
-      if (file_exists(p))
+      if (!p)
+        oom = 1;
+      else if (file_exists(p))
         path = p;
       else
         free(p);
     }
-    if (!path)
+    if (oom)
+      fdc_error_at(l->diag, fdc_node_file(el), fdc_node_line(el), "out of memory");
+    else if (!path)
       fdc_error_at(
           l->diag, fdc_node_file(el), fdc_node_line(el),
           "%s lib='%s': not found on the library path (%d director%s; add one with "
@@ -339,8 +370,8 @@ char *fdc_loader_file_path(const fdc_loader *l, const char *base_file, const cha
   } else if (st.st_size > FDC_MAX_FILE_BYTES) {
     snprintf(err, errlen, "file '%s' is %lld bytes; at most %ld are read", name,
              (long long)st.st_size, FDC_MAX_FILE_BYTES);
-  } else {
-    out = strdup(real);
+  } else if (!(out = strdup(real))) {
+    snprintf(err, errlen, "out of memory");
   }
   free(path);
   return out;
@@ -359,7 +390,10 @@ static int add_named(fdc_named_node **list, int *n, fdc_name_index *ix, const ch
   *list = grown;
   grown[*n].name = strdup(name);
   grown[*n].node = node;
-  if (fdc_name_add(ix, grown[*n].name, *n) == -2) return -1;
+  if (fdc_name_add(ix, grown[*n].name, *n) == -2) {
+    free(grown[*n].name);
+    return -1;
+  }
   (*n)++;
   return 0;
 }
@@ -378,15 +412,19 @@ xmlNode *fdc_loader_find_data(const fdc_loader *l, const char *name) {
   return find_named(l->data, &l->data_ix, name);
 }
 
+/* 0, or -1 after reporting. */
 static int keep_doc(fdc_loader *l, xmlDoc *doc, const char *real) {
   xmlDoc **d = realloc(l->docs, (size_t)(l->ndocs + 1) * sizeof *d);
-  if (!d) return -1;
-  l->docs = d;
-  char **r = realloc(l->doc_real, (size_t)(l->ndocs + 1) * sizeof *r);
-  if (!r) return -1;
-  l->doc_real = r;
+  if (d) l->docs = d;
+  char **r = d ? realloc(l->doc_real, (size_t)(l->ndocs + 1) * sizeof *r) : NULL;
+  if (r) l->doc_real = r;
+  char *copy = r ? strdup(real) : NULL;
+  if (!copy) {
+    fdc_error_at(l->diag, real, 0, "out of memory");
+    return -1;
+  }
   l->docs[l->ndocs] = doc;
-  l->doc_real[l->ndocs] = strdup(real);
+  l->doc_real[l->ndocs] = copy;
   l->ndocs++;
   return 0;
 }
@@ -430,6 +468,7 @@ static int register_contents(fdc_loader *l, xmlNode *root, const char *prefix) {
                     "first definition of '%s' is here", type);
         rc = -1;
       } else if (add_named(&l->defs, &l->ndefs, &l->def_ix, type, n) != 0) {
+        fdc_error_at(l->diag, fdc_node_file(n), fdc_node_line(n), "out of memory");
         rc = -1;
       }
       xmlFree(type);
@@ -448,6 +487,7 @@ static int register_contents(fdc_loader *l, xmlNode *root, const char *prefix) {
                     "first definition of '%s' is here", full);
         rc = -1;
       } else if (add_named(&l->data, &l->ndata, &l->data_ix, full, n) != 0) {
+        fdc_error_at(l->diag, fdc_node_file(n), fdc_node_line(n), "out of memory");
         rc = -1;
       }
       xmlFree(name);
@@ -540,20 +580,27 @@ int fdc_loader_load(fdc_loader *l, const char *diagram_path,
   const char *defaults[16];
   int ndefault = fdc_default_lib_dirs(defaults, 16);
   l->lib_dirs = calloc((size_t)(nextra + ndefault) + 1, sizeof *l->lib_dirs);
+  if (!l->stack || !l->lib_dirs) {
+    fdc_error_at(diag, diagram_path, 0, "out of memory");
+    return -1;
+  }
   for (int i = 0; i < nextra; i++) {
-    if (add_root(l, extra_lib_dirs[i]) != 0) {
+    int rc = add_lib_dir(l, extra_lib_dirs[i]);
+    if (rc == -1)
       fdc_error_at(diag, NULL, 0, "-I %s: not a directory that can be read",
                    extra_lib_dirs[i]);
-      return -1;
-    }
-    l->lib_dirs[l->nlib_dirs++] = strdup(extra_lib_dirs[i]);
+    if (rc != 0) return -1;
   }
-  for (int i = 0; i < ndefault; i++) {
-    if (add_root(l, defaults[i]) == 0) l->lib_dirs[l->nlib_dirs++] = strdup(defaults[i]);
-  }
+  for (int i = 0; i < ndefault; i++)
+    if (add_lib_dir(l, defaults[i]) == -2) return -1;
   char *dir = dir_of(diagram_path);
+  if (!dir) {
+    fdc_error_at(diag, diagram_path, 0, "out of memory");
+    return -1;
+  }
   int ok = add_root(l, dir);
   free(dir);
+  if (ok == -2) return -1;
   if (ok != 0 || !file_exists(diagram_path)) {
     fdc_error_at(diag, diagram_path, 0, "cannot open: %s",
                  strerror(errno ? errno : ENOENT));

@@ -20,7 +20,9 @@ int fdc_value_parse(const char *text, fdc_param_kind kind, fdc_value *out, char 
   if (kind != FDC_NUMBER) {
     out->text = strdup(text);
     out->rows = out->cols = out->count = 1;
-    return out->text ? 0 : -1;
+    if (out->text) return 0;
+    snprintf(err, errlen, "out of memory");
+    return -1;
   }
 
   /* First pass: count numbers and rows, and check that rows agree. */
@@ -103,11 +105,17 @@ int fdc_value_parse(const char *text, fdc_param_kind kind, fdc_value *out, char 
     free(values);
     return -1;
   }
+  char *copy = strdup(text);
+  if (!copy) {
+    free(values);
+    snprintf(err, errlen, "out of memory");
+    return -1;
+  }
   out->rows = rows;
   out->cols = cols;
   out->count = (int)count;
   out->v = values;
-  out->text = strdup(text);
+  out->text = copy;
   return 0;
 }
 
@@ -115,12 +123,14 @@ int fdc_value_copy(const fdc_value *v, fdc_value *out) {
   *out = *v;
   out->v = NULL;
   out->text = v->text ? strdup(v->text) : NULL;
-  if (v->v) {
-    double *d = malloc((size_t)v->count * sizeof *d);
-    if (!d) return -1;
-    memcpy(d, v->v, (size_t)v->count * sizeof *d);
-    out->v = d;
+  double *d = v->v ? malloc((size_t)v->count * sizeof *d) : NULL;
+  if ((v->text && !out->text) || (v->v && !d)) {
+    free(d);
+    fdc_value_free(out);
+    return -1;
   }
+  if (d) memcpy(d, v->v, (size_t)v->count * sizeof *d);
+  out->v = d;
   return 0;
 }
 
