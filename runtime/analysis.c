@@ -11,7 +11,6 @@
 #include "fdc/status.h"
 #include "lin.h"
 #include "opvars.h"
-#include "oppoint.h"
 #include "trim.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
@@ -78,17 +77,12 @@ static int apply_inputs(fdc_model *m, const assignment *a, int n,
   return 0;
 }
 
-/* Loads the diagram with -I/--set and applies --init; NULL after a message. */
+/* Loads the diagram with the shared options (-I, --set, --init, ...),
+   errors on stderr; NULL after a message. */
 static fdc_model *load(fdc_cli *cli) {
   fdc_diag diag;
   fdc_diag_init(&diag, stderr);
-  fdc_model *m = fdc_cli_load(cli, &diag);
-  if (!m) return NULL;
-  if (cli->init_file && fdc_oppoint_apply(m, cli->init_file, &diag) != 0) {
-    fdc_model_free(m);
-    return NULL;
-  }
-  return m;
+  return fdc_cli_load(cli, &diag);
 }
 
 /* ---- fdcrun trim -------------------------------------------------------------- */

@@ -1,6 +1,7 @@
 /* cli.c: shared command-line options of fdcrun (see cli.h). */
 #include "cli.h"
 
+#include "oppoint.h"
 #include "solver.h"
 
 #include <math.h>
@@ -28,6 +29,20 @@ static int positive(const char *opt, const char *text, double *out) {
   return 0;
 }
 
+static int out_of_memory(void) {
+  fprintf(stderr, "fdcrun: out of memory\n");
+  return -1;
+}
+
+/* Appends item to a list of strings; 0, or -1 after a message. */
+static int push(const char ***list, int *n, const char *item) {
+  const char **grown = realloc(*list, (size_t)(*n + 1) * sizeof *grown);
+  if (!grown) return out_of_memory();
+  *list = grown;
+  grown[(*n)++] = item;
+  return 0;
+}
+
 static int add_set(fdc_cli *cli, const char *text) {
   const char *eq = strchr(text, '=');
   const char *dot = eq ? memchr(text, '.', (size_t)(eq - text)) : NULL;
@@ -35,10 +50,12 @@ static int add_set(fdc_cli *cli, const char *text) {
     fprintf(stderr, "fdcrun: --set '%s': write --set BLOCKPATH.PARAM=VALUE\n", text);
     return -1;
   }
-  cli->sets = realloc(cli->sets, (size_t)(cli->nsets + 1) * sizeof *cli->sets);
-  fdc_override *o = &cli->sets[cli->nsets++];
   size_t n = (size_t)(eq - text);
-  char *key = malloc(n + 1);
+  fdc_override *sets = realloc(cli->sets, (size_t)(cli->nsets + 1) * sizeof *sets);
+  char *key = sets ? malloc(n + 1) : NULL;
+  if (sets) cli->sets = sets;
+  if (!key) return out_of_memory();
+  fdc_override *o = &cli->sets[cli->nsets++];
   memcpy(key, text, n);
   key[n] = '\0';
   o->key = key;
@@ -113,13 +130,10 @@ int fdc_cli_parse_more(fdc_cli *cli, int argc, char **argv) {
       if (add_set(cli, next) != 0) return -1;
     } else if (strcmp(a, "--log") == 0) {
       VALUE();
-      cli->logs = realloc(cli->logs, (size_t)(cli->nlogs + 1) * sizeof *cli->logs);
-      cli->logs[cli->nlogs++] = next;
+      if (push(&cli->logs, &cli->nlogs, next) != 0) return -1;
     } else if (strcmp(a, "-I") == 0) {
       VALUE();
-      cli->lib_dirs =
-          realloc(cli->lib_dirs, (size_t)(cli->nlib_dirs + 1) * sizeof *cli->lib_dirs);
-      cli->lib_dirs[cli->nlib_dirs++] = next;
+      if (push(&cli->lib_dirs, &cli->nlib_dirs, next) != 0) return -1;
     } else if (strcmp(a, "-v") == 0 || strcmp(a, "--verbose") == 0) {
       cli->verbose = 1;
     } else if (a[0] == '-' && a[1] != '\0') {
@@ -170,6 +184,10 @@ fdc_model *fdc_cli_load(fdc_cli *cli, fdc_diag *diag) {
   /* The diagram's times were checked as it was built; with the command
      line's in place they are checked again, the same way. */
   if (fdc_experiment_check(x, diag, NULL, 0) != 0) {
+    fdc_model_free(m);
+    return NULL;
+  }
+  if (cli->init_file && fdc_oppoint_apply(m, cli->init_file, diag) != 0) {
     fdc_model_free(m);
     return NULL;
   }

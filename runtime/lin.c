@@ -68,10 +68,15 @@ static void evaluate(fdc_model *m, const fdc_linear *lin, const fdc_lin_output *
                      double *x, double *dx, double *f, double *y) {
   double t = m->exp.start;
   m->t_segment = t;
-  fdc_model_outputs(m, t, x);
-  for (int i = 0; i < lin->ny; i++)
-    y[i] = out[i].state >= 0 ? x[out[i].state]
-                             : m->signals[out[i].signal].data[out[i].element];
+  /* Outputs asked for are read after the outputs' pass and before the
+     derivatives' pass, which may point a signal straight into dx. Without
+     outputs that pass alone computes all the derivatives need. */
+  if (lin->ny > 0) {
+    fdc_model_outputs(m, t, x);
+    for (int i = 0; i < lin->ny; i++)
+      y[i] = out[i].state >= 0 ? x[out[i].state]
+                               : m->signals[out[i].signal].data[out[i].element];
+  }
   fdc_model_derivatives(m, t, x, dx);
   for (int i = 0; i < lin->nx; i++)
     f[i] = dx[lin->xstate[i]];
@@ -160,8 +165,9 @@ int fdc_linearise(fdc_model *m, const int *states, int nx, const fdc_input_list 
     for (int i = 0; i < ny; i++)
       lin->D[i * U + (size_t)j] = (yp[i] - ym[i]) / (2 * h);
   }
-  /* Leave every signal at the operating point. */
-  evaluate(m, lin, outputs, x, dx, fp, yp);
+  /* Leave every signal at the operating point (the outputs' pass: evaluate
+     leaves it out when no outputs are asked for). */
+  fdc_model_outputs(m, m->exp.start, x);
   rc = 0;
   for (size_t k = 0; k < X * X + X * U + Y * X + Y * U && rc == 0; k++) {
     double a = k < X * X                   ? lin->A[k]

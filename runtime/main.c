@@ -23,7 +23,6 @@
 #include "csvout.h"
 #include "fdc/registry.h"
 #include "fdc/status.h"
-#include "oppoint.h"
 #include "solver.h"
 
 static volatile sig_atomic_t interrupted;
@@ -63,6 +62,10 @@ static const char usage[] =
 static int cmd_blocks(void) {
   int n;
   const fdc_block_type *const *types = fdc_block_types(&n);
+  if (!types) {
+    fprintf(stderr, "fdcrun: out of memory\n");
+    return FDC_ERR_MEMORY;
+  }
   for (int i = 0; i < n; i++)
     printf("%-12s %s\n", types[i]->name, types[i]->summary);
   return FDC_OK;
@@ -117,10 +120,6 @@ static int cmd_run(fdc_cli *cli) {
   fdc_diag_init(&diag, stderr);
   fdc_model *m = fdc_cli_load(cli, &diag);
   if (!m) return FDC_ERR_DIAGRAM;
-  if (cli->init_file && fdc_oppoint_apply(m, cli->init_file, &diag) != 0) {
-    fdc_model_free(m);
-    return FDC_ERR_DIAGRAM;
-  }
   /* The output file is opened only once the diagram is known to be good, so
      a bad diagram never leaves a misleading file behind. */
   FILE *out = stdout;

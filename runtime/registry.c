@@ -12,12 +12,14 @@
 #include "suggest.h"
 #include "value.h"
 
-const fdc_block_type *fdc_find_block_type(const char *name) {
+/* The table's entry for name (binary search: the generator sorts by name),
+   or NULL. */
+static const fdc_registry_entry *find_entry(const char *name) {
   int lo = 0, hi = fdc_registry_count - 1;
   while (lo <= hi) {
     int mid = (lo + hi) / 2;
     int c = strcmp(name, fdc_registry_table[mid].type->name);
-    if (c == 0) return fdc_registry_table[mid].type;
+    if (c == 0) return &fdc_registry_table[mid];
     if (c < 0)
       hi = mid - 1;
     else
@@ -26,12 +28,27 @@ const fdc_block_type *fdc_find_block_type(const char *name) {
   return NULL;
 }
 
+const fdc_block_type *fdc_find_block_type(const char *name) {
+  const fdc_registry_entry *e = find_entry(name);
+  return e ? e->type : NULL;
+}
+
+/* The table pairs each type with its help text, so the list of types alone
+   is made once, on the first call, as large as the table. NULL (and a
+   count of 0) only when that allocation fails. */
 const fdc_block_type *const *fdc_block_types(int *count) {
-  static const fdc_block_type *list[512];
-  int n = fdc_registry_count < 512 ? fdc_registry_count : 512;
-  for (int i = 0; i < n; i++)
-    list[i] = fdc_registry_table[i].type;
-  *count = n;
+  static const fdc_block_type **list;
+  if (!list) {
+    const fdc_block_type **l = malloc(((size_t)fdc_registry_count + 1) * sizeof *l);
+    if (!l) {
+      *count = 0;
+      return NULL;
+    }
+    for (int i = 0; i < fdc_registry_count; i++)
+      l[i] = fdc_registry_table[i].type;
+    list = l;
+  }
+  *count = fdc_registry_count;
   return list;
 }
 
@@ -45,9 +62,8 @@ const char *fdc_nearest_block_type(const char *name) {
 }
 
 static const char *help_of(const fdc_block_type *type) {
-  for (int i = 0; i < fdc_registry_count; i++)
-    if (fdc_registry_table[i].type == type) return fdc_registry_table[i].help;
-  return "";
+  const fdc_registry_entry *e = find_entry(type->name);
+  return e && e->type == type ? e->help : "";
 }
 
 static void print_width(FILE *f, int w) {

@@ -20,6 +20,7 @@
 #include <string.h>
 
 #include <kinsol/kinsol.h>
+#include <lapacke.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
@@ -269,38 +270,17 @@ static int jacobian(problem *P, const double *z, double *J, double *zt, double *
   return 0;
 }
 
-/* Solves the n x n system M d = r by Gaussian elimination (M, r destroyed).
-   0, or 1 when singular. */
-static int solve_dense(int n, double *M, double *r, double *d) {
-  for (int c = 0; c < n; c++) {
-    int piv = c;
-    for (int i = c + 1; i < n; i++)
-      if (fabs(M[i * n + c]) > fabs(M[piv * n + c])) piv = i;
-    if (!(fabs(M[piv * n + c]) > 0)) return 1;
-    if (piv != c) {
-      for (int k = 0; k < n; k++) {
-        double t = M[c * n + k];
-        M[c * n + k] = M[piv * n + k];
-        M[piv * n + k] = t;
-      }
-      double t = r[c];
-      r[c] = r[piv];
-      r[piv] = t;
-    }
-    for (int i = c + 1; i < n; i++) {
-      double f = M[i * n + c] / M[c * n + c];
-      for (int k = c; k < n; k++)
-        M[i * n + k] -= f * M[c * n + k];
-      r[i] -= f * r[c];
-    }
-  }
-  for (int i = n - 1; i >= 0; i--) {
-    double s = r[i];
-    for (int k = i + 1; k < n; k++)
-      s -= M[i * n + k] * d[k];
-    d[i] = s / M[i * n + i];
-  }
-  return 0;
+/* Solves the n x n system M d = r in place: d holds r on entry, M (row
+   major) is destroyed, ipiv has room for n. 0, or 1 when M is singular or
+   holds a NaN (LAPACKE's check of its arguments).
+
+   LAPACK is column major, where M's storage is M transposed: that is
+   factored in place and the transposed system solved, since LAPACKE's row
+   major interface would copy both M and r on every call. */
+static int solve_dense(int n, double *M, double *d, lapack_int *ipiv) {
+  if (n == 0) return 0;
+  if (LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, M, n, ipiv) != 0) return 1;
+  return LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'T', n, 1, M, n, ipiv, d, n) != 0;
 }
 
 /* Minimises the weighted cost over the ranges from z (updated). Returns
@@ -313,9 +293,10 @@ static double levenberg_marquardt(problem *P, double *z) {
   double *g = calloc(sz, sizeof(double)), *d = calloc(sz, sizeof(double));
   double *zn = calloc(sz, sizeof(double)), *zt = calloc(sz, sizeof(double));
   double *Fa = calloc(sz, sizeof(double)), *Fb = calloc(sz, sizeof(double));
-  double *M = calloc(sz * sz, sizeof(double)), *rhs = calloc(sz, sizeof(double));
+  double *M = calloc(sz * sz, sizeof(double));
+  lapack_int *ipiv = calloc(sz, sizeof *ipiv);
   double c = INFINITY;
-  if (!F || !Fn || !J || !H || !g || !d || !zn || !zt || !Fa || !Fb || !M || !rhs)
+  if (!F || !Fn || !J || !H || !g || !d || !zn || !zt || !Fa || !Fb || !M || !ipiv)
     goto done;
   for (int k = 0; k < n; k++)
     z[k] = fmin(fmax(z[k], P->u[k].lo), P->u[k].hi);
@@ -346,9 +327,9 @@ static double levenberg_marquardt(problem *P, double *z) {
       memcpy(M, H, (size_t)n * n * sizeof(double));
       for (int j = 0; j < n; j++) {
         M[j * n + j] += lambda * fmax(H[j * n + j], 1e-12 * hmax + 1e-300);
-        rhs[j] = -g[j];
+        d[j] = -g[j];
       }
-      if (solve_dense(n, M, rhs, d) != 0) {
+      if (solve_dense(n, M, d, ipiv) != 0) {
         lambda *= 10;
         continue;
       }
@@ -371,7 +352,7 @@ static double levenberg_marquardt(problem *P, double *z) {
   }
 done:
   free(F), free(Fn), free(J), free(H), free(g), free(d), free(zn), free(zt), free(Fa);
-  free(Fb), free(M), free(rhs);
+  free(Fb), free(M), free(ipiv);
   return c;
 }
 

@@ -12,7 +12,9 @@
  *   - --start, --stop, --dt-out held to the diagram's rules, and a
  *     diagram's dt-out kept when --stop moves the stop;
  *   - signal, state and --set names some 700 characters long, ten
- *     subsystems deep, kept whole.
+ *     subsystems deep, kept whole;
+ *   - --init applied by fdc_cli_load (so by every command), and a
+ *     linearisation without outputs evaluating the derivatives alone.
  *
  * The diagrams are in tests/runtime/diagrams/ (hierarchy.xml states the
  * closed form it is checked against).
@@ -25,6 +27,7 @@
 #include "fdc/status.h"
 #include "cli.h"
 #include "instance.h"
+#include "lin.h"
 
 #define DIAGRAMS  "tests/runtime/diagrams/"
 #define HIERARCHY DIAGRAMS "hierarchy.xml"
@@ -326,6 +329,10 @@ static void test_blocks_lists_every_type(void **state) {
     }
     if (!found) fprintf(stderr, "fdcrun blocks does not list %s\n", types[i]->name);
     assert_true(found);
+    /* The lookup is a binary search: it needs the list in strcmp order,
+       and it must find every type by its name. */
+    if (i > 0) assert_true(strcmp(types[i - 1]->name, types[i]->name) < 0);
+    assert_ptr_equal(fdc_find_block_type(types[i]->name), types[i]);
   }
   /* The generic ones by name, so an empty registry cannot pass. */
   static const char *const some[] = {"Gain", "Sum", "Integrator", "Step", "Constant"};
@@ -689,6 +696,84 @@ static void test_width_note_names_the_parameter(void **state) {
   rt_diag_close(&rd);
 }
 
+/* ---- --init in every command's loading -------------------------------- */
+
+/* fdc_cli_load applies --init, as run, trim and lin all do: the states are
+   the file's, and a file with a wrong name is refused, located. */
+static void test_cli_load_applies_init(void **state) {
+  (void)state;
+  fdc_diag d;
+  fdc_model *m = load_with(
+      DIAGRAMS "damped_oscillator.xml",
+      (const char *[]){"--init", DIAGRAMS "damped_oscillator_op.xml", NULL}, &d);
+  assert_non_null(m);
+  int pos = fdc_model_find_state(m, "pos.y"), vel = fdc_model_find_state(m, "vel.y");
+  assert_true(pos >= 0 && vel >= 0);
+  assert_true(m->x0[pos] == 0.25 && m->x0[vel] == -2.0);
+  fdc_model_free(m);
+
+  char dir[1024], op[1200];
+  rt_scratch("loader_init", dir, sizeof dir);
+  snprintf(op, sizeof op, "%s/wrong.xml", dir);
+  FILE *f = fopen(op, "w");
+  assert_non_null(f);
+  fputs("<operating-point>\n  <state name=\"nowhere.y\" value=\"1\"/>\n"
+        "</operating-point>\n",
+        f);
+  fclose(f);
+  m = load_with(DIAGRAMS "damped_oscillator.xml", (const char *[]){"--init", op, NULL},
+                &d);
+  assert_null(m);
+  char want[1400];
+  snprintf(want, sizeof want, "%s:2: error: the diagram has no state 'nowhere.y'", op);
+  assert_string_equal(d.first, want);
+  remove(op);
+}
+
+/* ---- linearising without outputs ---------------------------------------- */
+
+/* The output calls of a model, counted; each still calls its block. */
+static fdc_call hooked[8];
+static int nhooked, output_calls;
+
+static void counted_output(fdc_block *b, double t) {
+  output_calls++;
+  for (int k = 0; k < nhooked; k++)
+    if (hooked[k].b == b) hooked[k].fn(b, t);
+}
+
+/* With no outputs asked for, each evaluation of the linearisation runs the
+   derivatives alone: the outputs' pass runs once, at the end, to leave the
+   signals at the operating point (not 2 + 2 per state). A is the
+   diagram's: vel' = -4 pos - 0.4 vel, pos' = vel. */
+static void test_lin_without_outputs(void **state) {
+  (void)state;
+  fdc_diag d;
+  fdc_model *m = load_with(DIAGRAMS "damped_oscillator.xml", (const char *[]){NULL}, &d);
+  assert_non_null(m);
+  assert_true(m->nout_calls > 0 && m->nout_calls <= 8);
+  nhooked = m->nout_calls;
+  for (int k = 0; k < nhooked; k++) {
+    hooked[k] = m->out_calls[k];
+    m->out_calls[k].fn = counted_output;
+  }
+  output_calls = 0;
+  int states[] = {fdc_model_find_state(m, "vel.y"), fdc_model_find_state(m, "pos.y")};
+  assert_true(states[0] >= 0 && states[1] >= 0);
+  fdc_linear lin;
+  char err[600];
+  assert_int_equal(fdc_linearise(m, states, 2, NULL, NULL, 0, fdc_lin_default_step(),
+                                 &lin, err, sizeof err),
+                   0);
+  assert_int_equal(output_calls, m->nout_calls);
+  assert_near(lin.A[0 * 2 + 0], -0.4, 1e-8);
+  assert_near(lin.A[0 * 2 + 1], -4.0, 1e-8);
+  assert_near(lin.A[1 * 2 + 0], 1.0, 1e-8);
+  assert_near(lin.A[1 * 2 + 1], 0.0, 1e-8);
+  fdc_linear_free(&lin);
+  fdc_model_free(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_width_note_names_the_parameter),
@@ -707,6 +792,8 @@ int main(void) {
       cmocka_unit_test(test_cli_times_and_dt_out),
       cmocka_unit_test(test_cli_times_checked),
       cmocka_unit_test(test_long_names_nested_deep),
+      cmocka_unit_test(test_cli_load_applies_init),
+      cmocka_unit_test(test_lin_without_outputs),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
