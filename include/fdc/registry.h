@@ -13,7 +13,8 @@ extern "C" {
 /* The block type called name, or NULL. */
 const fdc_block_type *fdc_find_block_type(const char *name);
 
-/* All block types, sorted by name; *count receives their number. */
+/* All block types, sorted by name; *count receives their number (NULL and
+   0 only if the list could not be allocated). */
 const fdc_block_type *const *fdc_block_types(int *count);
 
 /* The registered type name closest to name (for "did you mean"), or NULL
