@@ -510,72 +510,54 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
   return rc == 0 ? bi : -1;
 }
 
-/* Inports first, then outports, so that each kind's endpoints are
-   consecutive: in_base + k and out_base + k. */
-static int add_ports(builder *bd, int s, const xmlNode *def) {
+/* The <inport>s (out = 0) or <outport>s (out = 1) of a definition, in
+   order: endpoints of one side are consecutive (base + k). */
+static int add_side(builder *bd, int s, const xmlNode *def, int out) {
+  const char *element = out ? "outport" : "inport";
   int rc = 0;
-  scope *sc = &bd->scopes[s];
-  sc->nin = sc->nout = 0;
-  /* inports */
   for (const xmlNode *n = def->children; n; n = n->next) {
-    if (!is_el(n, "inport")) continue;
+    if (!is_el(n, element)) continue;
     char *name = fdc_attr(n, "name");
-    sc = &bd->scopes[s];
-    char **names = room_for(sc->in_names, sc->nin, sizeof(char *));
-    if (names) sc->in_names = names;
-    char *copy = names && name ? strdup(name) : NULL;
-    int ep = copy ? new_endpoint(bd, EP_SUB_IN, s, sc->nin) : -1;
+    scope *sc = &bd->scopes[s];
+    char ***names = out ? &sc->out_names : &sc->in_names;
+    int *count = out ? &sc->nout : &sc->nin;
+    char **grown = room_for(*names, *count, sizeof(char *));
+    if (grown) *names = grown;
+    char *copy = grown && name ? strdup(name) : NULL;
+    int ep = copy ? new_endpoint(bd, out ? EP_SUB_OUT : EP_SUB_IN, s, *count) : -1;
     if (ep < 0) {
       free(copy);
       xmlFree(name);
       return out_of_memory(bd);
     }
-    sc->in_names[sc->nin] = copy;
-    int dup = fdc_name_add(&sc->in_ix, copy, sc->nin);
+    (*names)[*count] = copy;
+    int dup = fdc_name_add(out ? &sc->out_ix : &sc->in_ix, copy, *count);
     if (dup == -2) {
       rc = out_of_memory(bd);
     } else if (dup >= 0) {
-      ERR(n, "inport '%s' is declared twice", name);
+      ERR(n, "%s '%s' is declared twice", element, name);
       rc = -1;
     }
-    if (sc->nin == 0) sc->in_base = ep;
+    if (*count == 0) *(out ? &sc->out_base : &sc->in_base) = ep;
     bd->eps[ep].decl = n;
     char *w = fdc_attr(n, "width");
     if (w) bd->eps[ep].width = atoi(w);
     xmlFree(w);
-    sc->nin++;
-    xmlFree(name);
-  }
-  for (const xmlNode *n = def->children; n; n = n->next) {
-    if (!is_el(n, "outport")) continue;
-    char *name = fdc_attr(n, "name");
-    sc = &bd->scopes[s];
-    char **names = room_for(sc->out_names, sc->nout, sizeof(char *));
-    if (names) sc->out_names = names;
-    char *copy = names && name ? strdup(name) : NULL;
-    int ep = copy ? new_endpoint(bd, EP_SUB_OUT, s, sc->nout) : -1;
-    if (ep < 0) {
-      free(copy);
-      xmlFree(name);
-      return out_of_memory(bd);
-    }
-    sc->out_names[sc->nout] = copy;
-    int dup = fdc_name_add(&sc->out_ix, copy, sc->nout);
-    if (dup == -2) {
-      rc = out_of_memory(bd);
-    } else if (dup >= 0) {
-      ERR(n, "outport '%s' is declared twice", name);
-      rc = -1;
-    }
-    if (sc->nout == 0) sc->out_base = ep;
-    bd->eps[ep].decl = n;
-    char *w = fdc_attr(n, "width");
-    if (w) bd->eps[ep].width = atoi(w);
-    xmlFree(w);
-    sc->nout++;
+    (*count)++;
     xmlFree(name);
   }
   return rc;
+}
+
+/* Inports first, then outports, so that each kind's endpoints are
+   consecutive: in_base + k and out_base + k. */
+static int add_ports(builder *bd, int s, const xmlNode *def) {
+  scope *sc = &bd->scopes[s];
+  sc->nin = sc->nout = 0;
+  /* Both sides, so that a duplicate inport does not hide the outports'
+     errors. */
+  int in = add_side(bd, s, def, 0), out = add_side(bd, s, def, 1);
+  return in != 0 || out != 0 ? -1 : 0;
 }
 
 static const char *sparam_name_at(int i, const void *ctx) {
