@@ -54,34 +54,88 @@ add_custom_command(
 file(GLOB FDC_RUNTIME_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/*.c)
 list(REMOVE_ITEM FDC_RUNTIME_SOURCES ${PROJECT_SOURCE_DIR}/runtime/main.c)
 
-add_library(fdc ${FDC_RUNTIME_SOURCES} ${FDC_BLOCK_SOURCES} ${FDC_REGISTRY_C} ${FDC_SCHEMA_C})
-target_include_directories(fdc
-  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${PROJECT_SOURCE_DIR}/blocks)
-target_compile_options(fdc PRIVATE ${FDC_WARNINGS})
-target_compile_definitions(fdc PRIVATE FDC_VERSION="${PROJECT_VERSION}"
+# Where the installed library finds share/fdc/lib, relative to its own
+# directory (runtime/install_dir.c), so an installation works from any prefix.
+file(RELATIVE_PATH FDC_LIB_FROM_LIBDIR ${CMAKE_INSTALL_FULL_LIBDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/fdc/lib)
+file(RELATIVE_PATH FDC_LIB_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/fdc/lib)
+file(RELATIVE_PATH FDC_BIN_TO_LIBDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+
+# libfdc is built twice: `fdc` static (what the tests, benchmarks and fuzzers
+# link, compiled as the benchmarks measure it) and `fdc_shared`, the
+# libfdc.so.<soname> that fdcrun and installed programs link. Compiling the
+# sources twice keeps position-independent code out of the static library's
+# hot path; it costs one more compile of the runtime.
+set(FDC_LIBRARY_SOURCES ${FDC_RUNTIME_SOURCES} ${FDC_BLOCK_SOURCES} ${FDC_REGISTRY_C}
+                        ${FDC_SCHEMA_C})
+set(FDC_LIBRARY_DEFINITIONS FDC_VERSION="${PROJECT_VERSION}"
   FDC_LIBDIR_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/fdc/lib"
-  FDC_LIBDIR_SOURCE="${PROJECT_SOURCE_DIR}/lib")
-target_link_libraries(fdc PUBLIC PkgConfig::LIBXML2 SUNDIALS::arkode SUNDIALS::kinsol
+  FDC_LIBDIR_SOURCE="${PROJECT_SOURCE_DIR}/lib"
+  FDC_LIB_FROM_LIBDIR="${FDC_LIB_FROM_LIBDIR}" FDC_LIB_FROM_BINDIR="${FDC_LIB_FROM_BINDIR}")
+set(FDC_LIBRARY_DEPENDENCIES PkgConfig::LIBXML2 SUNDIALS::arkode SUNDIALS::kinsol
   SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
   PkgConfig::LAPACKE m)
-set_target_properties(fdc PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+foreach(lib IN ITEMS fdc fdc_shared)
+  if(lib STREQUAL "fdc")
+    add_library(${lib} STATIC ${FDC_LIBRARY_SOURCES})
+    target_link_libraries(${lib} PUBLIC ${FDC_LIBRARY_DEPENDENCIES})
+    set_target_properties(${lib} PROPERTIES EXPORT_NAME fdc_static)
+  else()
+    add_library(${lib} SHARED ${FDC_LIBRARY_SOURCES})
+    # The shared library's users need none of its dependencies' headers
+    # (include/fdc names none), so they stay private.
+    target_link_libraries(${lib} PRIVATE ${FDC_LIBRARY_DEPENDENCIES})
+    # Calls inside the library bind to its own functions, not through the
+    # PLT: the right-hand side crosses files on every evaluation.
+    target_compile_options(${lib} PRIVATE -fno-semantic-interposition)
+    target_link_options(${lib} PRIVATE -Wl,-Bsymbolic-functions)
+    set_target_properties(${lib} PROPERTIES OUTPUT_NAME fdc EXPORT_NAME fdc
+      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+  endif()
+  target_include_directories(${lib}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${PROJECT_SOURCE_DIR}/blocks)
+  target_compile_options(${lib} PRIVATE ${FDC_WARNINGS})
+  target_compile_definitions(${lib} PRIVATE ${FDC_LIBRARY_DEFINITIONS})
+endforeach()
+add_library(fdc::fdc ALIAS fdc_shared)
+add_library(fdc::fdc_static ALIAS fdc)
 
 add_executable(fdcrun runtime/main.c)
 target_include_directories(fdcrun PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 target_compile_options(fdcrun PRIVATE ${FDC_WARNINGS})
 target_compile_definitions(fdcrun PRIVATE FDC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(fdcrun PRIVATE fdc)
+# fdcrun uses the runtime's internal headers, whose types name libxml2's.
+target_include_directories(fdcrun PRIVATE ${LIBXML2_INCLUDE_DIRS})
+target_link_libraries(fdcrun PRIVATE fdc_shared)
+# Installed, fdcrun finds libfdc.so beside it wherever the prefix is.
+set_target_properties(fdcrun PROPERTIES INSTALL_RPATH "$ORIGIN/${FDC_BIN_TO_LIBDIR}")
 
-install(TARGETS fdcrun fdc
+install(TARGETS fdcrun fdc fdc_shared EXPORT fdcTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/fdc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY lib/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fdc/lib)
 install(FILES docs/fdc.xsd DESTINATION ${CMAKE_INSTALL_DATADIR}/fdc)
+
+# pkg-config: the file finds its prefix from where it is installed.
+file(RELATIVE_PATH FDC_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+string(REGEX REPLACE "/$" "" FDC_PC_TO_PREFIX "${FDC_PC_TO_PREFIX}")
 configure_file(tools/fdc.pc.in ${PROJECT_BINARY_DIR}/fdc.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/fdc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# CMake: find_package(fdc) gives fdc::fdc (shared) and fdc::fdc_static.
+include(CMakePackageConfigHelpers)
+set(FDC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/fdc)
+install(EXPORT fdcTargets NAMESPACE fdc:: DESTINATION ${FDC_CMAKE_DIR})
+configure_package_config_file(tools/fdcConfig.cmake.in ${PROJECT_BINARY_DIR}/fdcConfig.cmake
+  INSTALL_DESTINATION ${FDC_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/fdcConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/fdcConfig.cmake ${PROJECT_BINARY_DIR}/fdcConfigVersion.cmake
+  DESTINATION ${FDC_CMAKE_DIR})
 
 if(FDC_TESTS)
   enable_testing()

@@ -4,6 +4,8 @@
 #define _DEFAULT_SOURCE
 #include "loader.h"
 
+#include "install_dir.h"
+
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
@@ -313,12 +315,16 @@ static char *resolve(fdc_loader *l, const xmlNode *el) {
     }
     if (oom)
       fdc_error_at(l->diag, fdc_node_file(el), fdc_node_line(el), "out of memory");
-    else if (!path)
+    else if (!path) {
       fdc_error_at(
           l->diag, fdc_node_file(el), fdc_node_line(el),
           "%s lib='%s': not found on the library path (%d director%s; add one with "
           "-I DIR)",
           what, lib, l->nlib_dirs, l->nlib_dirs == 1 ? "y" : "ies");
+      for (int i = 0; i < l->nlib_dirs; i++)
+        fdc_note_at(l->diag, fdc_node_file(el), fdc_node_line(el), "searched %s",
+                    l->lib_dirs[i]);
+    }
   }
   if (path) {
     char real[PATH_MAX];
@@ -563,11 +569,18 @@ int fdc_default_lib_dirs(const char **dirs, int max) {
     for (char *tok = strtok(env_copy, ":"); tok && n < max; tok = strtok(NULL, ":"))
       dirs[n++] = tok;
   }
+  const char *installed = fdc_installed_lib_dir();
+  if (n < max && installed) dirs[n++] = installed;
 #ifdef FDC_LIBDIR_INSTALLED
-  if (n < max && file_exists(FDC_LIBDIR_INSTALLED)) dirs[n++] = FDC_LIBDIR_INSTALLED;
+  if (n < max && file_exists(FDC_LIBDIR_INSTALLED) &&
+      (!installed || strcmp(installed, FDC_LIBDIR_INSTALLED) != 0))
+    dirs[n++] = FDC_LIBDIR_INSTALLED;
 #endif
 #ifdef FDC_LIBDIR_SOURCE
-  if (n < max && file_exists(FDC_LIBDIR_SOURCE)) dirs[n++] = FDC_LIBDIR_SOURCE;
+  /* The source tree's library serves the build tree only: an installed
+     fdc uses its own copy, even where the source tree is still there. */
+  if (n < max && !installed && file_exists(FDC_LIBDIR_SOURCE))
+    dirs[n++] = FDC_LIBDIR_SOURCE;
 #endif
   return n;
 }

@@ -41,3 +41,8 @@ if(FDC_CLANG_FORMAT)
     COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${FDC_CLANG_FORMAT}
             -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/tools/check_format.cmake)
 endif()
+
+# Installing: a temporary prefix, used by pkg-config, find_package and the
+# installed fdcrun, then moved (tests/install/run.sh).
+add_test(NAME install/prefix
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
