@@ -58,4 +58,5 @@
     <signal ref="beaver.x"/>
     <signal ref="beaver.yfp"/>
   </log>
+  <stop signal="beaver.x.H" below="0" doc="ground contact: the run ends when the aircraft reaches the ground"/>
 </diagram>

@@ -47,4 +47,5 @@
     <signal ref="beaver.xdot"/>
     <signal ref="beaver.ygnd"/>
   </log>
+  <stop signal="beaver.x.H" below="0" doc="ground contact: the run ends when the aircraft reaches the ground"/>
 </diagram>

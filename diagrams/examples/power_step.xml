@@ -52,4 +52,5 @@
     <signal ref="beaver.yfp"/>
     <signal ref="beaver.ypow"/>
   </log>
+  <stop signal="beaver.x.H" below="0" doc="ground contact: the run ends when the aircraft reaches the ground"/>
 </diagram>
