@@ -10,6 +10,7 @@
 #include "cli.h"
 #include "fdc/status.h"
 #include "lin.h"
+#include "results.h"
 #include "opvars.h"
 #include "trim.h"
 
@@ -524,6 +525,8 @@ static const char lin_help[] =
     "                     h = REL * max(|v|, 1) for each variable v\n"
     "  -o FILE.m          write an Octave/MATLAB script: A B C D, x0 u0 y0 f0 and\n"
     "                     state_names, input_names, output_names\n"
+    "  -o FILE.mat        the same as a MAT file, with the modes (modes, mode_names)\n"
+    "  --plot FILE        the poles in the s-plane, modes named (PDF, SVG or PNG)\n"
     "  --txt PREFIX       write PREFIX_A.txt .. PREFIX_D.txt for numpy.loadtxt(f,\n"
     "                     ndmin=2), the names in # header lines\n"
     "  --set, -I          as for a run\n"
@@ -541,6 +544,7 @@ typedef struct lin_opts {
   int noutputs;
   const char *prefix;
   const char *txt;
+  const char *plot; /* --plot FILE: the poles */
   double rel;
   int preset; /* 0, 1 long, 2 lat */
   assignment *sets;
@@ -579,6 +583,16 @@ static int lin_extra(void *ctx, const char *opt, const char *arg) {
   if (strcmp(opt, "--txt") == 0) {
     if (need(opt, arg) != 0) return -1;
     o->txt = arg;
+    return 2;
+  }
+  if (strcmp(opt, "--plot") == 0) {
+    if (need(opt, arg) != 0) return -1;
+    if (!fdc_plot_format_ok(arg)) {
+      fprintf(stderr,
+              "fdcrun: lin: --plot %s: give a name ending in .pdf, .svg or .png\n", arg);
+      return -1;
+    }
+    o->plot = arg;
     return 2;
   }
   if (strcmp(opt, "--perturb") == 0) {
@@ -678,11 +692,11 @@ int fdc_cmd_lin(int argc, char **argv) {
   }
   if (cli.output) {
     size_t n = strlen(cli.output);
-    if (n < 3 || strcmp(cli.output + n - 2, ".m") != 0) {
-      fprintf(
-          stderr,
-          "fdcrun: lin: -o writes an Octave/MATLAB script and needs a name ending in .m "
-          "(for numpy use --txt PREFIX)\n");
+    if ((n < 3 || strcmp(cli.output + n - 2, ".m") != 0) &&
+        !fdc_lin_mat_output(cli.output)) {
+      fprintf(stderr,
+              "fdcrun: lin: -o writes an Octave/MATLAB script (FILE.m) or a MAT file "
+              "(FILE.mat); for numpy use --txt PREFIX\n");
       goto out;
     }
   }
@@ -806,7 +820,12 @@ int fdc_cmd_lin(int argc, char **argv) {
   }
   if (nm > 0) print_modes(md, nm);
   status = FDC_OK;
-  if (cli.output) {
+  if (fdc_lin_results(&lin, md, nm, cli.output, o.plot, cli.diagram, cli.init_file) !=
+      0) {
+    status = FDC_ERR_IO;
+    goto out;
+  }
+  if (cli.output && !fdc_lin_mat_output(cli.output)) {
     if (fdc_lin_write_octave(&lin, cli.output, what) != 0) {
       fprintf(stderr, "fdcrun: %s: cannot write: %s\n", cli.output, strerror(errno));
       status = FDC_ERR_IO;

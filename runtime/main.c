@@ -23,6 +23,7 @@
 #include "csvout.h"
 #include "fdc/registry.h"
 #include "fdc/status.h"
+#include "results.h"
 #include "solver.h"
 
 static volatile sig_atomic_t interrupted;
@@ -38,6 +39,9 @@ static const char usage[] =
     "       fdcrun trim DIAGRAM.xml [options]  find a steady state (fdcrun trim --help)\n"
     "       fdcrun lin DIAGRAM.xml [options]   linear model and modes (fdcrun lin "
     "--help)\n"
+    "       fdcrun plot RUN.csv... -o FILE     plot runs (fdcrun plot --help)\n"
+    "       fdcrun draw DIAGRAM.xml -o FILE    a picture of the diagram (draw --help)\n"
+    "       fdcrun signals DIAGRAM.xml         every signal that can be logged\n"
     "       fdcrun blocks                      list the block types\n"
     "       fdcrun help TYPE                   describe a block type (or: help trim, "
     "help lin)\n"
@@ -53,6 +57,9 @@ static const char usage[] =
     "  --log SIGNAL       log this signal instead of the diagram's log (repeatable)\n"
     "  --init FILE        start from an operating point written by fdcrun trim\n"
     "  -I DIR             add DIR to the library path (and allow files there)\n"
+    "  --plot FILE        plot the run (FDC's standard panels) as PDF, SVG or PNG\n"
+    "  --quiet            no progress line (shown on a terminal for runs over 1 s)\n"
+    "  (-o FILE.mat writes a MAT file for MATLAB, Octave and scipy instead of CSV)\n"
     "\n"
     "exit codes: 0 success (or a stop condition reached), 2 bad command line,\n"
     "  3 invalid diagram, 4 simulation failed (output kept up to the failure),\n"
@@ -123,7 +130,9 @@ static int cmd_run(fdc_cli *cli) {
   /* The output file is opened only once the diagram is known to be good, so
      a bad diagram never leaves a misleading file behind. */
   FILE *out = stdout;
-  if (cli->output && strcmp(cli->output, "-") != 0) {
+  fdc_run_outputs *extras = cli->extra_ctx;
+  int to_csv = !fdc_run_outputs_claims(cli->output);
+  if (to_csv && cli->output && strcmp(cli->output, "-") != 0) {
     out = fopen(cli->output, "w");
     if (!out) {
       fprintf(stderr, "fdcrun: %s: cannot write: %s\n", cli->output, strerror(errno));
@@ -141,8 +150,15 @@ static int cmd_run(fdc_cli *cli) {
   fdc_csv csv;
   fdc_csv_init(&csv, out);
   fdc_sink sink = {fdc_csv_begin, fdc_csv_row, &csv};
+  const fdc_sink *run_sink =
+      fdc_run_outputs_begin(extras, m, cli->diagram, cli->output, to_csv ? &sink : NULL);
+  if (!run_sink) {
+    if (out != stdout) fclose(out);
+    fdc_model_free(m);
+    return FDC_ERR_IO;
+  }
   fdc_run_result res;
-  fdc_simulate(m, NULL, &sink, &interrupted, &res);
+  fdc_simulate(m, NULL, run_sink, &interrupted, &res);
   int failed = fdc_csv_finish(&csv);
   if ((out != stdout ? fclose(out) : fflush(out)) != 0 && !failed) {
     csv.err = errno;
@@ -162,6 +178,7 @@ static int cmd_run(fdc_cli *cli) {
             cut_short ? " (the last may be cut short)" : "");
     code = FDC_ERR_IO;
   }
+  code = fdc_run_outputs_finish(extras, m, code);
   if (cli->verbose)
     fprintf(stderr, "fdcrun: %ld rows, %ld steps, %ld right-hand-side evaluations\n",
             res.rows, res.steps, res.rhs_evals);
@@ -187,10 +204,18 @@ int main(int argc, char **argv) {
   if (strcmp(cmd, "help") == 0) return cmd_help(argc, argv);
   if (strcmp(cmd, "trim") == 0) return fdc_cmd_trim(argc - 1, argv + 1);
   if (strcmp(cmd, "lin") == 0) return fdc_cmd_lin(argc - 1, argv + 1);
+  if (strcmp(cmd, "plot") == 0) return fdc_cmd_plot(argc - 1, argv + 1);
+  if (strcmp(cmd, "draw") == 0) return fdc_cmd_draw(argc - 1, argv + 1);
+  if (strcmp(cmd, "signals") == 0) return fdc_cmd_signals(argc - 1, argv + 1);
 
   fdc_cli cli;
   int check = strcmp(cmd, "check") == 0;
-  int rc = fdc_cli_parse(&cli, check ? argc - 1 : argc, check ? argv + 1 : argv);
+  fdc_run_outputs extras;
+  memset(&extras, 0, sizeof extras);
+  memset(&cli, 0, sizeof cli);
+  cli.extra = check ? NULL : fdc_run_outputs_option;
+  cli.extra_ctx = &extras;
+  int rc = fdc_cli_parse_more(&cli, check ? argc - 1 : argc, check ? argv + 1 : argv);
   if (rc != 0) {
     if (rc > 0) fputs(usage, stdout);
     fdc_cli_free(&cli);

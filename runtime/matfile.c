@@ -1,0 +1,285 @@
+/* matfile.c: MAT files with libmatio (see matfile.h). */
+#define _POSIX_C_SOURCE 200809L
+#include "matfile.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <matio.h>
+
+/* Rows read back from the spool at a time. */
+enum { SPOOL_ROWS = 4096 };
+
+void fdc_mat_name(const char *text, char *buf, size_t len) {
+  size_t k = 0;
+  if (len < 2) {
+    if (len) buf[0] = '\0';
+    return;
+  }
+  if (!isalpha((unsigned char)text[0])) buf[k++] = 'v';
+  for (const char *p = text; *p && k + 1 < len && k < 63; p++) {
+    unsigned char c = (unsigned char)*p;
+    if (c == ']') continue; /* y[3] -> y_3 */
+    buf[k++] = isalnum(c) ? (char)c : '_';
+  }
+  buf[k] = '\0';
+}
+
+static int fail(fdc_mat *mat, const char *what) {
+  if (!mat->err) {
+    mat->err = errno ? errno : EIO;
+    snprintf(mat->message, sizeof mat->message, "%s: %s: %s", mat->file.path, what,
+             strerror(mat->err));
+  }
+  return -1;
+}
+
+int fdc_mat_init(fdc_mat *mat, const char *path) {
+  memset(mat, 0, sizeof *mat);
+  if (fdc_outfile_begin(&mat->file, path, mat->message, sizeof mat->message) != 0) {
+    mat->err = EIO;
+    return -1;
+  }
+  /* The spool is an unnamed temporary file: nothing to clean up if the
+     process ends. */
+  mat->spool = tmpfile();
+  if (!mat->spool) return fail(mat, "cannot make a temporary file");
+  return 0;
+}
+
+static long log_columns(const fdc_log_item *it, const fdc_model *m) {
+  return it->element < 0 ? m->signals[it->signal].width : 1;
+}
+
+int fdc_mat_begin(void *ctx, const fdc_model *m) {
+  fdc_mat *mat = ctx;
+  mat->columns = 1;
+  for (int i = 0; i < m->nlog; i++)
+    mat->columns += log_columns(&m->log[i], m);
+  return mat->err != 0;
+}
+
+int fdc_mat_row(void *ctx, const fdc_model *m, double t) {
+  fdc_mat *mat = ctx;
+  if (mat->err) return 1;
+  if (fwrite(&t, sizeof t, 1, mat->spool) != 1) return fail(mat, "temporary file") != 0;
+  for (int i = 0; i < m->nlog; i++) {
+    const fdc_log_item *it = &m->log[i];
+    const double *v = m->signals[it->signal].data + (it->element < 0 ? 0 : it->element);
+    size_t n = (size_t)log_columns(it, m);
+    if (fwrite(v, sizeof *v, n, mat->spool) != n) return fail(mat, "temporary file") != 0;
+  }
+  mat->rows++;
+  return 0;
+}
+
+/* A 1 x n cell array of strings. NULL when out of memory. */
+static matvar_t *string_cell(const char *name, char *const *text, int n) {
+  size_t dims[2] = {1, (size_t)n};
+  matvar_t *cell = Mat_VarCreate(name, MAT_C_CELL, MAT_T_CELL, 2, dims, NULL, 0);
+  if (!cell) return NULL;
+  for (int i = 0; i < n; i++) {
+    const char *s = text[i] ? text[i] : "";
+    size_t sd[2] = {1, strlen(s)};
+    matvar_t *str = Mat_VarCreate(NULL, MAT_C_CHAR, MAT_T_UINT8, 2, sd, (void *)s, 0);
+    if (!str) {
+      Mat_VarFree(cell);
+      return NULL;
+    }
+    Mat_VarSetCell(cell, i, str);
+  }
+  return cell;
+}
+
+/* Writes a rows x cols matrix given row by row (it is stored column by
+   column). 0, or -1. */
+static int write_matrix(mat_t *f, const char *name, const double *rowmajor, size_t rows,
+                        size_t cols) {
+  double *colmajor = malloc((rows * cols + 1) * sizeof *colmajor);
+  if (!colmajor) return -1;
+  for (size_t i = 0; i < rows; i++)
+    for (size_t j = 0; j < cols; j++)
+      colmajor[j * rows + i] = rowmajor[i * cols + j];
+  size_t dims[2] = {rows, cols};
+  matvar_t *v = Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, colmajor, 0);
+  int rc = v && Mat_VarWrite(f, v, MAT_COMPRESSION_NONE) == 0 ? 0 : -1;
+  Mat_VarFree(v);
+  free(colmajor);
+  return rc;
+}
+
+static int write_cell(mat_t *f, const char *name, char *const *text, int n) {
+  matvar_t *v = string_cell(name, text, n);
+  int rc = v && Mat_VarWrite(f, v, MAT_COMPRESSION_NONE) == 0 ? 0 : -1;
+  Mat_VarFree(v);
+  return rc;
+}
+
+/* Columns first .. first+width-1 of every spooled row, as one N x width
+   variable. */
+static int write_spooled(fdc_mat *mat, mat_t *f, const char *name, long first,
+                         long width) {
+  size_t N = (size_t)mat->rows, W = (size_t)width, C = (size_t)mat->columns;
+  double *data = malloc((N * W + 1) * sizeof *data);
+  double *block = malloc((size_t)SPOOL_ROWS * C * sizeof *block);
+  int rc = -1;
+  if (!data || !block) {
+    errno = ENOMEM;
+    goto done;
+  }
+  if (fseek(mat->spool, 0, SEEK_SET) != 0) goto done;
+  for (size_t r0 = 0; r0 < N; r0 += SPOOL_ROWS) {
+    size_t n = N - r0 < SPOOL_ROWS ? N - r0 : SPOOL_ROWS;
+    if (fread(block, sizeof *block * C, n, mat->spool) != n) goto done;
+    for (size_t r = 0; r < n; r++)
+      for (size_t j = 0; j < W; j++)
+        data[j * N + r0 + r] = block[r * C + (size_t)first + j];
+  }
+  size_t dims[2] = {N, W};
+  matvar_t *v = Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, data, 0);
+  rc = v && Mat_VarWrite(f, v, MAT_COMPRESSION_NONE) == 0 ? 0 : -1;
+  Mat_VarFree(v);
+done:
+  free(block);
+  free(data);
+  return rc;
+}
+
+/* Is name among the first n of names? */
+static int taken(char (*names)[64], int n, const char *name) {
+  for (int i = 0; i < n; i++)
+    if (strcmp(names[i], name) == 0) return 1;
+  return 0;
+}
+
+int fdc_mat_finish(fdc_mat *mat, const fdc_model *m) {
+  if (mat->err) {
+    fdc_mat_abandon(mat);
+    return -1;
+  }
+  if (fflush(mat->spool) != 0) {
+    fail(mat, "temporary file");
+    fdc_mat_abandon(mat);
+    return -1;
+  }
+  mat_t *f = Mat_CreateVer(mat->file.tmp,
+                           "fdcrun: a run's log (time, one variable per "
+                           "logged signal, <name>_names its columns)",
+                           MAT_FT_MAT5);
+  /* Variable names, unique: "time" first. */
+  char(*names)[64] = calloc((size_t)m->nlog + 1, sizeof *names);
+  int rc = -1;
+  if (!f || !names) {
+    if (!f) errno = EACCES;
+    fail(mat, f ? "out of memory" : "cannot write");
+    goto done;
+  }
+  snprintf(names[0], sizeof names[0], "time");
+  if (write_spooled(mat, f, "time", 0, 1) != 0) {
+    fail(mat, "write failed");
+    goto done;
+  }
+  long first = 1;
+  for (int i = 0; i < m->nlog; i++) {
+    const fdc_log_item *it = &m->log[i];
+    const fdc_signal *s = &m->signals[it->signal];
+    char base[64], name[64], cellname[80];
+    if (it->element >= 0) {
+      char el[400];
+      fdc_element_name_as(s, it->name, it->element, el, sizeof el);
+      fdc_mat_name(el, base, sizeof base);
+    } else {
+      fdc_mat_name(it->name, base, sizeof base);
+    }
+    /* "_names" must fit in 63 characters after it. */
+    base[56] = '\0';
+    snprintf(name, sizeof name, "%s", base);
+    for (int k = 2; taken(names, i + 1, name); k++)
+      snprintf(name, sizeof name, "%.50s_%d", base, k);
+    snprintf(names[i + 1], sizeof names[i + 1], "%s", name);
+    long w = log_columns(it, m);
+    if (write_spooled(mat, f, name, first, w) != 0) {
+      fail(mat, "write failed");
+      goto done;
+    }
+    char **cols = calloc((size_t)w, sizeof *cols);
+    int ok = cols != NULL;
+    for (long k = 0; ok && k < w; k++) {
+      int e = it->element >= 0 ? it->element : (int)k;
+      char el[400];
+      fdc_element_name_as(s, it->name, e, el, sizeof el);
+      cols[k] = strdup(el);
+      ok = cols[k] != NULL;
+    }
+    snprintf(cellname, sizeof cellname, "%s_names", name);
+    if (ok) ok = write_cell(f, cellname, cols, (int)w) == 0;
+    for (long k = 0; cols && k < w; k++)
+      free(cols[k]);
+    free(cols);
+    if (!ok) {
+      fail(mat, "write failed");
+      goto done;
+    }
+    first += w;
+  }
+  rc = 0;
+done:
+  free(names);
+  if (f && Mat_Close(f) != 0 && rc == 0) rc = fail(mat, "write failed");
+  if (rc == 0 && fdc_outfile_commit(&mat->file, mat->message, sizeof mat->message) != 0)
+    rc = -1;
+  fdc_mat_abandon(mat);
+  return rc;
+}
+
+void fdc_mat_abandon(fdc_mat *mat) {
+  if (mat->spool) fclose(mat->spool);
+  mat->spool = NULL;
+  fdc_outfile_abandon(&mat->file);
+}
+
+int fdc_lin_write_mat(const fdc_linear *lin, const fdc_mode *modes, int nmodes,
+                      const char *path, char *err, size_t len) {
+  fdc_outfile o;
+  if (fdc_outfile_begin(&o, path, err, len) != 0) return -1;
+  mat_t *f = Mat_CreateVer(o.tmp, "fdcrun lin: a linear model about an operating point",
+                           MAT_FT_MAT5);
+  size_t X = (size_t)lin->nx, U = (size_t)lin->nu, Y = (size_t)lin->ny;
+  size_t M = (size_t)(nmodes > 0 ? nmodes : 0);
+  double *md = calloc(M * 6 + 1, sizeof *md);
+  char **mnames = calloc(M + 1, sizeof *mnames);
+  char *mcols[] = {"re", "im", "wn", "zeta", "period", "t_half"};
+  int ok = f && md && mnames;
+  for (size_t k = 0; ok && k < M; k++) {
+    const fdc_mode *q = &modes[k];
+    double row[6] = {q->re, q->im, q->wn, q->zeta, q->period, q->t_half};
+    memcpy(md + 6 * k, row, sizeof row);
+    mnames[k] = (char *)q->name;
+  }
+  ok = ok && write_matrix(f, "A", lin->A, X, X) == 0;
+  ok = ok && write_matrix(f, "B", lin->B, X, U) == 0;
+  ok = ok && write_matrix(f, "C", lin->C, Y, X) == 0;
+  ok = ok && write_matrix(f, "D", lin->D, Y, U) == 0;
+  ok = ok && write_matrix(f, "x0", lin->x0, X, 1) == 0;
+  ok = ok && write_matrix(f, "u0", lin->u0, U, 1) == 0;
+  ok = ok && write_matrix(f, "y0", lin->y0, Y, 1) == 0;
+  ok = ok && write_matrix(f, "f0", lin->f0, X, 1) == 0;
+  ok = ok && write_cell(f, "state_names", lin->xname, lin->nx) == 0;
+  ok = ok && write_cell(f, "input_names", lin->uname, lin->nu) == 0;
+  ok = ok && write_cell(f, "output_names", lin->yname, lin->ny) == 0;
+  ok = ok && write_matrix(f, "modes", md, M, 6) == 0;
+  ok = ok && write_cell(f, "mode_names", mnames, (int)M) == 0;
+  ok = ok && write_cell(f, "modes_columns", mcols, 6) == 0;
+  int saved = errno;
+  if (f && Mat_Close(f) != 0) ok = 0;
+  free(md);
+  free(mnames);
+  if (!ok) {
+    snprintf(err, len, "%s: write failed: %s", path, strerror(saved ? saved : EIO));
+    fdc_outfile_abandon(&o);
+    return -1;
+  }
+  return fdc_outfile_commit(&o, err, len);
+}

@@ -1,0 +1,58 @@
+/*
+ * matfile.h: MATLAB/Octave MAT files (libmatio, MAT 5 format, which
+ * MATLAB, Octave and scipy.io.loadmat all read).
+ *
+ * A run's log: `time` (N x 1) and one N x w variable per logged signal,
+ * named after it (beaver.x -> beaver_x), with a companion cell array
+ * <name>_names of its column names as the CSV header writes them.
+ *
+ * Rows are not held in memory: each row goes, as the run makes it, to a
+ * spool file next to the output. A MAT 5 variable is one contiguous
+ * element whose size is in its header, so none can be written before the
+ * run's last row is known (a stop condition or an interruption ends it
+ * early), and libmatio cannot write a MAT 5 variable in parts (its
+ * Mat_VarWriteInfo/Mat_VarWriteData are for MAT 7.3 only). MAT 7.3 could
+ * be appended to (HDF5 extendible datasets) but scipy.io.loadmat cannot
+ * read it. So when the run ends, the variables are written one at a time
+ * from the spool: at most one signal's columns are in memory at once.
+ */
+#ifndef FDC_MATFILE_H
+#define FDC_MATFILE_H
+
+#include <stdio.h>
+
+#include "lin.h"
+#include "model.h"
+#include "outfile.h"
+
+typedef struct fdc_mat {
+  fdc_outfile file;
+  FILE *spool; /* rows of doubles: time, then every logged column */
+  long columns;
+  long rows;
+  int err; /* errno of the first failure */
+  char message[600];
+} fdc_mat;
+
+/* Prepares to write path; 0, or -1 with the reason in mat->message. */
+int fdc_mat_init(fdc_mat *mat, const char *path);
+/* Sink functions (solver.h) for fdc_simulate. */
+int fdc_mat_begin(void *ctx, const fdc_model *m);
+int fdc_mat_row(void *ctx, const fdc_model *m, double t);
+/* Writes the MAT file from the rows so far and renames it into place; on
+   failure nothing is left at the path. 0, or -1 with mat->message. */
+int fdc_mat_finish(fdc_mat *mat, const fdc_model *m);
+/* After an error before finish: removes what was written. */
+void fdc_mat_abandon(fdc_mat *mat);
+
+/* A linear model: A B C D, x0 u0 y0 f0, state_names, input_names,
+   output_names, modes (one row per mode: re im wn zeta period t_half) with
+   mode_names and modes_columns. 0, or -1 with err. */
+int fdc_lin_write_mat(const fdc_linear *lin, const fdc_mode *modes, int nmodes,
+                      const char *path, char *err, size_t len);
+
+/* A MATLAB variable name for text: letters, digits and '_', starting with a
+   letter, at most 63 characters. */
+void fdc_mat_name(const char *text, char *buf, size_t len);
+
+#endif

@@ -1,0 +1,67 @@
+/* progress.c: a progress line on a terminal (see progress.h). */
+#define _POSIX_C_SOURCE 200809L
+#include "progress.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+static const double REDRAW_INTERVAL = 0.1; /* s */
+
+static double wall_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+void fdc_progress_init(fdc_progress *p, FILE *stream, double start, double stop,
+                       int quiet) {
+  memset(p, 0, sizeof *p);
+  p->start = start;
+  p->stop = stop;
+  p->wall0 = wall_s();
+  p->delay = 1.0;
+  const char *d = getenv("FDC_PROGRESS_DELAY");
+  if (d && *d) {
+    char *end;
+    double v = strtod(d, &end);
+    if (!*end && v >= 0 && v < 3600) p->delay = v;
+  }
+  if (!quiet && stream && isatty(fileno(stream)) && stop > start) p->out = stream;
+}
+
+void fdc_progress_update(fdc_progress *p, double t) {
+  if (!p->out) return;
+  double now = wall_s(), elapsed = now - p->wall0;
+  if (elapsed < p->delay || now - p->last_draw < REDRAW_INTERVAL) return;
+  p->last_draw = now;
+  double done = (t - p->start) / (p->stop - p->start);
+  if (!(done >= 0)) done = 0;
+  if (done > 1) done = 1;
+  double speed = (t - p->start) / elapsed;
+  char left[48];
+  if (done > 0) {
+    double rest = elapsed * (1 - done) / done;
+    if (rest < 120)
+      snprintf(left, sizeof left, "%.0f s left", ceil(rest));
+    else
+      snprintf(left, sizeof left, "%.0f min left", ceil(rest / 60));
+  } else {
+    snprintf(left, sizeof left, "time left unknown");
+  }
+  /* \r and erase-to-end: the line is rewritten where it is. */
+  fprintf(p->out, "\rt = %.4g s of %.4g s  %3.0f%%  %.3gx real time  %s\033[K", t,
+          p->stop, 100 * done, speed, left);
+  fflush(p->out);
+  p->shown = 1;
+}
+
+void fdc_progress_done(fdc_progress *p) {
+  if (p->out && p->shown) {
+    fputs("\r\033[K", p->out);
+    fflush(p->out);
+  }
+  p->shown = 0;
+}

@@ -1,0 +1,32 @@
+/*
+ * progress.h: one updating progress line on a terminal for work that takes
+ * more than about a second (a run, a batch):
+ *
+ *   t = 312.4 s of 600 s  52%  38x real time  8 s left
+ *
+ * Nothing is shown when the stream is not a terminal or quiet is set, or
+ * for work that ends within the first second. The line is redrawn at most
+ * ten times a second and erased at the end.
+ */
+#ifndef FDC_PROGRESS_H
+#define FDC_PROGRESS_H
+
+#include <stdio.h>
+
+typedef struct fdc_progress {
+  FILE *out;          /* NULL: disabled */
+  double start, stop; /* the simulated span */
+  double wall0, last_draw, delay;
+  int shown;
+} fdc_progress;
+
+/* Progress of simulated time from start to stop, on stream (stderr). The
+   delay before the line appears is 1 s, or FDC_PROGRESS_DELAY seconds
+   from the environment (for tests). */
+void fdc_progress_init(fdc_progress *p, FILE *stream, double start, double stop,
+                       int quiet);
+void fdc_progress_update(fdc_progress *p, double t);
+/* Erases the line, if one was shown. */
+void fdc_progress_done(fdc_progress *p);
+
+#endif
