@@ -240,7 +240,7 @@ typedef struct std_panel {
 
 static const std_panel standard[] = {
     {"Airspeed", {"V"}, NULL},
-    {"Angle of attack and sideslip", {"alpha", "beta"}, NULL},
+    {"Aerodynamic angles", {"alpha", "beta"}, NULL},
     {"Body rates", {"p", "q", "r"}, NULL},
     {"Attitude", {"psi", "theta", "phi"}, NULL},
     {"Height", {"H"}, NULL},
@@ -429,6 +429,32 @@ static void page_title(const char *title) {
   plschr(0, 0.8);
 }
 
+/* Under the title: each run's line style and name. */
+static void runs_key(const fdc_table *runs, int nruns, int w, int h) {
+  plvpor(0.0, 1.0, 0.0, 1.0);
+  plwind(0.0, w, 0.0, h);
+  plschr(0, 0.75);
+  PLFLT def, ht, sx0, sx1, sy0, sy1;
+  plgchr(&def, &ht);
+  plgspa(&sx0, &sx1, &sy0, &sy1);
+  double px_per_mm = w / (sx1 - sx0), total = 0;
+  for (int r = 0; r < nruns; r++)
+    total += 50 + 0.75 * ht * px_per_mm * (double)strlen(runs[r].label) + 30;
+  double x = 0.5 * (w - total), y = h - 60.0;
+  plcol0(COL_AXES);
+  for (int r = 0; r < nruns; r++) {
+    double lx[2] = {x, x + 40}, ly[2] = {y, y};
+    pllsty(1 + r % 4);
+    plwidth(1.6);
+    plline(2, lx, ly);
+    pllsty(1);
+    plwidth(1.0);
+    plptex(x + 48, y - 0.35 * ht * px_per_mm, 1, 0, 0, runs[r].label);
+    x += 50 + 0.75 * ht * px_per_mm * (double)strlen(runs[r].label) + 30;
+  }
+  plschr(0, 0.8);
+}
+
 /* Nice limits for [lo, hi] with a little room. */
 static void pad_range(double *lo, double *hi) {
   if (!(*hi > *lo)) {
@@ -453,20 +479,21 @@ static void axes(const fdc_plot_box *b, const char *title, const char *xl,
   plschr(0, 0.7);
   plbox("bcnst", 0, 0, "bcnstv", 0, 0);
   plschr(0, 0.8);
-  plmtex("t", 0.7, 0.5, 0.5, title);
+  plmtex("t", 0.7, 0.0, 0.0, title);
   plschr(0, 0.7);
   plmtex("b", 2.8, 0.5, 0.5, xl);
-  plmtex("l", 4.6, 0.5, 0.5, yl);
+  plmtex("l", 4.4, 0.5, 0.5, yl);
 }
 
 /* The viewport of panel i of n on a grid of cols columns, on a page of
    w x h pixels: margins in pixels, so labels fit whatever the page size. */
-static void panel_viewport(int i, int n, int cols, int w, int h, fdc_plot_box *b) {
+static void panel_viewport(int i, int n, int cols, int w, int h, int right, int top_px,
+                           fdc_plot_box *b) {
   int rows = (n + cols - 1) / cols;
   int r = i / cols, c = i % cols;
-  double top = 1.0 - 50.0 / h, cw = 1.0 / cols, rh = top / rows;
-  b->vx0 = c * cw + 78.0 / w;
-  b->vx1 = (c + 1) * cw - 22.0 / w;
+  double top = 1.0 - (double)top_px / h, cw = 1.0 / cols, rh = top / rows;
+  b->vx0 = c * cw + 92.0 / w;
+  b->vx1 = (c + 1) * cw - (double)right / w;
   b->vy0 = top - (r + 1) * rh + 58.0 / h;
   b->vy1 = top - r * rh - 26.0 / h;
 }
@@ -516,12 +543,7 @@ static void draw_panel(const fdc_table *runs, int nruns, const panel *p,
   b->wx0 = xlo, b->wx1 = xhi, b->wy0 = ylo, b->wy1 = yhi;
   axes(b, p->title, p->xlabel, p->ylabel);
 
-  /* Colour by series, line style by run; one series: colour by run. */
-  PLINT lcol[MAX_SERIES * 4], lsty[MAX_SERIES * 4], lopt[MAX_SERIES * 4];
-  PLFLT lwid[MAX_SERIES * 4];
-  char text[MAX_SERIES * 4][160];
-  const char *textp[MAX_SERIES * 4];
-  int nl = 0;
+  /* Colour by series, line style by run (the page's key names the runs). */
   double *xs = NULL, *ys = NULL;
   long cap = 0;
   for (int r = 0; r < nruns; r++) {
@@ -548,39 +570,32 @@ static void draw_panel(const fdc_table *runs, int nruns, const panel *p,
         xs[n] = kx * row[xc], ys[n] = k * row[c];
         n++;
       }
-      int colour = COL_CURVE0 + (p->nseries == 1 ? r : s) % NCURVE_COLOURS;
-      int style = p->nseries == 1 ? 1 : 1 + r % 4;
-      plcol0(colour);
-      pllsty(style);
+      plcol0(COL_CURVE0 + s % NCURVE_COLOURS);
+      pllsty(1 + r % 4);
       plwidth(1.6);
       plline((PLINT)n, xs, ys);
-      if (nl < MAX_SERIES * 4) {
-        const char *sname = p->by_element ? p->series[s] : element_of(p->series[s]);
-        if (nruns > 1 && p->nseries > 1)
-          snprintf(text[nl], sizeof text[nl], "%s, %s", sname, t->label);
-        else if (nruns > 1)
-          snprintf(text[nl], sizeof text[nl], "%s", t->label);
-        else
-          snprintf(text[nl], sizeof text[nl], "%s", sname);
-        textp[nl] = text[nl];
-        lcol[nl] = colour, lsty[nl] = style, lwid[nl] = 1.6, lopt[nl] = PL_LEGEND_LINE;
-        nl++;
-      }
     }
   }
   free(xs), free(ys);
   pllsty(1);
   plwidth(1.0);
-  if (nl > 1 && !p->xseries) {
-    PLFLT lw, lh;
-    PLINT tcol[MAX_SERIES * 4];
-    for (int i = 0; i < nl; i++)
-      tcol[i] = COL_AXES;
-    pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-             PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.01, 0.02, 0.06,
-             0, COL_AXES, 1, 0, 0, nl, lopt, 1.0, 0.65, 1.8, 0.0, tcol, textp, NULL, NULL,
-             NULL, NULL, lcol, lsty, lwid, NULL, NULL, NULL, NULL);
+  /* The series' key: their names in their colours, right-aligned above the
+     axes, where no curve can be hidden by it. */
+  if (p->nseries > 1) {
+    plschr(0, 0.7);
+    PLFLT def, ht, sx0, sx1, sy0, sy1;
+    plgchr(&def, &ht);
+    plgspa(&sx0, &sx1, &sy0, &sy1);
+    double vp_mm = (b->vx1 - b->vx0) * (sx1 - sx0), pos = 1.0;
+    for (int s = p->nseries - 1; s >= 0; s--) {
+      const char *sn = p->by_element ? p->series[s] : element_of(p->series[s]);
+      plcol0(COL_CURVE0 + s % NCURVE_COLOURS);
+      plmtex("t", 0.7, pos, 1.0, sn);
+      /* Characters are about 0.75 of their height wide. */
+      pos -= (0.75 * ht * (double)strlen(sn) + 1.5 * ht) / vp_mm;
+    }
   }
+  plcol0(COL_AXES);
 }
 
 int fdc_plot_runs(const fdc_table *runs, int nruns, fdc_plot_opts *o, const char *path,
@@ -610,10 +625,11 @@ int fdc_plot_runs(const fdc_table *runs, int nruns, fdc_plot_opts *o, const char
     free(panels);
     return -1;
   }
+  int right = 22;
   int cols = n > 3 ? 2 : 1;
   int rows = (n + cols - 1) / cols;
   int w = o->width ? o->width : (cols == 2 ? 1100 : 800);
-  int h = o->height ? o->height : 60 + 250 * rows;
+  int h = o->height ? o->height : 60 + 250 * rows + (nruns > 1 ? 30 : 0);
   fdc_outfile of;
   if (begin_page(path, &of, w, h, err, len) != 0) {
     free(panels);
@@ -622,10 +638,11 @@ int fdc_plot_runs(const fdc_table *runs, int nruns, fdc_plot_opts *o, const char
   char title[300];
   snprintf(title, sizeof title, "%s", o->title ? o->title : runs[0].label);
   page_title(title);
+  if (nruns > 1) runs_key(runs, nruns, w, h);
   o->nboxes = 0;
   for (int i = 0; i < n; i++) {
     fdc_plot_box b;
-    panel_viewport(i, n, cols, w, h, &b);
+    panel_viewport(i, n, cols, w, h, right, nruns > 1 ? 80 : 50, &b);
     draw_panel(runs, nruns, &panels[i], o, &b);
     if (o->boxes && o->nboxes < o->max_boxes) o->boxes[o->nboxes++] = b;
   }

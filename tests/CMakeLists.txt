@@ -30,6 +30,14 @@ foreach(src IN LISTS FDC_TEST_SOURCES)
                        "FDC_LIB_PATH=${PROJECT_SOURCE_DIR}/lib")
 endforeach()
 
+# The results tests decode the PNG pictures they make.
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+foreach(t test_plot test_draw test_matfile test_progress)
+  if(TARGET ${t})
+    target_link_libraries(${t} PRIVATE PkgConfig::PNG)
+  endif()
+endforeach()
+
 # Hardening: fuzz regressions replay and fdcrun under valgrind.
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/tests.cmake)
 
