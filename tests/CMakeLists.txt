@@ -38,6 +38,25 @@ foreach(t test_plot test_draw test_matfile test_progress)
   endif()
 endforeach()
 
+# MAT files load with scipy.io.loadmat: the Python tests, with a python3 that
+# has scipy and pytest (Debian's python3-scipy and python3-pytest).
+find_program(FDC_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT FDC_PYTHON3)
+  find_program(FDC_PYTHON3 python3)
+endif()
+if(FDC_PYTHON3)
+  execute_process(COMMAND ${FDC_PYTHON3} -c "import scipy.io, pytest"
+                  RESULT_VARIABLE FDC_PY_SCIPY OUTPUT_QUIET ERROR_QUIET)
+  if(FDC_PY_SCIPY EQUAL 0)
+    add_test(NAME python/test_mat_scipy
+      COMMAND ${FDC_PYTHON3} -m pytest -q -p no:cacheprovider
+              ${CMAKE_CURRENT_SOURCE_DIR}/python/test_mat_scipy.py
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python/test_mat_scipy PROPERTIES ENVIRONMENT
+      "FDCRUN=$<TARGET_FILE:fdcrun>;FDC_LIB_PATH=${PROJECT_SOURCE_DIR}/lib")
+  endif()
+endif()
+
 # Hardening: fuzz regressions replay and fdcrun under valgrind.
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/tests.cmake)
 
