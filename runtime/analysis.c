@@ -695,8 +695,8 @@ int fdc_cmd_lin(int argc, char **argv) {
     if ((n < 3 || strcmp(cli.output + n - 2, ".m") != 0) &&
         !fdc_lin_mat_output(cli.output)) {
       fprintf(stderr,
-              "fdcrun: lin: -o writes an Octave/MATLAB script (FILE.m) or a MAT file "
-              "(FILE.mat); for numpy use --txt PREFIX\n");
+              "fdcrun: lin: -o writes an Octave/MATLAB script and needs a name ending in "
+              ".m (or .mat for a MAT file; for numpy use --txt PREFIX)\n");
       goto out;
     }
   }

@@ -680,7 +680,7 @@ static void s_plane(const fdc_mode *md, int n, double rmax, const char *title,
   axes(b, title, xl, yl);
   /* Lines of constant damping: rays at acos(zeta) from the negative real
      axis, labelled at the edge of the window. */
-  static const double zetas[] = {0.1, 0.2, 0.4, 0.6, 0.8};
+  static const double zetas[] = {0.1, 0.3, 0.5, 0.7, 0.9};
   plcol0(9);
   plwidth(0.6);
   plschr(0, 0.6);

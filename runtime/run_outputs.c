@@ -159,8 +159,12 @@ int fdc_lin_results(const fdc_linear *lin, const fdc_mode *modes, int nmodes,
   if (plot) {
     char title[600];
     fdc_diagram_title(diagram, title, sizeof title);
+    const char *base = point ? strrchr(point, '/') : NULL;
     snprintf(title + strlen(title), sizeof title - strlen(title), "%spoles about %s",
-             title[0] ? ": " : "", point ? point : "the initial state");
+             title[0] ? ": " : "",
+             base    ? base + 1
+             : point ? point
+                     : "the initial state");
     if (fdc_plot_poles(modes, nmodes, title, plot, NULL, err, sizeof err) != 0) {
       fprintf(stderr, "fdcrun: lin: --plot: %s\n", err);
       return -1;
