@@ -502,29 +502,47 @@ static int in_range(const fdc_plot_opts *o, double t) {
   return (!o->has_from || t >= o->from) && (!o->has_to || t <= o->to);
 }
 
+/* The points of series s of run t in the time range, in the units
+   plotted, into xs, ys (room for t->rows); -1 when the run lacks it. */
+static long series_points(const fdc_table *t, const panel *p, int s,
+                          const fdc_plot_opts *o, double *xs, double *ys) {
+  int xc = p->xseries ? find_element(t, p->xseries) : 0;
+  int c = series_column(t, p, s);
+  if (c < 0 || xc < 0) return -1;
+  double k, kx = 1.0;
+  unit_of(t->names[c], o->radians, &k);
+  if (p->xseries) unit_of(t->names[xc], o->radians, &kx);
+  long n = 0;
+  for (long i = 0; i < t->rows; i++) {
+    const double *row = t->v + (size_t)i * (size_t)t->ncols;
+    if (!in_range(o, row[0])) continue;
+    xs[n] = kx * row[xc], ys[n] = k * row[c];
+    n++;
+  }
+  return n;
+}
+
 static void draw_panel(const fdc_table *runs, int nruns, const panel *p,
                        const fdc_plot_opts *o, fdc_plot_box *b) {
+  long cap = 1;
+  for (int r = 0; r < nruns; r++)
+    if (runs[r].rows > cap) cap = runs[r].rows;
+  double *xs = malloc((size_t)cap * sizeof *xs), *ys = malloc((size_t)cap * sizeof *ys);
+  if (!xs || !ys) {
+    free(xs), free(ys);
+    return;
+  }
   /* Data limits over every curve in the time range. */
   double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
-  for (int r = 0; r < nruns; r++) {
-    const fdc_table *t = &runs[r];
-    int xc = p->xseries ? find_element(t, p->xseries) : 0;
+  for (int r = 0; r < nruns; r++)
     for (int s = 0; s < p->nseries; s++) {
-      int c = series_column(t, p, s);
-      if (c < 0 || xc < 0) continue;
-      double k, kx;
-      unit_of(t->names[c], o->radians, &k);
-      unit_of(t->names[xc], o->radians, &kx);
-      if (!p->xseries) kx = 1.0;
-      for (long i = 0; i < t->rows; i++) {
-        const double *row = t->v + (size_t)i * (size_t)t->ncols;
-        if (!in_range(o, row[0])) continue;
-        double x = kx * row[xc], y = k * row[c];
-        if (!isfinite(x) || !isfinite(y)) continue;
-        xlo = fmin(xlo, x), xhi = fmax(xhi, x), ylo = fmin(ylo, y), yhi = fmax(yhi, y);
+      long n = series_points(&runs[r], p, s, o, xs, ys);
+      for (long i = 0; i < n; i++) {
+        if (!isfinite(xs[i]) || !isfinite(ys[i])) continue;
+        xlo = fmin(xlo, xs[i]), xhi = fmax(xhi, xs[i]);
+        ylo = fmin(ylo, ys[i]), yhi = fmax(yhi, ys[i]);
       }
     }
-  }
   if (!(xlo <= xhi)) xlo = o->has_from ? o->from : 0, xhi = o->has_to ? o->to : 1;
   if (!(ylo <= yhi)) ylo = -1, yhi = 1;
   if (p->xseries) {
@@ -544,32 +562,10 @@ static void draw_panel(const fdc_table *runs, int nruns, const panel *p,
   axes(b, p->title, p->xlabel, p->ylabel);
 
   /* Colour by series, line style by run (the page's key names the runs). */
-  double *xs = NULL, *ys = NULL;
-  long cap = 0;
   for (int r = 0; r < nruns; r++) {
-    const fdc_table *t = &runs[r];
-    if (t->rows > cap) {
-      free(xs), free(ys);
-      cap = t->rows;
-      xs = malloc((size_t)cap * sizeof *xs);
-      ys = malloc((size_t)cap * sizeof *ys);
-      if (!xs || !ys) break;
-    }
-    int xc = p->xseries ? find_element(t, p->xseries) : 0;
     for (int s = 0; s < p->nseries; s++) {
-      int c = series_column(t, p, s);
-      if (c < 0 || xc < 0) continue;
-      double k, kx;
-      unit_of(t->names[c], o->radians, &k);
-      unit_of(t->names[xc], o->radians, &kx);
-      if (!p->xseries) kx = 1.0;
-      long n = 0;
-      for (long i = 0; i < t->rows; i++) {
-        const double *row = t->v + (size_t)i * (size_t)t->ncols;
-        if (!in_range(o, row[0])) continue;
-        xs[n] = kx * row[xc], ys[n] = k * row[c];
-        n++;
-      }
+      long n = series_points(&runs[r], p, s, o, xs, ys);
+      if (n < 0) continue;
       plcol0(COL_CURVE0 + s % NCURVE_COLOURS);
       pllsty(1 + r % 4);
       plwidth(1.6);

@@ -35,16 +35,16 @@ int fdc_port_units(const char *doc, int width, char (*units)[32]) {
       depth += *q == '(' ? 1 : *q == ')' ? -1 : 0;
       q++;
     }
-    char entry[64];
-    trim_copy(entry, sizeof entry, p, (size_t)(q - p));
+    char raw[64], entry[64];
+    trim_copy(raw, sizeof raw, p, (size_t)(q - p));
     int repeat = 1;
-    char *x = strstr(entry, "(x");
-    if (x && sscanf(x, "(x%d)", &repeat) == 1 && repeat > 0) {
-      *x = '\0';
-      trim_copy(entry, sizeof entry, entry, strlen(entry));
-    } else {
+    char *x = strstr(raw, "(x");
+    if (!x || sscanf(x, "(x%d)", &repeat) != 1 || repeat <= 0) {
       repeat = 1;
+      x = NULL;
     }
+    /* "rad/s (x3)": the unit before the count. */
+    trim_copy(entry, sizeof entry, raw, x ? (size_t)(x - raw) : strlen(raw));
     for (int k = 0; k < repeat && n < MAX_UNITS; k++)
       snprintf(list[n++], sizeof list[0], "%.31s", entry);
     p = q + 1;

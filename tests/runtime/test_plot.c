@@ -250,6 +250,26 @@ static void poles_drawn_where_they_are(void **state) {
   rt_rm_rf(dir);
 }
 
+/* Runs `fdcrun ARGS --plot`/`-o` DIR/NAME.pdf, .svg and .png (plot takes -o,
+   lin --plot) and checks each file; returns the PNG decoded. */
+static rs_image every_format(const char *dir, const char *args, const char *name) {
+  const char *ext[] = {"pdf", "svg", "png"};
+  const char *opt = strncmp(args, "plot ", 5) == 0 ? "-o" : "--plot";
+  char cmd[2048], path[160];
+  for (int i = 0; i < 3; i++) {
+    snprintf(cmd, sizeof cmd, "%s %s %s/%s.%s", args, opt, dir, name, ext[i]);
+    rt_run_result r = rt_fdcrun(dir, cmd);
+    if (r.status != 0) fail_msg("fdcrun %s: exit %d: %s", cmd, r.status, r.err);
+    rt_run_free(&r);
+  }
+  snprintf(path, sizeof path, "%s/%s.pdf", dir, name);
+  assert_int_equal(rs_pdf_pages(path), 1);
+  snprintf(path, sizeof path, "%s/%s.svg", dir, name);
+  xmlFreeDoc(rs_read_svg(path));
+  snprintf(path, sizeof path, "%s/%s.png", dir, name);
+  return rs_read_png(path);
+}
+
 /* fdcrun plot and --plot make a valid file of each format. */
 static void every_format_valid(void **state) {
   (void)state;
@@ -267,41 +287,16 @@ static void every_format_valid(void **state) {
   /* Eight standard panels' curves, axes and text are paths. */
   assert_true(rs_xpath_count(doc, "//s:path") > 50);
   xmlFreeDoc(doc);
-  const char *ext[] = {"pdf", "svg", "png"};
-  for (int i = 0; i < 3; i++) {
-    snprintf(args, sizeof args, "plot %s/run.csv %s/run.csv -o %s/p.%s", dir, dir, dir,
-             ext[i]);
-    r = rt_fdcrun(dir, args);
-    assert_int_equal(r.status, 0);
-    rt_run_free(&r);
-  }
-  snprintf(path, sizeof path, "%s/p.pdf", dir);
-  assert_int_equal(rs_pdf_pages(path), 1);
-  snprintf(path, sizeof path, "%s/p.svg", dir);
-  doc = rs_read_svg(path);
-  xmlFreeDoc(doc);
-  snprintf(path, sizeof path, "%s/p.png", dir);
-  rs_image im = rs_read_png(path);
-  /* 8 panels on 2 columns: 4 rows of 250 px and 60 for the title. */
+  /* Two runs overlaid: 8 panels on 2 columns, 4 rows of 250 px, 60 for the
+     title and 30 for the runs' key. */
+  snprintf(args, sizeof args, "plot %s/run.csv %s/run.csv", dir, dir);
+  rs_image im = every_format(dir, args, "p");
   assert_int_equal(im.w, 1100);
-  assert_int_equal(im.h, 60 + 4 * 250 + 30); /* and the runs' key */
+  assert_int_equal(im.h, 60 + 4 * 250 + 30);
   assert_true(rs_count_coloured(&im, 0, 0, im.w - 1, im.h - 1) > 2000);
   free(im.rgb);
-  /* The pole map of the Beaver's trim, each format. */
-  for (int i = 0; i < 3; i++) {
-    snprintf(args, sizeof args, "lin diagrams/beaver.xml --plot %s/poles.%s", dir,
-             ext[i]);
-    r = rt_fdcrun(dir, args);
-    assert_int_equal(r.status, 0);
-    rt_run_free(&r);
-  }
-  snprintf(path, sizeof path, "%s/poles.pdf", dir);
-  assert_int_equal(rs_pdf_pages(path), 1);
-  snprintf(path, sizeof path, "%s/poles.svg", dir);
-  doc = rs_read_svg(path);
-  xmlFreeDoc(doc);
-  snprintf(path, sizeof path, "%s/poles.png", dir);
-  im = rs_read_png(path);
+  /* The pole map of the Beaver's trim. */
+  im = every_format(dir, "lin diagrams/beaver.xml", "poles");
   assert_true(rs_count_coloured(&im, 0, 0, im.w - 1, im.h - 1) > 500);
   free(im.rgb);
   rt_rm_rf(dir);
