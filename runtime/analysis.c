@@ -125,6 +125,7 @@ static const char trim_help[] =
     "  --g0 G             gravity of the turn coordination (default 9.80665)\n"
     "and:\n"
     "  -o FILE            write the operating point (<operating-point> XML)\n"
+    "  --quiet            no progress line (shown on a terminal after 1 s)\n"
     "  --init FILE        start from an operating point; --set, -I as for a run\n"
     "\n"
     "example: fdcrun trim diagrams/beaver.xml --V 35 --H 609.6 --free de,da,dr,pz\n"
@@ -141,6 +142,7 @@ typedef struct trim_opts {
   int nranges;
   const char *kind;
   int has_turn, has_pitch, has_roll;
+  int quiet; /* --quiet: no progress line */
 } trim_opts;
 
 static int angle_opt(const char *opt, const char *arg, double *out) {
@@ -152,6 +154,10 @@ static int angle_opt(const char *opt, const char *arg, double *out) {
 static int trim_extra(void *ctx, const char *opt, const char *arg) {
   trim_opts *o = ctx;
   fdc_trim_spec *s = &o->spec;
+  if (strcmp(opt, "--quiet") == 0 || strcmp(opt, "-q") == 0) {
+    o->quiet = 1;
+    return 1;
+  }
   if (strcmp(opt, "--kind") == 0) {
     if (need(opt, arg) != 0) return -1;
     o->kind = arg;
@@ -447,7 +453,12 @@ int fdc_cmd_trim(int argc, char **argv) {
     status = FDC_ERR_USAGE;
     goto out;
   }
+  fdc_progress progress;
+  fdc_progress_init_count(&progress, stderr, "trim", o.quiet);
+  o.spec.on_evaluation = fdc_progress_on_evaluation;
+  o.spec.on_evaluation_ctx = &progress;
   status = fdc_trim(m, &o.spec, &res);
+  fdc_progress_done(&progress);
   if (status == FDC_ERR_USAGE || status == FDC_ERR_MEMORY) {
     fprintf(stderr, "fdcrun: trim: %s\n", res.message);
     goto out;

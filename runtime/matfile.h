@@ -6,11 +6,11 @@
  * named after it (beaver.x -> beaver_x), with a companion cell array
  * <name>_names of its column names as the CSV header writes them.
  *
- * Rows are not held in memory: each row goes, as the run makes it, to a
- * spool file next to the output. A MAT 5 variable is one contiguous
- * element whose size is in its header, so none can be written before the
- * run's last row is known (a stop condition or an interruption ends it
- * early), and libmatio cannot write a MAT 5 variable in parts (its
+ * Rows are not held in memory: each row goes, as the run makes it, to an
+ * unnamed temporary spool file (tmpfile: removed however the process ends). A MAT 5
+ * variable is one contiguous element whose size is in its header, so none can be written
+ * before the run's last row is known (a stop condition or an interruption ends it early),
+ * and libmatio cannot write a MAT 5 variable in parts (its
  * Mat_VarWriteInfo/Mat_VarWriteData are for MAT 7.3 only). MAT 7.3 could
  * be appended to (HDF5 extendible datasets) but scipy.io.loadmat cannot
  * read it. So when the run ends, the variables are written one at a time

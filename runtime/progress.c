@@ -32,11 +32,37 @@ void fdc_progress_init(fdc_progress *p, FILE *stream, double start, double stop,
   if (!quiet && stream && isatty(fileno(stream)) && stop > start) p->out = stream;
 }
 
-void fdc_progress_update(fdc_progress *p, double t) {
-  if (!p->out) return;
-  double now = wall_s(), elapsed = now - p->wall0;
-  if (elapsed < p->delay || now - p->last_draw < REDRAW_INTERVAL) return;
+/* Time to draw: past the delay and the redraw interval. Sets *elapsed. */
+static int due(fdc_progress *p, double *elapsed) {
+  if (!p->out) return 0;
+  double now = wall_s();
+  *elapsed = now - p->wall0;
+  if (*elapsed < p->delay || now - p->last_draw < REDRAW_INTERVAL) return 0;
   p->last_draw = now;
+  p->shown = 1;
+  return 1;
+}
+
+void fdc_progress_init_count(fdc_progress *p, FILE *stream, const char *what, int quiet) {
+  fdc_progress_init(p, stream, 0, 1, quiet);
+  p->what = what;
+}
+
+void fdc_progress_count(fdc_progress *p, long count, double value) {
+  double elapsed;
+  if (!due(p, &elapsed)) return;
+  fprintf(p->out, "\r%s: %ld evaluations, largest rate %.2g (%.0f s)\033[K", p->what,
+          count, value, elapsed);
+  fflush(p->out);
+}
+
+void fdc_progress_on_evaluation(void *ctx, long evaluations, double max_rate) {
+  fdc_progress_count(ctx, evaluations, max_rate);
+}
+
+void fdc_progress_update(fdc_progress *p, double t) {
+  double elapsed;
+  if (!due(p, &elapsed)) return;
   double done = (t - p->start) / (p->stop - p->start);
   if (!(done >= 0)) done = 0;
   if (done > 1) done = 1;
@@ -55,7 +81,6 @@ void fdc_progress_update(fdc_progress *p, double t) {
   fprintf(p->out, "\rt = %.4g s of %.4g s  %3.0f%%  %.3gx real time  %s\033[K", t,
           p->stop, 100 * done, speed, left);
   fflush(p->out);
-  p->shown = 1;
 }
 
 void fdc_progress_done(fdc_progress *p) {

@@ -18,6 +18,7 @@ typedef struct fdc_progress {
   double start, stop; /* the simulated span */
   double wall0, last_draw, delay;
   int shown;
+  const char *what; /* count mode: what is counted for */
 } fdc_progress;
 
 /* Progress of simulated time from start to stop, on stream (stderr). The
@@ -26,6 +27,13 @@ typedef struct fdc_progress {
 void fdc_progress_init(fdc_progress *p, FILE *stream, double start, double stop,
                        int quiet);
 void fdc_progress_update(fdc_progress *p, double t);
+/* Work without a known end (a trim): the line shows a count and a value,
+   "trim: 5210 evaluations, largest rate 3.1e-06 (2 s)". */
+void fdc_progress_init_count(fdc_progress *p, FILE *stream, const char *what, int quiet);
+void fdc_progress_count(fdc_progress *p, long count, double value);
+/* fdc_progress_count as a trim's on_evaluation callback (ctx: the progress). */
+void fdc_progress_on_evaluation(void *ctx, long evaluations, double max_rate);
+
 /* Erases the line, if one was shown. */
 void fdc_progress_done(fdc_progress *p);
 

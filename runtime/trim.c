@@ -153,10 +153,14 @@ static int residual(problem *P, const double *z, double *F) {
   if (kinematics(P, z) != 0) return 1;
   P->m->t_segment = P->t;
   fdc_model_derivatives(P->m, P->t, P->x, P->dx);
+  double worst = 0;
   for (int i = 0; i < P->neq; i++) {
     F[i] = P->dx[P->eq_state[i]];
     if (!isfinite(F[i])) return 1;
+    worst = fmax(worst, fabs(F[i]));
   }
+  if (P->spec->on_evaluation)
+    P->spec->on_evaluation(P->spec->on_evaluation_ctx, P->nfev, worst);
   return 0;
 }
 

@@ -71,6 +71,10 @@ typedef struct fdc_trim_spec {
   int nranges;
   double tol; /* required max |F| */
   int max_iter;
+  /* Called after each right-hand-side evaluation with the count so far and
+     the largest rate of that evaluation (a progress line); may be NULL. */
+  void (*on_evaluation)(void *ctx, long evaluations, double max_rate);
+  void *on_evaluation_ctx;
 } fdc_trim_spec;
 
 /* kind default, g0 = 9.80665, tol = 1e-12, max_iter = 200. */

@@ -44,6 +44,7 @@ static char *stderr_of(char *const *args, int tty, const char *delay, int *statu
     if (!tty) {
       dup2(pipefd[1], 2);
       close(pipefd[0]);
+      freopen("/dev/null", "w", stdout);
     }
     execv(FDCRUN, argv);
     _exit(127);
@@ -111,9 +112,33 @@ static void shown_on_a_terminal_only(void **state) {
   rt_rm_rf(dir);
 }
 
+/* A trim has no known end: the line counts its evaluations. */
+static void trim_progress(void **state) {
+  (void)state;
+  char *trim[] = {"trim",   "diagrams/beaver.xml", "--V", "35", "--H", "609.6",
+                  "--free", "de,da,dr,pz",         NULL};
+  int status;
+  char *text = stderr_of(trim, 1, "0", &status);
+  assert_int_equal(status, 0);
+  if (!strstr(text, "trim: ") || !strstr(text, " evaluations, largest rate "))
+    fail_msg("no trim progress on the terminal: '%s'", text);
+  free(text);
+  text = stderr_of(trim, 0, "0", &status);
+  assert_int_equal(status, 0);
+  assert_string_equal(text, "");
+  free(text);
+  char *quiet[] = {"trim",   "diagrams/beaver.xml", "--V",     "35", "--H", "609.6",
+                   "--free", "de,da,dr,pz",         "--quiet", NULL};
+  text = stderr_of(quiet, 1, "0", &status);
+  assert_int_equal(status, 0);
+  assert_null(strstr(text, "evaluations, largest rate"));
+  free(text);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(shown_on_a_terminal_only),
+      cmocka_unit_test(trim_progress),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
