@@ -88,6 +88,7 @@ static int cmd_help(int argc, char **argv) {
     char *args[] = {argv[2], "--help", NULL};
     return strcmp(argv[2], "trim") == 0 ? fdc_cmd_trim(2, args) : fdc_cmd_lin(2, args);
   }
+  if (fdc_results_help(argv[2])) return FDC_OK;
   const fdc_block_type *t = fdc_find_block_type(argv[2]);
   if (!t) {
     const char *near = fdc_nearest_block_type(argv[2]);

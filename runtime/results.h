@@ -12,4 +12,8 @@
 #include "run_outputs.h"
 #include "signals_list.h"
 
+/* `fdcrun help plot|draw|signals`: prints that command's help and returns
+   1, or 0 for another name. */
+int fdc_results_help(const char *command);
+
 #endif

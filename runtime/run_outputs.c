@@ -7,6 +7,7 @@
 
 #include "fdc/status.h"
 #include "outfile.h"
+#include "results.h"
 
 int fdc_run_outputs_option(void *ctx, const char *opt, const char *arg) {
   fdc_run_outputs *r = ctx;
@@ -171,5 +172,14 @@ int fdc_lin_results(const fdc_linear *lin, const fdc_mode *modes, int nmodes,
     }
     printf("poles plotted in %s\n", plot);
   }
+  return 0;
+}
+
+int fdc_results_help(const char *command) {
+  char help[] = "--help";
+  char *args[] = {(char *)command, help, NULL};
+  if (strcmp(command, "plot") == 0) return fdc_cmd_plot(2, args) == 0;
+  if (strcmp(command, "draw") == 0) return fdc_cmd_draw(2, args) == 0;
+  if (strcmp(command, "signals") == 0) return fdc_cmd_signals(2, args) == 0;
   return 0;
 }
