@@ -60,6 +60,7 @@ static const char usage[] =
     "  --plot FILE        plot the run (FDC's standard panels) as PDF, SVG or PNG\n"
     "  --quiet            no progress line (shown on a terminal for runs over 1 s)\n"
     "  (-o FILE.mat writes a MAT file for MATLAB, Octave and scipy instead of CSV)\n"
+    "  --mat73            the MAT file as MAT 7.3 (HDF5), written as the run goes\n"
     "\n"
     "exit codes: 0 success (or a stop condition reached), 2 bad command line,\n"
     "  3 invalid diagram, 4 simulation failed (output kept up to the failure),\n"

@@ -9,8 +9,9 @@
 
 #include <matio.h>
 
-/* Rows read back from the spool at a time. */
-enum { SPOOL_ROWS = 4096 };
+/* Rows read back from the spool at a time; rows appended to a MAT 7.3
+   file at a time. */
+enum { SPOOL_ROWS = 4096, CHUNK_ROWS = 1024 };
 
 void fdc_mat_name(const char *text, char *buf, size_t len) {
   size_t k = 0;
@@ -36,12 +37,14 @@ static int fail(fdc_mat *mat, const char *what) {
   return -1;
 }
 
-int fdc_mat_init(fdc_mat *mat, const char *path) {
+int fdc_mat_init(fdc_mat *mat, const char *path, int v73) {
   memset(mat, 0, sizeof *mat);
+  mat->v73 = v73;
   if (fdc_outfile_begin(&mat->file, path, mat->message, sizeof mat->message) != 0) {
     mat->err = EIO;
     return -1;
   }
+  if (v73) return 0;
   /* The spool is an unnamed temporary file: nothing to clean up if the
      process ends. */
   mat->spool = tmpfile();
@@ -51,28 +54,6 @@ int fdc_mat_init(fdc_mat *mat, const char *path) {
 
 static long log_columns(const fdc_log_item *it, const fdc_model *m) {
   return it->element < 0 ? m->signals[it->signal].width : 1;
-}
-
-int fdc_mat_begin(void *ctx, const fdc_model *m) {
-  fdc_mat *mat = ctx;
-  mat->columns = 1;
-  for (int i = 0; i < m->nlog; i++)
-    mat->columns += log_columns(&m->log[i], m);
-  return mat->err != 0;
-}
-
-int fdc_mat_row(void *ctx, const fdc_model *m, double t) {
-  fdc_mat *mat = ctx;
-  if (mat->err) return 1;
-  if (fwrite(&t, sizeof t, 1, mat->spool) != 1) return fail(mat, "temporary file") != 0;
-  for (int i = 0; i < m->nlog; i++) {
-    const fdc_log_item *it = &m->log[i];
-    const double *v = m->signals[it->signal].data + (it->element < 0 ? 0 : it->element);
-    size_t n = (size_t)log_columns(it, m);
-    if (fwrite(v, sizeof *v, n, mat->spool) != n) return fail(mat, "temporary file") != 0;
-  }
-  mat->rows++;
-  return 0;
 }
 
 /* A 1 x n cell array of strings. NULL when out of memory. */
@@ -154,41 +135,20 @@ static int taken(char (*names)[64], int n, const char *name) {
   return 0;
 }
 
-int fdc_mat_finish(fdc_mat *mat, const fdc_model *m) {
-  if (mat->err) {
-    fdc_mat_abandon(mat);
-    return -1;
+/* The variables' names, unique: "time", then one per log item. */
+static int name_variables(fdc_mat *mat, const fdc_model *m) {
+  mat->names = calloc((size_t)m->nlog + 1, sizeof *mat->names);
+  if (!mat->names) {
+    errno = ENOMEM;
+    return fail(mat, "out of memory");
   }
-  if (fflush(mat->spool) != 0) {
-    fail(mat, "temporary file");
-    fdc_mat_abandon(mat);
-    return -1;
-  }
-  mat_t *f = Mat_CreateVer(mat->file.tmp,
-                           "fdcrun: a run's log (time, one variable per "
-                           "logged signal, <name>_names its columns)",
-                           MAT_FT_MAT5);
-  /* Variable names, unique: "time" first. */
-  char(*names)[64] = calloc((size_t)m->nlog + 1, sizeof *names);
-  int rc = -1;
-  if (!f || !names) {
-    if (!f) errno = EACCES;
-    fail(mat, f ? "out of memory" : "cannot write");
-    goto done;
-  }
-  snprintf(names[0], sizeof names[0], "time");
-  if (write_spooled(mat, f, "time", 0, 1) != 0) {
-    fail(mat, "write failed");
-    goto done;
-  }
-  long first = 1;
+  snprintf(mat->names[0], sizeof mat->names[0], "time");
   for (int i = 0; i < m->nlog; i++) {
     const fdc_log_item *it = &m->log[i];
-    const fdc_signal *s = &m->signals[it->signal];
-    char base[64], name[64], cellname[80];
+    char base[64], name[64];
     if (it->element >= 0) {
       char el[400];
-      fdc_element_name_as(s, it->name, it->element, el, sizeof el);
+      fdc_element_name_as(&m->signals[it->signal], it->name, it->element, el, sizeof el);
       fdc_mat_name(el, base, sizeof base);
     } else {
       fdc_mat_name(it->name, base, sizeof base);
@@ -196,38 +156,134 @@ int fdc_mat_finish(fdc_mat *mat, const fdc_model *m) {
     /* "_names" must fit in 63 characters after it. */
     base[56] = '\0';
     snprintf(name, sizeof name, "%s", base);
-    for (int k = 2; taken(names, i + 1, name); k++)
+    for (int k = 2; taken(mat->names, i + 1, name); k++)
       snprintf(name, sizeof name, "%.50s_%d", base, k);
-    snprintf(names[i + 1], sizeof names[i + 1], "%s", name);
-    long w = log_columns(it, m);
-    if (write_spooled(mat, f, name, first, w) != 0) {
-      fail(mat, "write failed");
-      goto done;
+    snprintf(mat->names[i + 1], sizeof mat->names[i + 1], "%s", name);
+  }
+  return 0;
+}
+
+/* Log item i's column names as <variable>_names. 0, or -1. */
+static int write_column_names(mat_t *f, const fdc_model *m, int i, const char *var) {
+  const fdc_log_item *it = &m->log[i];
+  long w = log_columns(it, m);
+  char **cols = calloc((size_t)w, sizeof *cols);
+  int ok = cols != NULL;
+  for (long k = 0; ok && k < w; k++) {
+    char el[400];
+    fdc_element_name_as(&m->signals[it->signal], it->name,
+                        it->element >= 0 ? it->element : (int)k, el, sizeof el);
+    ok = (cols[k] = strdup(el)) != NULL;
+  }
+  char cellname[80];
+  snprintf(cellname, sizeof cellname, "%s_names", var);
+  if (ok) ok = write_cell(f, cellname, cols, (int)w) == 0;
+  for (long k = 0; cols && k < w; k++)
+    free(cols[k]);
+  free(cols);
+  return ok ? 0 : -1;
+}
+
+static const char header_text[] = "fdcrun: a run's log (time, one variable per logged "
+                                  "signal, <name>_names its columns)";
+
+int fdc_mat_begin(void *ctx, const fdc_model *m) {
+  fdc_mat *mat = ctx;
+  mat->columns = 1;
+  for (int i = 0; i < m->nlog; i++)
+    mat->columns += log_columns(&m->log[i], m);
+  if (name_variables(mat, m) != 0) return 1;
+  if (!mat->v73) return 0;
+  /* MAT 7.3: the file now, the names first, then rows appended in chunks. */
+  mat->f = Mat_CreateVer(mat->file.tmp, header_text, MAT_FT_MAT73);
+  mat->chunk = malloc((size_t)CHUNK_ROWS * (size_t)mat->columns * sizeof *mat->chunk);
+  mat->block = malloc((size_t)CHUNK_ROWS * (size_t)mat->columns * sizeof *mat->block);
+  if (!mat->f || !mat->chunk || !mat->block) {
+    if (!mat->f) errno = EACCES;
+    return fail(mat, mat->f ? "out of memory" : "cannot write") != 0;
+  }
+  for (int i = 0; i < m->nlog; i++)
+    if (write_column_names(mat->f, m, i, mat->names[i + 1]) != 0)
+      return fail(mat, "write failed") != 0;
+  return 0;
+}
+
+/* MAT 7.3: appends the rows gathered to every variable (HDF5 datasets
+   that grow along their first dimension). */
+static int append_chunk(fdc_mat *mat, const fdc_model *m) {
+  size_t n = (size_t)mat->chunk_rows, C = (size_t)mat->columns;
+  long first = 0;
+  for (int v = 0; v <= m->nlog && n > 0; v++) {
+    size_t w = v == 0 ? 1 : (size_t)log_columns(&m->log[v - 1], m);
+    for (size_t r = 0; r < n; r++)
+      for (size_t j = 0; j < w; j++)
+        mat->block[j * n + r] = mat->chunk[r * C + (size_t)first + j];
+    size_t dims[2] = {n, w};
+    matvar_t *var = Mat_VarCreate(mat->names[v], MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
+                                  mat->block, MAT_F_DONT_COPY_DATA);
+    int rc = var ? Mat_VarWriteAppend(mat->f, var, MAT_COMPRESSION_NONE, 1) : -1;
+    Mat_VarFree(var);
+    if (rc != 0) return fail(mat, "write failed");
+    first += (long)w;
+  }
+  mat->chunk_rows = 0;
+  return 0;
+}
+
+int fdc_mat_row(void *ctx, const fdc_model *m, double t) {
+  fdc_mat *mat = ctx;
+  if (mat->err) return 1;
+  if (mat->v73) {
+    double *row = mat->chunk + (size_t)mat->chunk_rows * (size_t)mat->columns;
+    *row++ = t;
+    for (int i = 0; i < m->nlog; i++) {
+      const fdc_log_item *it = &m->log[i];
+      const double *v = m->signals[it->signal].data + (it->element < 0 ? 0 : it->element);
+      long n = log_columns(it, m);
+      memcpy(row, v, (size_t)n * sizeof *v);
+      row += n;
     }
-    char **cols = calloc((size_t)w, sizeof *cols);
-    int ok = cols != NULL;
-    for (long k = 0; ok && k < w; k++) {
-      int e = it->element >= 0 ? it->element : (int)k;
-      char el[400];
-      fdc_element_name_as(s, it->name, e, el, sizeof el);
-      cols[k] = strdup(el);
-      ok = cols[k] != NULL;
-    }
-    snprintf(cellname, sizeof cellname, "%s_names", name);
-    if (ok) ok = write_cell(f, cellname, cols, (int)w) == 0;
-    for (long k = 0; cols && k < w; k++)
-      free(cols[k]);
-    free(cols);
-    if (!ok) {
-      fail(mat, "write failed");
-      goto done;
-    }
+    mat->rows++;
+    if (++mat->chunk_rows == CHUNK_ROWS) return append_chunk(mat, m) != 0;
+    return 0;
+  }
+  if (fwrite(&t, sizeof t, 1, mat->spool) != 1) return fail(mat, "temporary file") != 0;
+  for (int i = 0; i < m->nlog; i++) {
+    const fdc_log_item *it = &m->log[i];
+    const double *v = m->signals[it->signal].data + (it->element < 0 ? 0 : it->element);
+    size_t n = (size_t)log_columns(it, m);
+    if (fwrite(v, sizeof *v, n, mat->spool) != n) return fail(mat, "temporary file") != 0;
+  }
+  mat->rows++;
+  return 0;
+}
+
+/* MAT 5: every variable from the spool, one at a time. */
+static int write_from_spool(fdc_mat *mat, const fdc_model *m) {
+  if (fflush(mat->spool) != 0) return fail(mat, "temporary file");
+  mat->f = Mat_CreateVer(mat->file.tmp, header_text, MAT_FT_MAT5);
+  if (!mat->f) {
+    errno = EACCES;
+    return fail(mat, "cannot write");
+  }
+  long first = 0;
+  for (int v = 0; v <= m->nlog; v++) {
+    long w = v == 0 ? 1 : log_columns(&m->log[v - 1], m);
+    if (write_spooled(mat, mat->f, mat->names[v], first, w) != 0 ||
+        (v > 0 && write_column_names(mat->f, m, v - 1, mat->names[v]) != 0))
+      return fail(mat, "write failed");
     first += w;
   }
-  rc = 0;
-done:
-  free(names);
-  if (f && Mat_Close(f) != 0 && rc == 0) rc = fail(mat, "write failed");
+  return 0;
+}
+
+int fdc_mat_finish(fdc_mat *mat, const fdc_model *m) {
+  int rc = mat->err ? -1 : 0;
+  if (rc == 0 && !mat->names) rc = name_variables(mat, m);
+  if (rc == 0 && mat->v73 && !mat->f) rc = fdc_mat_begin(mat, m) ? -1 : 0;
+  if (rc == 0) rc = mat->v73 ? append_chunk(mat, m) : write_from_spool(mat, m);
+  if (mat->f && Mat_Close(mat->f) != 0 && rc == 0) rc = fail(mat, "write failed");
+  mat->f = NULL;
   if (rc == 0 && fdc_outfile_commit(&mat->file, mat->message, sizeof mat->message) != 0)
     rc = -1;
   fdc_mat_abandon(mat);
@@ -237,6 +293,13 @@ done:
 void fdc_mat_abandon(fdc_mat *mat) {
   if (mat->spool) fclose(mat->spool);
   mat->spool = NULL;
+  if (mat->f) Mat_Close(mat->f);
+  mat->f = NULL;
+  free(mat->names);
+  free(mat->chunk);
+  free(mat->block);
+  mat->names = NULL;
+  mat->chunk = mat->block = NULL;
   fdc_outfile_abandon(&mat->file);
 }
 

@@ -15,6 +15,12 @@
  * be appended to (HDF5 extendible datasets) but scipy.io.loadmat cannot
  * read it. So when the run ends, the variables are written one at a time
  * from the spool: at most one signal's columns are in memory at once.
+ *
+ * With v73 (fdcrun --mat73) the file is MAT 7.3 instead (HDF5, read by
+ * MATLAB, Octave and h5py, not by scipy.io.loadmat), written as the run
+ * goes: every 1024 rows are appended to each variable, an HDF5 dataset
+ * that grows along time (libmatio's Mat_VarWriteAppend), so no spool is
+ * needed and an interrupted run's file holds what was appended.
  */
 #ifndef FDC_MATFILE_H
 #define FDC_MATFILE_H
@@ -27,15 +33,21 @@
 
 typedef struct fdc_mat {
   fdc_outfile file;
-  FILE *spool; /* rows of doubles: time, then every logged column */
+  int v73;
+  FILE *spool; /* MAT 5: rows of doubles: time, then every logged column */
+  struct _mat_t *f;
+  char (*names)[64];     /* the variables: time, then one per log item */
+  double *chunk, *block; /* MAT 7.3: rows not yet appended, and a variable's share */
+  long chunk_rows;
   long columns;
   long rows;
   int err; /* errno of the first failure */
   char message[600];
 } fdc_mat;
 
-/* Prepares to write path; 0, or -1 with the reason in mat->message. */
-int fdc_mat_init(fdc_mat *mat, const char *path);
+/* Prepares to write path (MAT 7.3 if v73, else MAT 5); 0, or -1 with the
+   reason in mat->message. */
+int fdc_mat_init(fdc_mat *mat, const char *path, int v73);
 /* Sink functions (solver.h) for fdc_simulate. */
 int fdc_mat_begin(void *ctx, const fdc_model *m);
 int fdc_mat_row(void *ctx, const fdc_model *m, double t);

@@ -15,6 +15,10 @@ int fdc_run_outputs_option(void *ctx, const char *opt, const char *arg) {
     r->quiet = 1;
     return 1;
   }
+  if (strcmp(opt, "--mat73") == 0) {
+    r->mat73 = 1;
+    return 1;
+  }
   if (strcmp(opt, "--plot") == 0) {
     if (!arg) {
       fprintf(stderr, "fdcrun: --plot needs a value\n");
@@ -97,7 +101,7 @@ const fdc_sink *fdc_run_outputs_begin(fdc_run_outputs *r, fdc_model *m,
   r->inner = csv;
   r->diagram = diagram;
   r->to_mat = fdc_run_outputs_claims(output);
-  if (r->to_mat && fdc_mat_init(&r->mat, output) != 0) {
+  if (r->to_mat && fdc_mat_init(&r->mat, output, r->mat73) != 0) {
     fprintf(stderr, "fdcrun: %s\n", r->mat.message);
     fdc_mat_abandon(&r->mat);
     return NULL;

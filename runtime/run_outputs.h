@@ -16,6 +16,7 @@
 typedef struct fdc_run_outputs {
   const char *plot; /* --plot FILE */
   int quiet;        /* --quiet */
+  int mat73;        /* --mat73: -o FILE.mat as MAT 7.3, written as the run goes */
   /* During the run. */
   const fdc_sink *inner; /* the CSV, or NULL */
   fdc_sink sink;

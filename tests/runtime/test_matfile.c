@@ -78,29 +78,35 @@ static void check_string(matvar_t *cell, int i, const char *want) {
   assert_int_equal(s->class_type, MAT_C_CHAR);
   size_t n = s->dims[0] * s->dims[1];
   assert_int_equal(n, strlen(want));
-  assert_memory_equal(s->data, want, n);
+  /* MAT 5 keeps the characters as bytes, MAT 7.3 as UTF-16 code units. */
+  for (size_t k = 0; k < n; k++) {
+    unsigned c = s->data_size == 2 ? ((const unsigned short *)s->data)[k]
+                                   : ((const unsigned char *)s->data)[k];
+    assert_int_equal(c, (unsigned char)want[k]);
+  }
 }
 
-static void run_log_round_trips(void **state) {
-  (void)state;
+/* The elevator step for stop seconds (a row each 0.1 s) through the MAT
+   writer, read back. */
+static void round_trip(int v73, double stop, long want_rows) {
   char dir[64], path[128];
   rt_tmpdir("mat", dir, sizeof dir);
   snprintf(path, sizeof path, "%s/run.mat", dir);
   fdc_model *m = rt_load("diagrams/examples/elevator_step.xml", NULL);
-  m->exp.stop = 5; /* 0.1 s apart: 51 rows */
+  m->exp.stop = stop;
   tee t;
   memset(&t, 0, sizeof t);
-  assert_int_equal(fdc_mat_init(&t.mat, path), 0);
+  assert_int_equal(fdc_mat_init(&t.mat, path, v73), 0);
   fdc_sink sink = {tee_begin, tee_row, &t};
   fdc_run_result res;
   assert_int_equal(fdc_simulate(m, NULL, &sink, NULL, &res), FDC_OK);
   assert_int_equal(fdc_mat_finish(&t.mat, m), 0);
   long rows = t.copy.rows;
-  assert_int_equal(rows, 51);
+  assert_int_equal(rows, want_rows);
 
   mat_t *f = Mat_Open(path, MAT_ACC_RDONLY);
   assert_non_null(f);
-  assert_int_equal(Mat_GetVersion(f), MAT_FT_MAT5);
+  assert_int_equal(Mat_GetVersion(f), v73 ? MAT_FT_MAT73 : MAT_FT_MAT5);
   matvar_t *time = read_var(f, "time");
   assert_int_equal(time->dims[0], (size_t)rows);
   assert_int_equal(time->dims[1], 1);
@@ -138,7 +144,21 @@ static void run_log_round_trips(void **state) {
   Mat_Close(f);
   fdc_table_free(&t.copy);
   fdc_model_free(m);
+  /* Only run.mat: no temporary file is left. */
+  assert_int_equal(rs_dir_entries(dir), 1);
   rt_rm_rf(dir);
+}
+
+static void run_log_round_trips(void **state) {
+  (void)state;
+  round_trip(0, 5, 51);
+}
+
+/* MAT 7.3, appended in chunks of 1024 rows: 1501 rows are two appends. */
+static void run_log_round_trips_as_mat73(void **state) {
+  (void)state;
+  round_trip(1, 5, 51);
+  round_trip(1, 150, 1501);
 }
 
 static void linear_model_round_trips(void **state) {
@@ -242,6 +262,7 @@ static void unwritable_leaves_nothing(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(run_log_round_trips),
+      cmocka_unit_test(run_log_round_trips_as_mat73),
       cmocka_unit_test(linear_model_round_trips),
       cmocka_unit_test(unwritable_leaves_nothing),
   };
