@@ -304,15 +304,8 @@ static void draw_scope(drawing *d, Agraph_t *g, const xmlNode *scope, const char
   }
 }
 
-static const char *graphviz_format(const char *path) {
-  char ext[8];
-  fdc_file_extension(path, ext, sizeof ext);
-  if (strcmp(ext, "svg") == 0) return "svg";
-  if (strcmp(ext, "pdf") == 0) return "pdf";
-  if (strcmp(ext, "png") == 0) return "png";
-  if (strcmp(ext, "dot") == 0 || strcmp(ext, "gv") == 0) return "dot";
-  return NULL;
-}
+static const char *const formats[] = {"svg", "svg", "pdf", "pdf", "png", "png",
+                                      "dot", "dot", "gv",  "dot", NULL};
 
 /* The scope --focus names, with its path; NULL with err. */
 static xmlNode *focus_scope(const drawing *d, const char *focus, char *type, size_t tlen,
@@ -342,13 +335,8 @@ static xmlNode *focus_scope(const drawing *d, const char *focus, char *type, siz
 
 int fdc_draw(const fdc_loader *l, fdc_draw_opts *o, const char *path, char *err,
              size_t len) {
-  const char *format = graphviz_format(path);
-  if (!format) {
-    snprintf(err, len,
-             "%s: cannot tell the format: give a name ending in .svg, .pdf, .png or .dot",
-             path);
-    return -1;
-  }
+  const char *format = fdc_format_for(path, formats, err, len);
+  if (!format) return -1;
   drawing d = {l, o, NULL, 0};
   o->blocks = o->ports = o->connections = o->subsystems = 0;
   d.root = agopen("diagram", Agdirected, NULL);
@@ -478,11 +466,8 @@ int fdc_cmd_draw(int argc, char **argv) {
     fprintf(stderr, "fdcrun: draw: give -o FILE (see fdcrun draw --help)\n");
     goto out;
   }
-  if (!graphviz_format(cli.output)) {
-    fprintf(stderr,
-            "fdcrun: draw: %s: cannot tell the format: give a name ending in .svg, .pdf, "
-            ".png or .dot\n",
-            cli.output);
+  if (!fdc_format_for(cli.output, formats, err, sizeof err)) {
+    fprintf(stderr, "fdcrun: draw: %s\n", err);
     goto out;
   }
   fdc_diag diag;

@@ -68,3 +68,19 @@ const char *fdc_file_extension(const char *path, char *buf, size_t len) {
   if (len) buf[k] = '\0';
   return buf;
 }
+
+const char *fdc_format_for(const char *path, const char *const *table, char *err,
+                           size_t len) {
+  char ext[8];
+  fdc_file_extension(path, ext, sizeof ext);
+  for (int i = 0; table[i]; i += 2)
+    if (strcmp(ext, table[i]) == 0) return table[i + 1];
+  int n = snprintf(err, len, "%s: cannot tell the format: give a name ending in", path);
+  for (int i = 0; table[i] && n >= 0 && (size_t)n < len; i += 2)
+    n += snprintf(err + n, len - (size_t)n, "%s .%s",
+                  i == 0         ? ""
+                  : table[i + 2] ? ","
+                                 : " or",
+                  table[i]);
+  return NULL;
+}

@@ -29,4 +29,13 @@ void fdc_outfile_abandon(fdc_outfile *o);
 /* The extension of path in lower case ("pdf"), or "" (at most 7 letters). */
 const char *fdc_file_extension(const char *path, char *buf, size_t len);
 
+/*
+ * The format for path by its extension: table lists extension, format
+ * pairs and ends with NULL ({"svg", "svgcairo", ..., NULL}). NULL, with
+ * "PATH: cannot tell the format: give a name ending in .a, .b" in err, for
+ * an extension the table lacks.
+ */
+const char *fdc_format_for(const char *path, const char *const *table, char *err,
+                           size_t len);
+
 #endif

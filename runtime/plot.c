@@ -371,26 +371,18 @@ static const int palette[][3] = {
     {0, 150, 80},    {230, 140, 0}, {130, 60, 160},  {0, 160, 190}, {120, 120, 120},
 };
 
-static const char *device_for(const char *path) {
-  char ext[8];
-  fdc_file_extension(path, ext, sizeof ext);
-  if (strcmp(ext, "pdf") == 0) return "pdfcairo";
-  if (strcmp(ext, "svg") == 0) return "svgcairo";
-  if (strcmp(ext, "png") == 0) return "pngcairo";
-  return NULL;
-}
+static const char *const devices[] = {"pdf", "pdfcairo", "svg", "svgcairo",
+                                      "png", "pngcairo", NULL};
 
-int fdc_plot_format_ok(const char *path) { return device_for(path) != NULL; }
+int fdc_plot_format_ok(const char *path) {
+  char err[8];
+  return fdc_format_for(path, devices, err, sizeof err) != NULL;
+}
 
 static int begin_page(const char *path, fdc_outfile *of, int w, int h, char *err,
                       size_t len) {
-  const char *dev = device_for(path);
-  if (!dev) {
-    snprintf(err, len,
-             "%s: cannot tell the format: give a name ending in .pdf, .svg or .png",
-             path);
-    return -1;
-  }
+  const char *dev = fdc_format_for(path, devices, err, len);
+  if (!dev) return -1;
   if (fdc_outfile_begin(of, path, err, len) != 0) return -1;
   plsdev(dev);
   plsfnam(of->tmp);
