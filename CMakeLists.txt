@@ -69,7 +69,15 @@ target_compile_definitions(fdc PRIVATE FDC_VERSION="${PROJECT_VERSION}"
   FDC_LIBDIR_SOURCE="${PROJECT_SOURCE_DIR}/lib")
 target_link_libraries(fdc PUBLIC PkgConfig::LIBXML2 SUNDIALS::arkode SUNDIALS::kinsol
   SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
-  PkgConfig::LAPACKE PkgConfig::PLPLOT PkgConfig::GRAPHVIZ PkgConfig::MATIO m)
+  PkgConfig::LAPACKE PkgConfig::PLPLOT PkgConfig::GRAPHVIZ ${CMAKE_DL_LIBS} m)
+# libmatio is opened at run time (runtime/matfile.c says why): its headers
+# at build time, its soname ("libmatio.so.11") for dlopen.
+target_include_directories(fdc PRIVATE ${MATIO_INCLUDE_DIRS})
+find_library(FDC_MATIO_LIBRARY matio HINTS ${MATIO_LIBRARY_DIRS} REQUIRED)
+get_filename_component(FDC_MATIO_REAL ${FDC_MATIO_LIBRARY} REALPATH)
+get_filename_component(FDC_MATIO_FILE ${FDC_MATIO_REAL} NAME)
+string(REGEX REPLACE "^(lib[^.]*\\.so\\.[0-9]+).*$" "\\1" FDC_MATIO_SONAME ${FDC_MATIO_FILE})
+target_compile_definitions(fdc PRIVATE FDC_MATIO_SONAME="${FDC_MATIO_SONAME}")
 set_target_properties(fdc PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 add_executable(fdcrun runtime/main.c)

@@ -7,7 +7,58 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <dlfcn.h>
 #include <matio.h>
+
+/*
+ * libmatio is opened when a MAT file is first written, not linked: it
+ * brings HDF5 and some forty libraries with it, which would add about
+ * 0.1 s to the start of every fdcrun command (measured on the target
+ * machine). The calls used go through this table.
+ */
+static struct {
+  void *handle;
+  mat_t *(*CreateVer)(const char *, const char *, enum mat_ft);
+  int (*Close)(mat_t *);
+  matvar_t *(*VarCreate)(const char *, enum matio_classes, enum matio_types, int,
+                         size_t *, void *, int);
+  void (*VarFree)(matvar_t *);
+  matvar_t *(*VarSetCell)(matvar_t *, int, matvar_t *);
+  int (*VarWrite)(mat_t *, matvar_t *, enum matio_compression);
+  int (*VarWriteAppend)(mat_t *, matvar_t *, enum matio_compression, int);
+} mio;
+
+#ifndef FDC_MATIO_SONAME
+#define FDC_MATIO_SONAME "libmatio.so"
+#endif
+
+/* 0, or -1 with the reason in err. */
+static int load_matio(char *err, size_t len) {
+  if (mio.handle) return 0;
+  void *h = dlopen(FDC_MATIO_SONAME, RTLD_NOW | RTLD_LOCAL);
+  if (!h) {
+    snprintf(err, len, "MAT files need libmatio (%s): %s", FDC_MATIO_SONAME, dlerror());
+    return -1;
+  }
+  /* POSIX: a function pointer converts from dlsym's void * this way. */
+  *(void **)&mio.CreateVer = dlsym(h, "Mat_CreateVer");
+  *(void **)&mio.Close = dlsym(h, "Mat_Close");
+  *(void **)&mio.VarCreate = dlsym(h, "Mat_VarCreate");
+  *(void **)&mio.VarFree = dlsym(h, "Mat_VarFree");
+  *(void **)&mio.VarSetCell = dlsym(h, "Mat_VarSetCell");
+  *(void **)&mio.VarWrite = dlsym(h, "Mat_VarWrite");
+  *(void **)&mio.VarWriteAppend = dlsym(h, "Mat_VarWriteAppend");
+  if (!mio.CreateVer || !mio.Close || !mio.VarCreate || !mio.VarFree || !mio.VarSetCell ||
+      !mio.VarWrite || !mio.VarWriteAppend) {
+    snprintf(err, len,
+             "%s lacks a function fdc uses (libmatio 1.5.13 or later is needed)",
+             FDC_MATIO_SONAME);
+    dlclose(h);
+    return -1;
+  }
+  mio.handle = h;
+  return 0;
+}
 
 /* Rows read back from the spool at a time; rows appended to a MAT 7.3
    file at a time. */
@@ -40,6 +91,10 @@ static int fail(fdc_mat *mat, const char *what) {
 int fdc_mat_init(fdc_mat *mat, const char *path, int v73) {
   memset(mat, 0, sizeof *mat);
   mat->v73 = v73;
+  if (load_matio(mat->message, sizeof mat->message) != 0) {
+    mat->err = ENOSYS;
+    return -1;
+  }
   if (fdc_outfile_begin(&mat->file, path, mat->message, sizeof mat->message) != 0) {
     mat->err = EIO;
     return -1;
@@ -59,17 +114,17 @@ static long log_columns(const fdc_log_item *it, const fdc_model *m) {
 /* A 1 x n cell array of strings. NULL when out of memory. */
 static matvar_t *string_cell(const char *name, char *const *text, int n) {
   size_t dims[2] = {1, (size_t)n};
-  matvar_t *cell = Mat_VarCreate(name, MAT_C_CELL, MAT_T_CELL, 2, dims, NULL, 0);
+  matvar_t *cell = mio.VarCreate(name, MAT_C_CELL, MAT_T_CELL, 2, dims, NULL, 0);
   if (!cell) return NULL;
   for (int i = 0; i < n; i++) {
     const char *s = text[i] ? text[i] : "";
     size_t sd[2] = {1, strlen(s)};
-    matvar_t *str = Mat_VarCreate(NULL, MAT_C_CHAR, MAT_T_UINT8, 2, sd, (void *)s, 0);
+    matvar_t *str = mio.VarCreate(NULL, MAT_C_CHAR, MAT_T_UINT8, 2, sd, (void *)s, 0);
     if (!str) {
-      Mat_VarFree(cell);
+      mio.VarFree(cell);
       return NULL;
     }
-    Mat_VarSetCell(cell, i, str);
+    mio.VarSetCell(cell, i, str);
   }
   return cell;
 }
@@ -84,17 +139,17 @@ static int write_matrix(mat_t *f, const char *name, const double *rowmajor, size
     for (size_t j = 0; j < cols; j++)
       colmajor[j * rows + i] = rowmajor[i * cols + j];
   size_t dims[2] = {rows, cols};
-  matvar_t *v = Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, colmajor, 0);
-  int rc = v && Mat_VarWrite(f, v, MAT_COMPRESSION_NONE) == 0 ? 0 : -1;
-  Mat_VarFree(v);
+  matvar_t *v = mio.VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, colmajor, 0);
+  int rc = v && mio.VarWrite(f, v, MAT_COMPRESSION_NONE) == 0 ? 0 : -1;
+  mio.VarFree(v);
   free(colmajor);
   return rc;
 }
 
 static int write_cell(mat_t *f, const char *name, char *const *text, int n) {
   matvar_t *v = string_cell(name, text, n);
-  int rc = v && Mat_VarWrite(f, v, MAT_COMPRESSION_NONE) == 0 ? 0 : -1;
-  Mat_VarFree(v);
+  int rc = v && mio.VarWrite(f, v, MAT_COMPRESSION_NONE) == 0 ? 0 : -1;
+  mio.VarFree(v);
   return rc;
 }
 
@@ -119,9 +174,9 @@ static int write_spooled(fdc_mat *mat, mat_t *f, const char *name, long first,
         data[j * N + r0 + r] = block[r * C + (size_t)first + j];
   }
   size_t dims[2] = {N, W};
-  matvar_t *v = Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, data, 0);
-  rc = v && Mat_VarWrite(f, v, MAT_COMPRESSION_NONE) == 0 ? 0 : -1;
-  Mat_VarFree(v);
+  matvar_t *v = mio.VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, data, 0);
+  rc = v && mio.VarWrite(f, v, MAT_COMPRESSION_NONE) == 0 ? 0 : -1;
+  mio.VarFree(v);
 done:
   free(block);
   free(data);
@@ -195,7 +250,7 @@ int fdc_mat_begin(void *ctx, const fdc_model *m) {
   if (name_variables(mat, m) != 0) return 1;
   if (!mat->v73) return 0;
   /* MAT 7.3: the file now, the names first, then rows appended in chunks. */
-  mat->f = Mat_CreateVer(mat->file.tmp, header_text, MAT_FT_MAT73);
+  mat->f = mio.CreateVer(mat->file.tmp, header_text, MAT_FT_MAT73);
   mat->chunk = malloc((size_t)CHUNK_ROWS * (size_t)mat->columns * sizeof *mat->chunk);
   mat->block = malloc((size_t)CHUNK_ROWS * (size_t)mat->columns * sizeof *mat->block);
   if (!mat->f || !mat->chunk || !mat->block) {
@@ -219,10 +274,10 @@ static int append_chunk(fdc_mat *mat, const fdc_model *m) {
       for (size_t j = 0; j < w; j++)
         mat->block[j * n + r] = mat->chunk[r * C + (size_t)first + j];
     size_t dims[2] = {n, w};
-    matvar_t *var = Mat_VarCreate(mat->names[v], MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
+    matvar_t *var = mio.VarCreate(mat->names[v], MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
                                   mat->block, MAT_F_DONT_COPY_DATA);
-    int rc = var ? Mat_VarWriteAppend(mat->f, var, MAT_COMPRESSION_NONE, 1) : -1;
-    Mat_VarFree(var);
+    int rc = var ? mio.VarWriteAppend(mat->f, var, MAT_COMPRESSION_NONE, 1) : -1;
+    mio.VarFree(var);
     if (rc != 0) return fail(mat, "write failed");
     first += (long)w;
   }
@@ -261,7 +316,7 @@ int fdc_mat_row(void *ctx, const fdc_model *m, double t) {
 /* MAT 5: every variable from the spool, one at a time. */
 static int write_from_spool(fdc_mat *mat, const fdc_model *m) {
   if (fflush(mat->spool) != 0) return fail(mat, "temporary file");
-  mat->f = Mat_CreateVer(mat->file.tmp, header_text, MAT_FT_MAT5);
+  mat->f = mio.CreateVer(mat->file.tmp, header_text, MAT_FT_MAT5);
   if (!mat->f) {
     errno = EACCES;
     return fail(mat, "cannot write");
@@ -282,7 +337,7 @@ int fdc_mat_finish(fdc_mat *mat, const fdc_model *m) {
   if (rc == 0 && !mat->names) rc = name_variables(mat, m);
   if (rc == 0 && mat->v73 && !mat->f) rc = fdc_mat_begin(mat, m) ? -1 : 0;
   if (rc == 0) rc = mat->v73 ? append_chunk(mat, m) : write_from_spool(mat, m);
-  if (mat->f && Mat_Close(mat->f) != 0 && rc == 0) rc = fail(mat, "write failed");
+  if (mat->f && mio.Close(mat->f) != 0 && rc == 0) rc = fail(mat, "write failed");
   mat->f = NULL;
   if (rc == 0 && fdc_outfile_commit(&mat->file, mat->message, sizeof mat->message) != 0)
     rc = -1;
@@ -293,7 +348,7 @@ int fdc_mat_finish(fdc_mat *mat, const fdc_model *m) {
 void fdc_mat_abandon(fdc_mat *mat) {
   if (mat->spool) fclose(mat->spool);
   mat->spool = NULL;
-  if (mat->f) Mat_Close(mat->f);
+  if (mat->f) mio.Close(mat->f);
   mat->f = NULL;
   free(mat->names);
   free(mat->chunk);
@@ -306,8 +361,8 @@ void fdc_mat_abandon(fdc_mat *mat) {
 int fdc_lin_write_mat(const fdc_linear *lin, const fdc_mode *modes, int nmodes,
                       const char *path, char *err, size_t len) {
   fdc_outfile o;
-  if (fdc_outfile_begin(&o, path, err, len) != 0) return -1;
-  mat_t *f = Mat_CreateVer(o.tmp, "fdcrun lin: a linear model about an operating point",
+  if (load_matio(err, len) != 0 || fdc_outfile_begin(&o, path, err, len) != 0) return -1;
+  mat_t *f = mio.CreateVer(o.tmp, "fdcrun lin: a linear model about an operating point",
                            MAT_FT_MAT5);
   size_t X = (size_t)lin->nx, U = (size_t)lin->nu, Y = (size_t)lin->ny;
   size_t M = (size_t)(nmodes > 0 ? nmodes : 0);
@@ -336,7 +391,7 @@ int fdc_lin_write_mat(const fdc_linear *lin, const fdc_mode *modes, int nmodes,
   ok = ok && write_cell(f, "mode_names", mnames, (int)M) == 0;
   ok = ok && write_cell(f, "modes_columns", mcols, 6) == 0;
   int saved = errno;
-  if (f && Mat_Close(f) != 0) ok = 0;
+  if (f && mio.Close(f) != 0) ok = 0;
   free(md);
   free(mnames);
   if (!ok) {

@@ -37,6 +37,10 @@ foreach(t test_plot test_draw test_matfile test_progress)
     target_link_libraries(${t} PRIVATE PkgConfig::PNG)
   endif()
 endforeach()
+# ... and reads MAT files back with libmatio itself.
+if(TARGET test_matfile)
+  target_link_libraries(test_matfile PRIVATE PkgConfig::MATIO)
+endif()
 
 # MAT files load with scipy.io.loadmat: the Python tests, with a python3 that
 # has scipy and pytest (Debian's python3-scipy and python3-pytest).
