@@ -19,6 +19,11 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS arkode kinsol nvecserial sunlinsoldense sunmatrixdense)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+# Results people can look at: plots (PLplot with its cairo driver), pictures
+# of diagrams (Graphviz's layout library), MAT files (libmatio).
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+pkg_check_modules(GRAPHVIZ REQUIRED IMPORTED_TARGET libgvc libcgraph)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
 set(FDC_WARNINGS -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
                  -Wno-unused-parameter)
@@ -75,7 +80,11 @@ set(FDC_LIBRARY_DEFINITIONS FDC_VERSION="${PROJECT_VERSION}"
   FDC_LIB_FROM_LIBDIR="${FDC_LIB_FROM_LIBDIR}" FDC_LIB_FROM_BINDIR="${FDC_LIB_FROM_BINDIR}")
 set(FDC_LIBRARY_DEPENDENCIES PkgConfig::LIBXML2 SUNDIALS::arkode SUNDIALS::kinsol
   SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
-  PkgConfig::LAPACKE m)
+  PkgConfig::LAPACKE PkgConfig::PLPLOT PkgConfig::GRAPHVIZ ${CMAKE_DL_LIBS} m)
+find_library(FDC_MATIO_LIBRARY matio HINTS ${MATIO_LIBRARY_DIRS} REQUIRED)
+get_filename_component(FDC_MATIO_REAL ${FDC_MATIO_LIBRARY} REALPATH)
+get_filename_component(FDC_MATIO_FILE ${FDC_MATIO_REAL} NAME)
+string(REGEX REPLACE "^(lib[^.]*\\.so\\.[0-9]+).*$" "\\1" FDC_MATIO_SONAME ${FDC_MATIO_FILE})
 foreach(lib IN ITEMS fdc fdc_shared)
   if(lib STREQUAL "fdc")
     add_library(${lib} STATIC ${FDC_LIBRARY_SOURCES})
@@ -97,7 +106,11 @@ foreach(lib IN ITEMS fdc fdc_shared)
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${PROJECT_SOURCE_DIR}/blocks)
   target_compile_options(${lib} PRIVATE ${FDC_WARNINGS})
-  target_compile_definitions(${lib} PRIVATE ${FDC_LIBRARY_DEFINITIONS})
+  target_compile_definitions(${lib} PRIVATE ${FDC_LIBRARY_DEFINITIONS}
+    FDC_MATIO_SONAME="${FDC_MATIO_SONAME}")
+  # libmatio is opened at run time (runtime/matfile.c says why): its headers
+  # at build time, its soname for dlopen.
+  target_include_directories(${lib} PRIVATE ${MATIO_INCLUDE_DIRS})
 endforeach()
 add_library(fdc::fdc ALIAS fdc_shared)
 add_library(fdc::fdc_static ALIAS fdc)
