@@ -5,7 +5,8 @@
  *
  * Outside [x first, x last] the table is held at its end value
  * (extrapolate "clip") or continued along its end segment ("linear").
- * Every element of u is looked up in the same table.
+ * Every element of u is looked up in the same table. Lookup is its n-D
+ * form (up to 4 axes, several tables over one grid).
  *
  * Ports
  *   input  u   width any
