@@ -1,0 +1,485 @@
+/*
+ * Fcn: outputs given as arithmetic expressions of the input elements and
+ * the block's parameters (muparser, compiled once at init).
+ *
+ *   y = "tfac = 1 - 0.703e-5*H;  T = H >= 35000 ? 390 : 519*tfac;
+ *        rho = 2.377e-3*tfac^4.14"
+ *
+ * y is a list of expressions separated by ';', each `name = expression`
+ * or a bare expression (called y1, y2, ... by its place in the list).
+ * They are worked out in order, and each may use the results before it,
+ * so a long formula can be built in steps. The names an expression may use:
+ *   - the input elements, named by the parameter inputs: one group of
+ *     names per input port, the groups separated by ';', e.g.
+ *     "V alpha beta; thtl el" makes input u1 of width 3 and u2 of width 2.
+ *     Without inputs the block has one input u1 of any width. The elements
+ *     of all inputs, one after another, are also u1, u2, ... unless a name
+ *     given in inputs is one of those;
+ *   - the numeric parameters p1 .. p8, and the names params gives them
+ *     ("xcg xcgr" names p1 xcg and p2 xcgr), so that a value can come from
+ *     a subsystem parameter or a data file by ref=;
+ *   - the results of the expressions before it.
+ * Operators + - * / ^ (power), unary -, comparisons < <= > >= == != (1 or
+ * 0), && ||, and c ? a : b; functions sin cos tan asin acos atan atan2(y,x)
+ * sinh cosh tanh sqrt exp log (natural) log10 abs sign min max; constants
+ * _pi and _e. In XML write < as &lt; (and & as &amp;).
+ *
+ * The outputs: one output port per group of the parameter outputs (names
+ * of results, groups separated by ';'); without it, one output y1 holding
+ * every result in order. A name that is no result, an expression that does
+ * not compile or uses an unknown name is refused at init, naming the
+ * expression and the position in it. A result that is NaN or infinite
+ * when the block runs fails the evaluation (the solver then retries a
+ * shorter step or stops with a message naming the block and the result).
+ *
+ * Every input feeds through directly.
+ *
+ * Ports
+ *   inputs  u1 .. uN   widths from inputs (or one input of any width)
+ *   outputs y1 .. yM   widths from outputs (or one output of every result)
+ *
+ * Parameters
+ *   y         the expressions, separated by ';'
+ *   inputs    names of the input elements, ports separated by ';' (default none)
+ *   outputs   names of the results on each output, ports separated by ';'
+ *   params    names of p1, p2, ... (default none)
+ *   p1 .. p8  numbers the expressions may use (default 0)
+ */
+#define _POSIX_C_SOURCE 200809L /* strdup */
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <muParserDLL.h>
+
+#include "fdc/block.h"
+
+#define FCN_NPARAMS  8
+#define FCN_NAME_MAX 64
+
+enum { P_Y, P_INPUTS, P_OUTPUTS, P_PARAMS, P_P1, P_P8 = P_P1 + FCN_NPARAMS - 1, P_COUNT };
+enum { IN_U, IN_COUNT };
+enum { OUT_Y, OUT_COUNT };
+
+static const fdc_port_spec inputs[IN_COUNT] = {
+    [IN_U] = {.name = "u",
+              .width = FDC_WIDTH_ANY,
+              .direct = 1,
+              .doc = "input elements, named by the parameter inputs"},
+};
+
+static const fdc_port_spec outputs[OUT_COUNT] = {
+    [OUT_Y] = {.name = "y",
+               .width = 1,
+               .doc = "results, as the parameter outputs groups them"},
+};
+
+#define FCN_P(k)                                                                         \
+  [P_P1 + (k)-1] = {.name = "p" #k,                                                      \
+                    .kind = FDC_NUMBER,                                                  \
+                    .rows = 1,                                                           \
+                    .cols = 1,                                                           \
+                    .default_value = "0",                                                \
+                    .doc = "a number the expressions may use"}
+
+static const fdc_param_spec params[P_COUNT] = {
+    [P_Y] = {.name = "y",
+             .kind = FDC_TEXT,
+             .rows = 1,
+             .cols = 1,
+             .doc = "expressions `name = expr` or `expr`, separated by ';'"},
+    [P_INPUTS] = {.name = "inputs",
+                  .kind = FDC_TEXT,
+                  .rows = 1,
+                  .cols = 1,
+                  .default_value = "",
+                  .doc = "names of the input elements, ports separated by ';'"},
+    [P_OUTPUTS] = {.name = "outputs",
+                   .kind = FDC_TEXT,
+                   .rows = 1,
+                   .cols = 1,
+                   .default_value = "",
+                   .doc = "names of the results on each output, ports separated by ';'"},
+    [P_PARAMS] = {.name = "params",
+                  .kind = FDC_TEXT,
+                  .rows = 1,
+                  .cols = 1,
+                  .default_value = "",
+                  .doc = "names of p1, p2, ..."},
+    FCN_P(1),
+    FCN_P(2),
+    FCN_P(3),
+    FCN_P(4),
+    FCN_P(5),
+    FCN_P(6),
+    FCN_P(7),
+    FCN_P(8),
+};
+
+/* A list of names in groups: the words of a text, ';' ending a group. */
+typedef struct name_list {
+  int n;                        /* names */
+  int ngroups;                  /* groups (0 for an empty text) */
+  int group_end[FDC_MAX_PORTS]; /* names before the end of each group */
+  char (*name)[FCN_NAME_MAX];
+} name_list;
+
+/* One expression: its result's name and the text after `name =`. */
+typedef struct expression {
+  char name[FCN_NAME_MAX];
+  const char *text; /* into the copy of y */
+  muParserHandle_t parser;
+} expression;
+
+typedef struct fcn {
+  char *source; /* copy of y, cut into expressions */
+  int nexpr;
+  expression *expr;
+  int nin; /* input elements over all ports */
+  /* The values the parsers read: inputs, p1..p8, results. */
+  double *vars;
+  double *results;
+  int *out_index; /* per output element: its result */
+} fcn;
+
+static int is_name_start(int c) { return isalpha(c) || c == '_'; }
+static int is_name_char(int c) { return isalnum(c) || c == '_'; }
+
+/* Splits text into names and groups; -1 with the message set on a bad word.
+   With names == NULL only counts. */
+static int split_names(fdc_block *b, const char *what, const char *text, name_list *out) {
+  int n = 0, groups = 0, in_group = 0;
+  const char *s = text;
+  for (;;) {
+    while (*s && (isspace((unsigned char)*s) || *s == ','))
+      s++;
+    if (*s == ';' || !*s) {
+      if (in_group || *s == ';') {
+        if (groups == FDC_MAX_PORTS)
+          return fdc_block_fail(b, "%s has more than %d groups", what, FDC_MAX_PORTS);
+        if (!in_group)
+          return fdc_block_fail(b, "%s: group %d has no names", what, groups + 1);
+        out->group_end[groups++] = n;
+        in_group = 0;
+      }
+      if (!*s) break;
+      s++;
+      continue;
+    }
+    const char *start = s;
+    while (*s && !isspace((unsigned char)*s) && *s != ',' && *s != ';')
+      s++;
+    size_t len = (size_t)(s - start);
+    int ok = len < FCN_NAME_MAX && is_name_start((unsigned char)start[0]);
+    for (size_t i = 1; ok && i < len; i++)
+      ok = is_name_char((unsigned char)start[i]);
+    if (!ok)
+      return fdc_block_fail(b, "%s: '%.*s' is not a name (letters, digits, _)", what,
+                            (int)(len > 40 ? 40 : len), start);
+    if (out->name) {
+      memcpy(out->name[n], start, len);
+      out->name[n][len] = '\0';
+    }
+    n++;
+    in_group = 1;
+  }
+  out->n = n;
+  out->ngroups = groups;
+  return 0;
+}
+
+/* Counts the expressions of y (non-empty items between ';'). */
+static int count_expressions(const char *text) {
+  int n = 0, content = 0;
+  for (const char *s = text;; s++) {
+    if (*s == ';' || !*s) {
+      n += content;
+      content = 0;
+      if (!*s) break;
+    } else if (!isspace((unsigned char)*s)) {
+      content = 1;
+    }
+  }
+  return n;
+}
+
+/*
+ * Cuts the copy of y into expressions: each item is trimmed, and a leading
+ * `name =` (not `==`) names its result. 0, or -1 with the message set.
+ */
+static int cut_expressions(fdc_block *b, char *src, expression *expr, int nexpr) {
+  int k = 0;
+  char *s = src;
+  while (k < nexpr) {
+    char *end = strchr(s, ';');
+    if (end) *end = '\0';
+    while (isspace((unsigned char)*s))
+      s++;
+    char *tail = s + strlen(s);
+    while (tail > s && isspace((unsigned char)tail[-1]))
+      *--tail = '\0';
+    if (*s) {
+      expression *e = &expr[k];
+      const char *p = s;
+      while (is_name_char((unsigned char)*p))
+        p++;
+      const char *q = p;
+      while (isspace((unsigned char)*q))
+        q++;
+      if (p > s && is_name_start((unsigned char)*s) && q[0] == '=' && q[1] != '=') {
+        size_t len = (size_t)(p - s);
+        if (len >= FCN_NAME_MAX)
+          return fdc_block_fail(b, "expression %d: the name '%.*s...' is too long", k + 1,
+                                40, s);
+        memcpy(e->name, s, len);
+        e->name[len] = '\0';
+        q++;
+        while (isspace((unsigned char)*q))
+          q++;
+        e->text = q;
+        if (!*q)
+          return fdc_block_fail(b, "expression %d, '%s =': nothing after '='", k + 1,
+                                e->name);
+      } else {
+        snprintf(e->name, sizeof e->name, "y%d", k + 1);
+        e->text = s;
+      }
+      for (int j = 0; j < k; j++)
+        if (strcmp(expr[j].name, e->name) == 0)
+          return fdc_block_fail(b,
+                                "expression %d: '%s' is already the result of "
+                                "expression %d",
+                                k + 1, e->name, j + 1);
+      k++;
+    }
+    if (!end) break;
+    s = end + 1;
+  }
+  return 0;
+}
+
+static int find_name(const expression *expr, int n, const char *name) {
+  for (int k = 0; k < n; k++)
+    if (strcmp(expr[k].name, name) == 0) return k;
+  return -1;
+}
+
+/* Each name means one thing: an input element, a parameter or a result. */
+static int check_unique(fdc_block *b, const fcn *w, const name_list *in,
+                        const name_list *par) {
+  int n = in->n + par->n + w->nexpr;
+  for (int i = 0; i < n; i++) {
+    const char *a = i < in->n            ? in->name[i]
+                    : i < in->n + par->n ? par->name[i - in->n]
+                                         : w->expr[i - in->n - par->n].name;
+    for (int j = 0; j < i; j++) {
+      const char *c = j < in->n            ? in->name[j]
+                      : j < in->n + par->n ? par->name[j - in->n]
+                                           : w->expr[j - in->n - par->n].name;
+      if (strcmp(a, c) == 0)
+        return fdc_block_fail(b,
+                              "the name '%s' is given twice (inputs, params and the "
+                              "results of y name different things)",
+                              a);
+    }
+  }
+  return 0;
+}
+
+/* The shapes: input widths from inputs, output widths from outputs. */
+static int setup(fdc_block *b) {
+  name_list in = {0}, out = {0}, par = {0};
+  if (split_names(b, "inputs", b->p[P_INPUTS].text, &in) != 0 ||
+      split_names(b, "outputs", b->p[P_OUTPUTS].text, &out) != 0 ||
+      split_names(b, "params", b->p[P_PARAMS].text, &par) != 0)
+    return -1;
+  if (par.n > FCN_NPARAMS)
+    return fdc_block_fail(b, "params names %d parameters; there are %d (p1 .. p%d)",
+                          par.n, FCN_NPARAMS, FCN_NPARAMS);
+  int nexpr = count_expressions(b->p[P_Y].text);
+  if (nexpr == 0) return fdc_block_fail(b, "y has no expression");
+  if (in.ngroups == 0) {
+    b->nin = 1;
+    b->in_width[0] = FDC_WIDTH_ANY;
+  } else {
+    b->nin = in.ngroups;
+    for (int g = 0; g < in.ngroups; g++)
+      b->in_width[g] = in.group_end[g] - (g ? in.group_end[g - 1] : 0);
+  }
+  if (out.ngroups == 0) {
+    b->nout = 1;
+    b->out_width[0] = nexpr;
+  } else {
+    b->nout = out.ngroups;
+    for (int g = 0; g < out.ngroups; g++)
+      b->out_width[g] = out.group_end[g] - (g ? out.group_end[g - 1] : 0);
+  }
+  for (int i = 0; i < b->nin; i++)
+    b->direct[i] = 1;
+  return 0;
+}
+
+static double fcn_atan2(double y, double x) { return atan2(y, x); }
+
+static void release(fdc_block *b) {
+  fcn *w = b->work;
+  if (!w) return;
+  for (int k = 0; k < w->nexpr; k++)
+    if (w->expr[k].parser) mupRelease(w->expr[k].parser);
+  free(w->expr);
+  free(w->source);
+  free(w->vars);
+  free(w->out_index);
+  free(w);
+  b->work = NULL;
+}
+
+/* Defines name for the parser unless it is taken; 0 or -1 (message set). */
+static int define(fdc_block *b, const expression *e, int k, const char *name,
+                  double *where) {
+  mupDefineVar(e->parser, name, where);
+  if (mupError(e->parser))
+    return fdc_block_fail(b, "expression %d ('%s'): the name '%s' cannot be used: %s",
+                          k + 1, e->name, name, mupGetErrorMsg(e->parser));
+  return 0;
+}
+
+/* Makes the parser of expression k, its names defined, and compiles it. */
+static int compile(fdc_block *b, fcn *w, int k, const name_list *in,
+                   const name_list *par) {
+  expression *e = &w->expr[k];
+  e->parser = mupCreate(muBASETYPE_FLOAT);
+  if (!e->parser) return fdc_block_fail(b, "out of memory");
+  mupDefineFun2(e->parser, "atan2", fcn_atan2, 1);
+  char name[32];
+  for (int i = 0; i < w->nin; i++) {
+    snprintf(name, sizeof name, "u%d", i + 1);
+    int shadowed = 0;
+    for (int j = 0; j < in->n; j++)
+      shadowed |= strcmp(in->name[j], name) == 0;
+    if (!shadowed && define(b, e, k, name, &w->vars[i]) != 0) return -1;
+  }
+  for (int i = 0; i < in->n; i++)
+    if (define(b, e, k, in->name[i], &w->vars[i]) != 0) return -1;
+  double *pv = w->vars + w->nin;
+  for (int i = 0; i < FCN_NPARAMS; i++) {
+    snprintf(name, sizeof name, "p%d", i + 1);
+    if (define(b, e, k, name, &pv[i]) != 0) return -1;
+    if (i < par->n && define(b, e, k, par->name[i], &pv[i]) != 0) return -1;
+  }
+  for (int j = 0; j < k; j++)
+    if (define(b, e, k, w->expr[j].name, &w->results[j]) != 0) return -1;
+  mupSetExpr(e->parser, e->text);
+  (void)mupEval(e->parser); /* parses: the first evaluation compiles */
+  if (mupError(e->parser))
+    return fdc_block_fail(b, "expression %d ('%s'), in '%s': %s", k + 1, e->name, e->text,
+                          mupGetErrorMsg(e->parser));
+  return 0;
+}
+
+static int init(fdc_block *b, double *x0) {
+  (void)x0;
+  name_list in = {0}, out = {0}, par = {0};
+  split_names(b, "inputs", b->p[P_INPUTS].text, &in);
+  split_names(b, "outputs", b->p[P_OUTPUTS].text, &out);
+  split_names(b, "params", b->p[P_PARAMS].text, &par);
+  fcn *w = calloc(1, sizeof *w);
+  if (!w) return fdc_block_fail(b, "out of memory");
+  b->work = w;
+  w->nexpr = count_expressions(b->p[P_Y].text);
+  w->nin = 0;
+  for (int i = 0; i < b->nin; i++)
+    w->nin += b->in_width[i];
+  int nouts = 0;
+  for (int i = 0; i < b->nout; i++)
+    nouts += b->out_width[i];
+  in.name = calloc((size_t)in.n + 1, sizeof *in.name);
+  out.name = calloc((size_t)out.n + 1, sizeof *out.name);
+  par.name = calloc((size_t)par.n + 1, sizeof *par.name);
+  w->source = strdup(b->p[P_Y].text);
+  w->expr = calloc((size_t)w->nexpr, sizeof *w->expr);
+  w->vars = calloc((size_t)(w->nin + FCN_NPARAMS + w->nexpr), sizeof *w->vars);
+  w->out_index = calloc((size_t)nouts, sizeof *w->out_index);
+  int rc = -1;
+  if (!in.name || !out.name || !par.name || !w->source || !w->expr || !w->vars ||
+      !w->out_index) {
+    fdc_block_fail(b, "out of memory");
+    goto done;
+  }
+  split_names(b, "inputs", b->p[P_INPUTS].text, &in);
+  split_names(b, "outputs", b->p[P_OUTPUTS].text, &out);
+  split_names(b, "params", b->p[P_PARAMS].text, &par);
+  if (in.n > 0 && in.n != w->nin) {
+    fdc_block_fail(b, "inputs names %d elements but the inputs have %d", in.n, w->nin);
+    goto done;
+  }
+  w->results = w->vars + w->nin + FCN_NPARAMS;
+  for (int i = 0; i < FCN_NPARAMS; i++)
+    w->vars[w->nin + i] = b->p[P_P1 + i].v[0];
+  if (cut_expressions(b, w->source, w->expr, w->nexpr) != 0 ||
+      check_unique(b, w, &in, &par) != 0)
+    goto done;
+  for (int k = 0; k < w->nexpr; k++)
+    if (compile(b, w, k, &in, &par) != 0) goto done;
+  if (out.ngroups == 0) {
+    for (int k = 0; k < w->nexpr; k++)
+      w->out_index[k] = k;
+  } else {
+    for (int i = 0; i < out.n; i++) {
+      int k = find_name(w->expr, w->nexpr, out.name[i]);
+      if (k < 0) {
+        fdc_block_fail(b, "outputs names '%s', which no expression of y gives",
+                       out.name[i]);
+        goto done;
+      }
+      w->out_index[i] = k;
+    }
+  }
+  rc = 0;
+done:
+  free(in.name);
+  free(out.name);
+  free(par.name);
+  if (rc != 0) release(b);
+  return rc;
+}
+
+static void output(fdc_block *b, double t) {
+  fcn *w = b->work;
+  double *v = w->vars;
+  for (int i = 0; i < b->nin; i++) {
+    const double *u = b->u[i];
+    for (int j = 0; j < b->in_width[i]; j++)
+      *v++ = u[j];
+  }
+  for (int k = 0; k < w->nexpr; k++) {
+    double r = mupEval(w->expr[k].parser);
+    w->results[k] = r;
+    if (!isfinite(r))
+      snprintf(b->message, sizeof b->message,
+               "result '%s' (expression %d, '%s') is %g at t = %g", w->expr[k].name,
+               k + 1, w->expr[k].text, r, t);
+  }
+  const int *index = w->out_index;
+  for (int o = 0; o < b->nout; o++)
+    for (int j = 0; j < b->out_width[o]; j++)
+      b->y[o][j] = w->results[*index++];
+}
+
+const fdc_block_type fdc_block_Fcn = {
+    .name = "Fcn",
+    .summary = "outputs as expressions of the input elements and parameters (muparser)",
+    .inputs = inputs,
+    .ninputs = IN_COUNT,
+    .outputs = outputs,
+    .noutputs = OUT_COUNT,
+    .params = params,
+    .nparams = P_COUNT,
+    .flags = FDC_VARIADIC_INPUTS | FDC_VARIADIC_OUTPUTS,
+    .setup = setup,
+    .init = init,
+    .output = output,
+    .release = release,
+};
