@@ -27,15 +27,22 @@
  * Parameters
  *   GM1   vector of 10: cbar b S Ix Iy Iz Jxy Jxz Jyz m
  *         [m, m, m^2, kg m^2 (six), kg]; the inertias are used here.
+ *   GM2   the coefficients given directly instead: a 3x9 matrix, rows P Q R,
+ *         columns l m n pp pq pr qq qr rr (Pl Pm Pn Ppp Ppq Ppr Pqq Pqr Prr
+ *         in row 1), [1/(kg m^2), -]. The default, a single 0, works them
+ *         out from GM1 as above. Given, GM1's inertias are not used (nor
+ *         checked): so an aircraft's data can carry a published rounded set,
+ *         e.g. Stevens and Lewis's c1 .. c9.
  */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "fdc/block.h"
 #include "gm1.h"
 #include "signals.h"
 
-enum { P_GM1 };
+enum { P_GM1, P_GM2, P_COUNT };
 /* Column order of one coefficient row (FDC's GM2 order within P, Q, R). */
 enum { K_L, K_M, K_N, K_PP, K_PQ, K_PR, K_QQ, K_QR, K_RR, K_COUNT };
 
@@ -52,9 +59,23 @@ static const fdc_port_spec outputs[] = {
     {"pqrdot", 3, "pdot qdot rdot", 0, "angular accelerations"},
 };
 
-static const fdc_param_spec params[] = {
-    GM1_PARAM_SPEC,
+static const fdc_param_spec params[P_COUNT] = {
+    [P_GM1] = GM1_PARAM_SPEC,
+    [P_GM2] = {.name = "GM2",
+               .kind = FDC_NUMBER,
+               .rows = FDC_ANY_SIZE,
+               .cols = FDC_ANY_SIZE,
+               .default_value = "0",
+               .unit = "1/(kg m^2), -",
+               .doc = "3x9 coefficients, rows P Q R, columns l m n pp pq pr qq qr rr; "
+                      "0: from GM1"},
 };
+
+/* Whether GM2 is given (anything but the single 0 of its default). */
+static int gm2_given(const fdc_block *b) {
+  const fdc_value *g = &b->p[P_GM2];
+  return !(g->count == 1 && g->v[0] == 0.0);
+}
 
 static double det_inertia(const double *g) {
   double Ix = g[GM1_IX], Iy = g[GM1_IY], Iz = g[GM1_IZ];
@@ -87,6 +108,16 @@ static void gm2_from_gm1(const double *g, gm2 *out) {
 }
 
 static int setup(fdc_block *b) {
+  if (gm2_given(b)) {
+    const fdc_value *g2 = &b->p[P_GM2];
+    if (g2->rows != 3 || g2->cols != K_COUNT)
+      return fdc_block_fail(
+          b,
+          "GM2 is %dx%d; give the 3x9 coefficients (rows P Q R, columns "
+          "l m n pp pq pr qq qr rr) or 0 to work them out from GM1",
+          g2->rows, g2->cols);
+    return 0;
+  }
   const double *g = b->p[P_GM1].v;
   /* Leading principal minors: a singular or indefinite inertia matrix is a
      data error, and would only show up later as a diverging simulation. */
@@ -107,7 +138,10 @@ static int init(fdc_block *b, double *x0) {
   (void)x0;
   gm2 *w = malloc(sizeof *w);
   if (!w) return fdc_block_fail(b, "out of memory");
-  gm2_from_gm1(b->p[P_GM1].v, w);
+  if (gm2_given(b))
+    memcpy(w->k, b->p[P_GM2].v, sizeof w->k);
+  else
+    gm2_from_gm1(b->p[P_GM1].v, w);
   b->work = w;
   return 0;
 }
@@ -132,13 +166,14 @@ static void release(fdc_block *b) {
 
 const fdc_block_type fdc_block_pqrdot = {
     .name = "pqrdot",
-    .summary = "rates of the body rates p, q, r (Euler's equations, GM2 from GM1)",
+    .summary =
+        "rates of the body rates p, q, r (Euler's equations; GM2 from GM1 or given)",
     .inputs = inputs,
     .ninputs = 2,
     .outputs = outputs,
     .noutputs = 1,
     .params = params,
-    .nparams = 1,
+    .nparams = P_COUNT,
     .setup = setup,
     .init = init,
     .output = output,

@@ -150,6 +150,38 @@ static void test_bad_gm1_refused(void **state) {
   assert_non_null(strstr(err, "positive definite"));
 }
 
+/*
+ * GM2 given directly: Stevens and Lewis's rounded c1 .. c9 (f16-model.md
+ * sections 1 and 2.2) placed as pdot = c2 pq + c1 qr + c3 L + c4 N,
+ * qdot = c5 pr - c6 p^2 + c6 r^2 + c7 M, rdot = c8 pq - c2 qr + c4 L + c9 N.
+ * GM1's inertias are then not used: zeros there are accepted.
+ * At p, q, r = 1, 2, 3 and L, M, N = 1000, 2000, 3000, by hand:
+ *   pdot = 0.02755*2 - 0.770*6 + 1.055e-4*1000 + 1.642e-6*3000 = -4.454474
+ *   qdot = 0.9604*3 + 0.01759*(9 - 1) + 1.792e-5*2000      = 3.05776
+ *   rdot = -0.7336*2 - 0.02755*6 + 1.642e-6*1000 + 1.587e-5*3000 = -1.583248
+ */
+static void test_gm2_given(void **state) {
+  (void)state;
+  const char *gm2 = "1.055e-4 0 1.642e-6  0 0.02755 0  0 -0.770 0;"
+                    "0 1.792e-5 0  -1.759e-2 0 0.9604  0 0 1.759e-2;"
+                    "1.642e-6 0 1.587e-5  0 -0.7336 0  0 -0.02755 0";
+  fdc_test_block *tb =
+      tb_new("pqrdot",
+             (const char *[]){"GM1", "11.32 30 300 0 0 0 0 0 0 636.9", "GM2", gm2, NULL});
+  tb_start(tb);
+  double out[3];
+  eval(tb, 1, 2, 3, 1000, 2000, 3000, out);
+  assert_near(out[0], -4.454474, 1e-12);
+  assert_near(out[1], 3.05776, 1e-12);
+  assert_near(out[2], -1.583248, 1e-12);
+  tb_free(tb);
+  char err[300];
+  assert_null(tb_try_new(
+      "pqrdot", (const char *[]){"GM1", "1 1 1 1 1 1 0 0 0 1", "GM2", "1 2 3", NULL}, err,
+      sizeof err));
+  assert_non_null(strstr(err, "GM2 is 1x3; give the 3x9 coefficients"));
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_gm2_matches_fdc_beaver),
@@ -157,6 +189,7 @@ int main(void) {
       cmocka_unit_test(test_fdc12_check_case),
       cmocka_unit_test(test_general_inertia),
       cmocka_unit_test(test_bad_gm1_refused),
+      cmocka_unit_test(test_gm2_given),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
