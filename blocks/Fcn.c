@@ -25,8 +25,9 @@
  * _pi and _e. In XML write < as &lt; (and & as &amp;).
  *
  * The outputs: one output port per group of the parameter outputs (names
- * of results, groups separated by ';'); without it, one output y1 holding
- * every result in order. A name that is no result, an expression that does
+ * of results or of input elements passed through, groups separated by
+ * ';'); without it, one output y1 holding every result in order. A name
+ * that is neither, an expression that does
  * not compile or uses an unknown name is refused at init, naming the
  * expression and the position in it. A result that is NaN or infinite
  * when the block runs fails the evaluation (the solver then retries a
@@ -41,7 +42,7 @@
  * Parameters
  *   y         the expressions, separated by ';'
  *   inputs    names of the input elements, ports separated by ';' (default none)
- *   outputs   names of the results on each output, ports separated by ';'
+ *   outputs   names of the results (or inputs) on each output, ports separated by ';'
  *   params    names of p1, p2, ... (default none)
  *   p1 .. p8  numbers the expressions may use (default 0)
  */
@@ -96,12 +97,14 @@ static const fdc_param_spec params[P_COUNT] = {
                   .cols = 1,
                   .default_value = "",
                   .doc = "names of the input elements, ports separated by ';'"},
-    [P_OUTPUTS] = {.name = "outputs",
-                   .kind = FDC_TEXT,
-                   .rows = 1,
-                   .cols = 1,
-                   .default_value = "",
-                   .doc = "names of the results on each output, ports separated by ';'"},
+    [P_OUTPUTS] =
+        {.name = "outputs",
+         .kind = FDC_TEXT,
+         .rows = 1,
+         .cols = 1,
+         .default_value = "",
+         .doc =
+             "names of the results (or inputs) on each output, ports separated by ';'"},
     [P_PARAMS] = {.name = "params",
                   .kind = FDC_TEXT,
                   .rows = 1,
@@ -141,7 +144,7 @@ typedef struct fcn {
   /* The values the parsers read: inputs, p1..p8, results. */
   double *vars;
   double *results;
-  int *out_index; /* per output element: its result */
+  int *out_index; /* per output element: its value in vars */
 } fcn;
 
 static int is_name_start(int c) { return isalpha(c) || c == '_'; }
@@ -425,12 +428,19 @@ static int init(fdc_block *b, double *x0) {
     if (compile(b, w, k, &in, &par) != 0) goto done;
   if (out.ngroups == 0) {
     for (int k = 0; k < w->nexpr; k++)
-      w->out_index[k] = k;
+      w->out_index[k] = w->nin + FCN_NPARAMS + k;
   } else {
     for (int i = 0; i < out.n; i++) {
       int k = find_name(w->expr, w->nexpr, out.name[i]);
+      if (k >= 0) {
+        w->out_index[i] = w->nin + FCN_NPARAMS + k;
+        continue;
+      }
+      for (int j = 0; j < in.n && k < 0; j++)
+        if (strcmp(in.name[j], out.name[i]) == 0) k = j;
       if (k < 0) {
-        fdc_block_fail(b, "outputs names '%s', which no expression of y gives",
+        fdc_block_fail(b,
+                       "outputs names '%s', which is neither a result of y nor an input",
                        out.name[i]);
         goto done;
       }
@@ -465,7 +475,7 @@ static void output(fdc_block *b, double t) {
   const int *index = w->out_index;
   for (int o = 0; o < b->nout; o++)
     for (int j = 0; j < b->out_width[o]; j++)
-      b->y[o][j] = w->results[*index++];
+      b->y[o][j] = w->vars[*index++];
 }
 
 const fdc_block_type fdc_block_Fcn = {

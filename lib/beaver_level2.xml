@@ -117,6 +117,8 @@
   <subsystem type="TwelveODEs"
              doc="FDC's 12 ODEs: the aircraft-independent state equations of a rigid aircraft">
     <parameter name="GM1" doc="cbar b S Ix Iy Iz Jxy Jxz Jyz m (mass and inertias)"/>
+    <parameter name="GM2"
+               doc="pqrdot's inertia coefficients (3x9, rows P Q R) given directly, or 0 (the default) to work them out from GM1">0</parameter>
     <inport name="x" width="12" elements="V alpha beta p q r psi theta phi xe ye H"/>
     <inport name="yhlp" width="11"
             elements="cosa sina cosb sinb tanb sinpsi cospsi sintheta costheta sinphi cosphi"
@@ -128,7 +130,10 @@
              elements="Vdot alphadot betadot pdot qdot rdot psidot thetadot phidot xedot yedot Hdot"/>
 
     <block type="Vabdot" name="vabdot"><param name="GM1" ref="GM1"/></block>
-    <block type="pqrdot" name="pqrdot"><param name="GM1" ref="GM1"/></block>
+    <block type="pqrdot" name="pqrdot">
+      <param name="GM1" ref="GM1"/>
+      <param name="GM2" ref="GM2"/>
+    </block>
     <block type="Eulerdot" name="eulerdot"/>
     <block type="xyHdot" name="xyhdot"/>
     <block type="Mux" name="mux"><param name="widths">3 3 3 3</param></block>

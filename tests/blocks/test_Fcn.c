@@ -65,6 +65,16 @@ static void test_default_names(void **state) {
   assert_near(tb_out(tb, 0)[0], -8.0, 0.0);
   assert_near(tb_out(tb, 0)[1], -15.0, 0.0);
   tb_free(tb);
+  /* An input element passed through to an output, beside a result. */
+  tb = tb_new("Fcn", (const char *[]){"inputs", "a b", "outputs", "b s; a", "y",
+                                      "s = a + b", NULL});
+  tb_start(tb);
+  tb_in(tb, 0)[0] = 3, tb_in(tb, 0)[1] = 4;
+  tb_output(tb, 0.0);
+  assert_near(tb_out(tb, 0)[0], 4.0, 0.0);
+  assert_near(tb_out(tb, 0)[1], 7.0, 0.0);
+  assert_near(tb_out(tb, 1)[0], 3.0, 0.0);
+  tb_free(tb);
 }
 
 /* Every input feeds through, so ordering and loop detection see it. */
@@ -115,7 +125,7 @@ static void test_refused(void **state) {
   expect_refused((const char *[]){"inputs", "x", "y", "a = b; b = x", NULL},
                  "expression 1 ('a'), in 'b': Unexpected token \"b\"");
   expect_refused((const char *[]){"inputs", "x", "outputs", "a c", "y", "a = x", NULL},
-                 "outputs names 'c', which no expression of y gives");
+                 "outputs names 'c', which is neither a result of y nor an input");
   expect_refused((const char *[]){"inputs", "x", "y", " ; ", NULL},
                  "y has no expression");
   expect_refused((const char *[]){"inputs", "x 2y", "y", "x", NULL},

@@ -1,0 +1,186 @@
+/*
+ * The Stevens and Lewis F-16 (diagrams/f16.xml: lib/f16.xml over generic
+ * blocks, data lib/aircraft/f16.xml) against the book's published check
+ * case, Table 3.5-2, and the intermediate values at that point
+ * (f16-model.md section 3.1); the engine's power lag against its
+ * closed-form step response.
+ */
+#include "model_util.h"
+
+enum { NX = 13 };
+
+/* Model state names in the published order VT alpha beta phi theta psi P Q
+   R north east h POW. */
+static const char *const state_names[NX] = {
+    "f16.x.V",   "f16.x.alpha", "f16.x.beta", "f16.x.phi", "f16.x.theta",
+    "f16.x.psi", "f16.x.p",     "f16.x.q",    "f16.x.r",   "f16.x.xe",
+    "f16.x.ye",  "f16.x.H",     "f16.POW"};
+
+/* The check case: XCG = 0.4, THTL 0.9, EL 20, AIL -15, RDR -20 deg. */
+static const double check_x[NX] = {500,  0.5, -0.2, -1,  1,     -1, 0.7,
+                                   -0.8, 0.9, 1000, 900, 10000, 90};
+/* Table 3.5-2's xdot, the same order. */
+static const double published[NX] = {
+    -75.23724, -0.8813491, -0.4759990, 2.505734,  0.3250820, 2.145926, 12.62679,
+    0.9649671, 0.5809759,  342.4439,   -266.7707, 248.1241,  -58.68999};
+
+/* The physical mass and inertia set: W = 20500 lbf, g = 32.17, Jx .. Jxz. */
+static const char *const physical[] = {
+    "f16.xcg", "0.4",
+    "f16.GM1", "11.32 30 300 9496 55814 63100 0 982 0 637.23966428349394",
+    "f16.GM2", "0",
+    NULL};
+static const char *const rounded[] = {"f16.xcg", "0.4", NULL};
+
+static fdc_model *at_check_case(const char *const *sets, double *dx) {
+  fdc_model *m = mu_load("diagrams/f16.xml", sets);
+  assert_int_equal(m->nx, NX);
+  mu_set_input(m, "u.y.thtl", 0.9);
+  mu_set_input(m, "u.y.el", 20);
+  mu_set_input(m, "u.y.ail", -15);
+  mu_set_input(m, "u.y.rdr", -20);
+  for (int i = 0; i < NX; i++) {
+    int k = fdc_model_find_state(m, state_names[i]);
+    if (k < 0) fail_msg("no state %s", state_names[i]);
+    m->x0[k] = check_x[i];
+  }
+  double all[NX];
+  fdc_model_derivatives(m, 0.0, m->x0, all);
+  for (int i = 0; i < NX; i++)
+    dx[i] = all[fdc_model_find_state(m, state_names[i])];
+  /* The outputs too, for the intermediate values. */
+  fdc_model_outputs(m, 0.0, m->x0);
+  return m;
+}
+
+static double signal_at(const fdc_model *m, const char *ref) {
+  int s, e;
+  char err[600];
+  if (fdc_model_find_signal(m, ref, &s, &e, err, sizeof err) != 0) fail_msg("%s", err);
+  return m->signals[s].data[e < 0 ? 0 : e];
+}
+
+/* With the book's rounded constants (RM = 1.57e-3, c1 .. c9) every
+   derivative agrees with the published digits to 1e-6 relative (the data
+   sheet reproduces them to 3.9e-7). */
+static void test_check_case_rounded_constants(void **state) {
+  (void)state;
+  double dx[NX];
+  fdc_model *m = at_check_case(rounded, dx);
+  double worst = 0;
+  for (int i = 0; i < NX; i++) {
+    double rel = fabs(dx[i] - published[i]) / fabs(published[i]);
+    print_message("  %-12s %14.8g  published %14.8g  rel %.2e\n", state_names[i], dx[i],
+                  published[i], rel);
+    worst = fmax(worst, rel);
+    assert_rel(dx[i], published[i], 1e-6);
+  }
+  print_message("  worst %.2e\n", worst);
+  fdc_model_free(m);
+}
+
+/* The physical set (exact inertia equations, m = 20500/32.17): within
+   1e-3 (the data sheet expects 3.7e-4 on VTdot, 2.0e-4 on Pdot). */
+static void test_check_case_physical_constants(void **state) {
+  (void)state;
+  double dx[NX];
+  fdc_model *m = at_check_case(physical, dx);
+  double worst = 0;
+  for (int i = 0; i < NX; i++) {
+    double rel = fabs(dx[i] - published[i]) / fabs(published[i]);
+    worst = fmax(worst, rel);
+    assert_rel(dx[i], published[i], 1e-3);
+  }
+  print_message("  worst %.2e\n", worst);
+  /* And the data sheet's own figures for this set, to 1e-7 (its evaluation
+     takes alpha in degrees as 57.29578 alpha, this one as 180/pi alpha). */
+  assert_rel(dx[0], -75.2096074, 1e-7);
+  assert_rel(dx[6], 12.6242658, 1e-7);
+  assert_rel(dx[8], 0.580915711, 1e-7);
+  fdc_model_free(m);
+}
+
+/* The subsystems' intermediate values at the check case (f16-model.md 3.1). */
+static void test_check_case_intermediate_values(void **state) {
+  (void)state;
+  double dx[NX];
+  fdc_model *m = at_check_case(rounded, dx);
+  /* Air data (F16Airdata). */
+  assert_near(signal_at(m, "f16.yad1.M"), 0.4643595, 1e-7);
+  assert_near(signal_at(m, "f16.yad1.qdyn"), 219.72452, 1e-5);
+  /* Engine (F16Engine): TGEAR(0.9) = 217.38*0.9 - 117.38, thrust. */
+  assert_near(signal_at(m, "f16.ypow.cpow"), 78.262, 1e-12);
+  assert_near(signal_at(m, "f16.ypow.T"), 15912.065, 1e-3);
+  assert_near(signal_at(m, "f16.ypow.powdot"), -58.69, 1e-12); /* 5 (78.262 - 90) */
+  /* The table angles. */
+  assert_near(signal_at(m, "f16.yang.alpha"), 28.64789, 1e-5);
+  assert_near(signal_at(m, "f16.yang.beta"), -11.459156, 1e-6);
+  /* Each look-up function before damping (F16Aerodynamics), 8 decimals. */
+  static const char *const c0[] = {"CX", "CY",   "CZ",   "Cl",   "Cm",
+                                   "Cn", "DLDA", "DLDR", "DNDA", "DNDR"};
+  static const double c0_published[] = {0.05740283,  0.15609979,  -1.92197787, 0.02411627,
+                                        -0.11203471, -0.00669507, -0.03002695, 0.00010587,
+                                        0.00546563,  -0.02899873};
+  for (int i = 0; i < 10; i++) {
+    char ref[64];
+    snprintf(ref, sizeof ref, "f16.C0.%s", c0[i]);
+    assert_near(signal_at(m, ref), c0_published[i], 1e-8);
+  }
+  /* DAMP(alpha), 7 decimals. */
+  static const char *const damp[] = {"CXq", "CYr", "CYp", "CZq", "Clr",
+                                     "Clp", "Cmq", "Cnr", "Cnp"};
+  static const double damp_published[] = {1.6487321,   0.5610648,  0.5436649,
+                                          -28.7836624, 0.6142875,  -0.2473070,
+                                          -6.1459156,  -0.5914845, 0.1354084};
+  for (int i = 0; i < 9; i++) {
+    char ref[64];
+    snprintf(ref, sizeof ref, "f16.DAMP.%s", damp[i]);
+    assert_near(signal_at(m, ref), damp_published[i], 1e-7);
+  }
+  fdc_model_free(m);
+}
+
+/*
+ * The power lag against its closed form. Above 50 % with the command above
+ * 50 % (THTL 0.9: CPOW = 78.262), PDOT = 5 (CPOW - POW), so from POW = 60
+ *   POW(t) = 78.262 - 18.262 exp(-5 t).
+ * Below 50 % with the command below (THTL 0.3: CPOW = 64.94*0.3 = 19.482)
+ * and CPOW - POW <= 25, 1/tau = RTAU = 1, so from POW = 10
+ *   POW(t) = 19.482 - 9.482 exp(-t).
+ * The power does not depend on the rest of the aircraft, which flies on.
+ */
+static void step_response(const char *pow0, double thtl, double cpow, double rate,
+                          double stop) {
+  const char *const sets[] = {"f16.POW0", pow0, NULL};
+  fdc_model *m = mu_load("diagrams/f16.xml", sets);
+  mu_set_input(m, "u.y.thtl", thtl);
+  m->exp.stop = stop;
+  m->exp.dt_out = stop / 20;
+  rt_record r;
+  rt_record_signals(&r, m, (const char *const[]){"f16.POW", NULL});
+  mu_run(m, &r);
+  double p0 = atof(pow0), worst = 0;
+  for (int k = 0; k < r.rows; k++) {
+    double want = cpow + (p0 - cpow) * exp(-rate * r.t[k]);
+    worst = fmax(worst, fabs(r.v[k] - want));
+  }
+  if (worst > 1e-6) fail_msg("max |POW - closed form| = %g", worst);
+  rt_record_free(&r);
+  fdc_model_free(m);
+}
+
+static void test_engine_lag_step_response(void **state) {
+  (void)state;
+  step_response("60", 0.9, 78.262, 5.0, 1.0);
+  step_response("10", 0.3, 19.482, 1.0, 3.0);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_check_case_rounded_constants),
+      cmocka_unit_test(test_check_case_physical_constants),
+      cmocka_unit_test(test_check_case_intermediate_values),
+      cmocka_unit_test(test_engine_lag_step_response),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
