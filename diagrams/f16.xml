@@ -9,7 +9,8 @@
 
     fdcrun trim diagrams/f16.xml (V 502, H 0, free thtl el ail rdr) -o op.xml
 
-  so the aircraft holds its speed and height.
+  (every steady-state rate below 2e-14; Stevens and Lewis print thtl 0.1385,
+  el -0.7588 deg for this point), so the aircraft holds its speed and height.
 
     fdcrun diagrams/f16.xml -o f16.csv
     fdcrun diagrams/f16.xml (set f16.xcg=0.30)       another c.g.
@@ -26,7 +27,7 @@
   <experiment start="0" stop="60" method="erk" rtol="1e-8" atol="1e-10" dt-out="0.1"/>
 
   <block type="Constant" name="u" doc="thtl [0..1], el ail rdr [deg], trimmed">
-    <param name="value">0.1385 -0.7588 0 0</param>
+    <param name="value">0.13853496419899336 -0.75877986738716197 0 0</param>
   </block>
 
   <block type="F16" name="f16">
@@ -56,9 +57,9 @@
     <param name="Tmil" ref="f16data.Tmil"/>
     <param name="Tmax" ref="f16data.Tmax"/>
     <!-- V alpha beta p q r psi theta phi xe ye H -->
-    <param name="x0">502 0.0368 0 0 0 0 0 0.0368 0 0 0 0</param>
-    <param name="POW0">9</param>
-    <param name="alpha0">0.0368</param>
+    <param name="x0">502 0.036910941446854244 0 0 0 0 0 0.036910941446854237 0 0 0 0</param>
+    <param name="POW0">8.9964605750826419</param>
+    <param name="alpha0">0.036910941446854244</param>
   </block>
 
   <connect from="u.y" to="f16.u"/>

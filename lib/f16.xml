@@ -373,8 +373,11 @@
     <outport name="yload" width="2" elements="an alat"
              doc="normal and lateral load factor of the aerodynamic force, an = -Az, alat = Ay [g]"/>
     <outport name="yfp" width="4" elements="gamma fpa chi Phi"/>
+    <outport name="g0" width="1"
+             doc="the gravity of the model's units [ft/s^2]: fdcrun trim's turn coordination takes it from here"/>
 
     <block type="Hlpfcn" name="hlpfcn"/>
+    <block type="Constant" name="gravity0"><param name="value" ref="g0"/></block>
     <block type="F16Airdata" name="airdata"><param name="g0" ref="g0"/></block>
     <block type="F16Aerodynamics" name="aero">
       <param name="GM1" ref="GM1"/> <param name="xcg" ref="xcg"/> <param name="xcgr" ref="xcgr"/>
@@ -452,5 +455,6 @@
     <connect from="accel.yacc" to="yacc"/>
     <connect from="load.y1" to="yload"/>
     <connect from="flpath.yfp" to="yfp"/>
+    <connect from="gravity0.y" to="g0"/>
   </subsystem>
 </library>

@@ -99,9 +99,11 @@ static const char trim_help[] =
     "\n"
     "the flight condition:\n"
     "  --kind K           level (default), climb, turn, pullup, roll, or steady\n"
-    "  --V M/S            airspeed          --H M       altitude\n"
+    "  --V V              airspeed          --H H       altitude\n"
+    "                     (in the model's units: m/s and m for the Beaver, ft/s and\n"
+    "                     ft for the F-16)\n"
     "  --psi DEG          heading            (default: the diagram's initial values)\n"
-    "  --gamma DEG        flight-path angle  --climb-rate M/S   rate of climb\n"
+    "  --gamma DEG        flight-path angle  --climb-rate VZ    rate of climb\n"
     "                     (default: level, gamma = 0)\n"
     "  --turn-rate DEG/S  steady turn (psidot; + to the right), coordinated\n"
     "  --phi DEG          bank angle: makes a turn uncoordinated (or a roll's phi)\n"
@@ -121,7 +123,8 @@ static const char trim_help[] =
     "                     deg; default alpha -15:30, beta -30:30, gamma -45:45)\n"
     "  --tol F            max |residual| accepted (default 1e-12)\n"
     "  --max-iter N       Newton iterations (default 200)\n"
-    "  --g0 G             gravity of the turn coordination (default 9.80665)\n"
+    "  --g0 G             gravity of the turn coordination (default: the aircraft's\n"
+    "                     signal g0, e.g. f16.g0, if it has one, else 9.80665)\n"
     "and:\n"
     "  -o FILE            write the operating point (<operating-point> XML)\n"
     "  --init FILE        start from an operating point; --set, -I as for a run\n"
@@ -274,6 +277,7 @@ static int trim_extra(void *ctx, const char *opt, const char *arg) {
   }
   if (strcmp(opt, "--g0") == 0) {
     if (need(opt, arg) != 0 || fdc_cli_number(opt, arg, &s->g0) != 0) return -1;
+    s->has_g0 = 1;
     if (!(s->g0 > 0)) {
       fprintf(stderr, "fdcrun: --g0 must be positive\n");
       return -1;
@@ -337,7 +341,7 @@ static int resolve_kind(trim_opts *o) {
       for (int i = 0; i < s->nfree; i++)
         gamma_free |= strcmp(s->free_names[i], "gamma") == 0;
       if (!gamma_free) {
-        fprintf(stderr, "fdcrun: --kind climb needs --gamma DEG or --climb-rate M/S (or "
+        fprintf(stderr, "fdcrun: --kind climb needs --gamma DEG or --climb-rate VZ (or "
                         "--free gamma)\n");
         return -1;
       }

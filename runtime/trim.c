@@ -48,6 +48,7 @@ typedef struct problem {
   int flight;
   double t;
   double V, H, psi, gamma; /* given values (gamma unless free) */
+  double g0;               /* of the turn coordination */
   double *base;            /* states before the trim: fixed ones keep these */
   double *x, *dx;
   int nz, neq;
@@ -110,7 +111,7 @@ static int kinematics(problem *P, const double *z) {
   if (P->kind == FDC_TRIM_TURN && !s->has_phi) {
     /* The coordination constraint (Stevens and Lewis): no lateral
        acceleration in the body frame. */
-    double G = psidot * V / s->g0, ta = tan(alpha);
+    double G = psidot * V / P->g0, ta = tan(alpha);
     double a = 1 - G * ta * sb, b = sg / cb, c = 1 + G * G * cb * cb;
     double root = c * (1 - b * b) + G * G * sb * sb;
     double den = ca * (a * a - b * b * (1 + c * ta * ta));
@@ -435,6 +436,26 @@ static void candidates(fdc_model *m, const problem *P, char *buf, size_t len) {
   fdc_input_list_free(&all);
 }
 
+/*
+ * The gravity an aircraft in its own units declares: the signal g0 next to
+ * its state (f16.g0 for states f16.x.*), e.g. a Constant from its data.
+ * 1 with *g0 set, 0 when there is none, -1 when it is not positive.
+ */
+static int aircraft_g0(fdc_model *m, const char *prefix, double *g0) {
+  char ref[300];
+  const char *dot = strrchr(prefix, '.');
+  int len = dot ? (int)(dot - prefix) : 0;
+  snprintf(ref, sizeof ref, "%.*s%sg0", len, prefix, len ? "." : "");
+  int s, e;
+  char err[600];
+  if (fdc_model_find_signal(m, ref, &s, &e, err, sizeof err) != 0) return 0;
+  fdc_model_outputs(m, m->exp.start, m->x0);
+  double v = m->signals[s].data[e < 0 ? 0 : e];
+  if (!(v > 0) || !isfinite(v)) return -1;
+  *g0 = v;
+  return 1;
+}
+
 static int setup(problem *P, fdc_model *m, const fdc_trim_spec *s, fdc_trim_result *res) {
   char err[700];
   P->m = m;
@@ -444,6 +465,9 @@ static int setup(problem *P, fdc_model *m, const fdc_trim_spec *s, fdc_trim_resu
     return fail(res, FDC_ERR_USAGE, "%s", err);
   P->kind = s->kind == FDC_TRIM_DEFAULT ? (P->fl.found ? FDC_TRIM_LEVEL : FDC_TRIM_STEADY)
                                         : (int)s->kind;
+  P->g0 = s->g0;
+  if (!s->has_g0 && P->fl.found && aircraft_g0(m, P->fl.prefix, &P->g0) < 0)
+    return fail(res, FDC_ERR_USAGE, "the aircraft's g0 signal is not a positive number");
   res->kind = P->kind;
   P->flight = P->kind != FDC_TRIM_STEADY;
   res->flight = P->flight;
@@ -510,8 +534,8 @@ static int setup(problem *P, fdc_model *m, const fdc_trim_spec *s, fdc_trim_resu
     P->psi = s->has_psi ? s->psi : m->x0[ix[FDC_FL_PSI]];
     if (!(P->V > 0)) {
       free(fixed);
-      return fail(res, FDC_ERR_USAGE,
-                  "the airspeed must be positive (got V = %g m/s; --V)", P->V);
+      return fail(res, FDC_ERR_USAGE, "the airspeed must be positive (got V = %g; --V)",
+                  P->V);
     }
     if (s->has_H && ix[FDC_FL_H] < 0) {
       free(fixed);
@@ -521,8 +545,7 @@ static int setup(problem *P, fdc_model *m, const fdc_trim_spec *s, fdc_trim_resu
     if (s->has_climb_rate) {
       if (fabs(s->climb_rate) >= P->V) {
         free(fixed);
-        return fail(res, FDC_ERR_USAGE,
-                    "a rate of climb of %g m/s is not possible at V = %g m/s",
+        return fail(res, FDC_ERR_USAGE, "a rate of climb of %g is not possible at V = %g",
                     s->climb_rate, P->V);
       }
       P->gamma = asin(s->climb_rate / P->V);
@@ -691,8 +714,7 @@ static void describe(const problem *P, char *buf, size_t len) {
     snprintf(buf, len, "%s", kind_text(P->kind));
     return;
   }
-  int n =
-      snprintf(buf, len, "%s at V = %g m/s, H = %g m", kind_text(P->kind), P->V, P->H);
+  int n = snprintf(buf, len, "%s at V = %g, H = %g", kind_text(P->kind), P->V, P->H);
   if (n < 0 || (size_t)n >= len) return;
   if (gamma_free)
     n += snprintf(buf + n, len - (size_t)n, ", gamma free");

@@ -61,6 +61,9 @@ typedef struct fdc_trim_spec {
   int has_phi;
   int body_axis_roll; /* roll about the body x-axis instead of the stability axis */
   double g0;          /* for the turn coordination G = psidot V / g0 */
+  int has_g0;         /* g0 given (--g0); otherwise the aircraft's signal
+                         PREFIX.g0 (e.g. f16.g0 for states f16.x.*) when
+                         the diagram has one, else the default */
   char **free_names;  /* inputs (and "gamma") to solve for */
   int nfree;
   char **fix_names; /* states held at their given values, still at rest */

@@ -7,6 +7,9 @@
  */
 #include "model_util.h"
 
+#include "fdc/status.h"
+#include "trim.h"
+
 enum { NX = 13 };
 
 /* Model state names in the published order VT alpha beta phi theta psi P Q
@@ -175,12 +178,126 @@ static void test_engine_lag_step_response(void **state) {
   step_response("10", 0.3, 19.482, 1.0, 3.0);
 }
 
+/* ---- trim ------------------------------------------------------------- */
+
+static char *free_inputs[] = {"thtl", "el", "ail", "rdr"};
+
+static void level_spec(fdc_trim_spec *s, double V, fdc_trim_range *alpha_range) {
+  fdc_trim_spec_init(s);
+  s->V = V, s->has_V = 1;
+  s->H = 0, s->has_H = 1;
+  s->free_names = free_inputs;
+  s->nfree = 4;
+  /* Slow flight needs angles of attack past the default 30 deg. */
+  *alpha_range = (fdc_trim_range){"alpha", -10, 60, 1};
+  s->ranges = alpha_range;
+  s->nranges = 1;
+}
+
+static void assert_trimmed(const fdc_trim_result *r, double V, double xcg) {
+  /* Six rigid-body rates and the engine's. */
+  assert_int_equal(r->neq, 7);
+  for (int i = 0; i < r->neq; i++)
+    if (!(fabs(r->residual[i]) < 1e-10))
+      fail_msg("V = %g, xcg = %g: d/dt %s = %g", V, xcg, r->eq_name[i], r->residual[i]);
+}
+
+static double state_value(fdc_model *m, const char *name) {
+  int k = fdc_model_find_state(m, name);
+  if (k < 0) fail_msg("no state %s", name);
+  return m->x0[k];
+}
+
+static double input_value(fdc_model *m, const char *name) {
+  double *slot;
+  char err[600];
+  if (fdc_input_slot(m, name, &slot, err, sizeof err) != 0) fail_msg("%s", err);
+  return *slot;
+}
+
+/*
+ * Level flight at sea level from 130 to 800 ft/s, c.g. at 0.30 and 0.35
+ * cbar, and at 0.38 from 140 ft/s (below that the aft c.g. leaves no
+ * pitch balance within the tables: the closest points keep a pitch
+ * acceleration of 0.02 to 0.09 rad/s^2), each trim starting from the one
+ * before (as a user sweeps a speed range). At 130 ft/s the start is above
+ * military power (POW 60, thtl 0.82), where the solution is: the power
+ * lag's law jumps at POW = 50, and a start on the other side stalls there. At each trim
+ * the engine is at rest, POW = TGEAR(thtl) (the book's A.7: 64.94 thtl up to 0.77, 217.38
+ * thtl - 117.38 above), and in level flight with beta = 0, theta = alpha.
+ */
+static void test_level_trims_130_to_800(void **state) {
+  (void)state;
+  /* c.g., lowest speed, and the start there: alpha, POW, thtl. */
+  static const struct {
+    const char *xcg;
+    double V0, alpha, pow, thtl;
+  } cases[] = {{"0.30", 130, 0.8, 60, 0.82},
+               {"0.35", 130, 0.8, 60, 0.82},
+               {"0.38", 140, 0.6, 40, 0.6}};
+  for (int c = 0; c < 3; c++) {
+    const char *const sets[] = {"f16.xcg", cases[c].xcg, NULL};
+    const char *xcgs[] = {cases[c].xcg};
+    fdc_model *m = mu_load("diagrams/f16.xml", sets);
+    m->x0[fdc_model_find_state(m, "f16.x.alpha")] = cases[c].alpha;
+    m->x0[fdc_model_find_state(m, "f16.POW")] = cases[c].pow;
+    mu_set_input(m, "u.y.thtl", cases[c].thtl);
+    for (double V = cases[c].V0; V <= 800; V += 10) {
+      fdc_trim_spec spec;
+      fdc_trim_range range;
+      level_spec(&spec, V, &range);
+      fdc_trim_result r;
+      int rc = fdc_trim(m, &spec, &r);
+      if (rc != FDC_OK) fail_msg("V = %g, xcg = %s: trim failed (%d)", V, xcgs[0], rc);
+      assert_trimmed(&r, V, atof(xcgs[0]));
+      fdc_trim_result_free(&r);
+      double thtl = input_value(m, "u.y.thtl");
+      double tgear = thtl <= 0.77 ? 64.94 * thtl : 217.38 * thtl - 117.38;
+      assert_near(state_value(m, "f16.POW"), tgear, 1e-9);
+      assert_near(state_value(m, "f16.x.theta"), state_value(m, "f16.x.alpha"), 1e-12);
+      assert_near(state_value(m, "f16.x.V"), V, 0.0);
+    }
+    fdc_model_free(m);
+  }
+}
+
+/*
+ * A coordinated turn at psidot = 0.3 rad/s, 502 ft/s, sea level: the
+ * coordination constraint uses the aircraft's own g0 (the signal f16.g0,
+ * 32.17 ft/s^2 from the data), so with gamma = 0
+ *   phi = atan(G cos(beta) / (cos(alpha) (1 - G tan(alpha) sin(beta)))),
+ *   G = psidot V / g0 = 0.3 * 502 / 32.17.
+ */
+static void test_coordinated_turn(void **state) {
+  (void)state;
+  fdc_model *m = mu_load("diagrams/f16.xml", NULL);
+  fdc_trim_spec spec;
+  fdc_trim_range range;
+  level_spec(&spec, 502, &range);
+  spec.kind = FDC_TRIM_TURN;
+  spec.rate = 0.3;
+  fdc_trim_result r;
+  assert_int_equal(fdc_trim(m, &spec, &r), FDC_OK);
+  assert_trimmed(&r, 502, 0.35);
+  fdc_trim_result_free(&r);
+  double a = state_value(m, "f16.x.alpha"), b = state_value(m, "f16.x.beta");
+  double G = 0.3 * 502 / 32.17;
+  assert_near(state_value(m, "f16.x.phi"),
+              atan(G * cos(b) / (cos(a) * (1 - G * tan(a) * sin(b)))), 1e-12);
+  /* r = cos(phi) cos(theta) psidot */
+  double th = state_value(m, "f16.x.theta"), ph = state_value(m, "f16.x.phi");
+  assert_near(state_value(m, "f16.x.r"), cos(ph) * cos(th) * 0.3, 1e-15);
+  fdc_model_free(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_check_case_rounded_constants),
       cmocka_unit_test(test_check_case_physical_constants),
       cmocka_unit_test(test_check_case_intermediate_values),
       cmocka_unit_test(test_engine_lag_step_response),
+      cmocka_unit_test(test_level_trims_130_to_800),
+      cmocka_unit_test(test_coordinated_turn),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
