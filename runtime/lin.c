@@ -217,6 +217,9 @@ typedef struct mode_info {
   double comp[FDC_FL_COUNT]; /* scaled eigenvector magnitude per flight role */
   int top;                   /* the role with the largest of them, or -1 */
   int zero;
+  int other;       /* the state outside the flight set moving most, or -1 */
+  double other_c;  /* its component */
+  double flight_c; /* the sum of the flight states' components */
 } mode_info;
 
 static int by_wn(const void *a, const void *b) {
@@ -265,6 +268,7 @@ int fdc_lin_modes(const fdc_linear *lin, const fdc_flight *fl, double V0,
     double big_flight = -1;
     double lg = 0, lt = 0;
     mi->top = -1;
+    mi->other = -1;
     for (int i = 0; i < n; i++) {
       double re = vr[(size_t)i * N + (size_t)j];
       double im = wi[j] > 0 && j + 1 < n ? vr[(size_t)i * N + (size_t)j + 1] : 0.0;
@@ -281,7 +285,12 @@ int fdc_lin_modes(const fdc_linear *lin, const fdc_flight *fl, double V0,
       }
       if (group_of(role) == GROUP_LONG) lg += c;
       if (group_of(role) == GROUP_LAT) lt += c;
+      if (role < 0 && c > mi->other_c) {
+        mi->other_c = c;
+        mi->other = i;
+      }
     }
+    mi->flight_c = lg + lt;
     mi->group = lg + lt > 0 ? (lg >= lt ? GROUP_LONG : GROUP_LAT) : GROUP_NONE;
     mi->zero = o->wn <= 1e-9 * (1.0 + anorm);
     count++;
@@ -293,7 +302,7 @@ int fdc_lin_modes(const fdc_linear *lin, const fdc_flight *fl, double V0,
     if (!info[k].zero && info[k].group == GROUP_LONG && md[k].im > 0) nlongc++;
   for (int k = 0; k < count; k++) {
     const mode_info *mi = &info[k];
-    if (mi->zero || mi->group == GROUP_NONE) continue;
+    if (mi->zero || mi->group == GROUP_NONE || mi->other_c > mi->flight_c) continue;
     if (mi->group == GROUP_LONG && md[k].im > 0) {
       if (nlongc >= 2) {
         if (sp < 0 || md[k].wn > md[sp].wn) sp = k;
@@ -332,8 +341,18 @@ int fdc_lin_modes(const fdc_linear *lin, const fdc_flight *fl, double V0,
       name = "roll";
     else if (k == spiral)
       name = "spiral";
-    else if (mi->group == GROUP_LONG && md[k].im == 0 && mi->top == FDC_FL_H)
+    else if (fl && fl->found && mi->other >= 0 && mi->other_c > mi->flight_c) {
+      /* Mostly a state of its own (an engine lag, an actuator): named
+         after it. */
+      snprintf(md[k].name, sizeof md[k].name, "%s", lin->xname[mi->other]);
+      continue;
+    } else if (mi->group == GROUP_LONG && md[k].im == 0 && mi->top == FDC_FL_H)
       name = "height";
+    else if (mi->group == GROUP_LONG && md[k].im == 0 &&
+             (mi->top == FDC_FL_ALPHA || mi->top == FDC_FL_Q) && sp < 0)
+      /* A statically unstable aircraft: the short period's pair has split
+         into two real roots moving alpha and q. */
+      name = "short period (real)";
     snprintf(md[k].name, sizeof md[k].name, "%s", name);
   }
   qsort(md, (size_t)count, sizeof *md, by_wn);

@@ -290,6 +290,41 @@ static void test_coordinated_turn(void **state) {
   fdc_model_free(m);
 }
 
+/*
+ * fdcrun lin at the diagram's trim names the modes: the rigid-body ones
+ * from their eigenvectors, and the engine's root after its state. Below
+ * military power with POW = CPOW, PDOT = RTAU(0) (CPOW - POW) = CPOW - POW,
+ * so that root is exactly -1.
+ */
+static void test_lin_names_the_modes(void **state) {
+  (void)state;
+  char cmd[2048];
+  snprintf(cmd, sizeof cmd, "cd %s && %s lin diagrams/f16.xml", FDC_SOURCE_DIR, FDCRUN);
+  FILE *f = popen(cmd, "r");
+  assert_non_null(f);
+  char line[512];
+  int engine = 0, found[5] = {0};
+  static const char *const names[5] = {"short period", "phugoid", "Dutch roll", " roll",
+                                       "spiral"};
+  while (fgets(line, sizeof line, f)) {
+    if (strstr(line, "eigenvalue")) continue;
+    if (strstr(line, "T1/2:")) break; /* the end of the modes table */
+    double re;
+    if (strstr(line, "f16.POW") && sscanf(line, "%lf", &re) == 1) {
+      assert_near(re, -1.0, 1e-6);
+      engine = 1;
+    }
+    for (int i = 0; i < 5; i++)
+      if (strstr(line, names[i])) found[i] = 1;
+  }
+  while (fgets(line, sizeof line, f))
+    ;
+  assert_int_equal(pclose(f), 0);
+  assert_true(engine);
+  for (int i = 0; i < 5; i++)
+    if (!found[i]) fail_msg("no mode named '%s'", names[i]);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_check_case_rounded_constants),
@@ -298,6 +333,7 @@ int main(void) {
       cmocka_unit_test(test_engine_lag_step_response),
       cmocka_unit_test(test_level_trims_130_to_800),
       cmocka_unit_test(test_coordinated_turn),
+      cmocka_unit_test(test_lin_names_the_modes),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
