@@ -178,6 +178,55 @@ static void test_engine_lag_step_response(void **state) {
   step_response("10", 0.3, 19.482, 1.0, 3.0);
 }
 
+/*
+ * A gap d = CPOW - POW above 25 % closes at 1/tau = RTAU(d) = 1.9 - 0.036 d:
+ * d' = -1.9 d + 0.036 d^2, whose solution is
+ *   d(t) = 1.9 d0 / (0.036 d0 + (1.9 - 0.036 d0) exp(1.9 t)),
+ * down to d = 25 at t25, exp(1.9 t25) = (1.9 d0/25 - 0.036 d0)/(1.9 - 0.036 d0);
+ * after that d = 25 exp(-(t - t25)). The throttle step example's command:
+ * thtl 0.6385 (CPOW = 64.94 thtl) from the trim's POW = 8.99646.
+ */
+static void test_engine_lag_large_gap(void **state) {
+  (void)state;
+  fdc_model *m = mu_load("diagrams/f16.xml", NULL);
+  double thtl = 0.638534964198993, cpow = 64.94 * thtl;
+  mu_set_input(m, "u.y.thtl", thtl);
+  double p0 = m->x0[fdc_model_find_state(m, "f16.POW")], d0 = cpow - p0;
+  assert_true(d0 > 25 && d0 < 50);
+  m->exp.stop = 6;
+  m->exp.dt_out = 0.05;
+  rt_record r;
+  rt_record_signals(&r, m, (const char *const[]){"f16.POW", NULL});
+  mu_run(m, &r);
+  double t25 = log((1.9 * d0 / 25 - 0.036 * d0) / (1.9 - 0.036 * d0)) / 1.9, worst = 0;
+  for (int k = 0; k < r.rows; k++) {
+    double t = r.t[k];
+    double d = t <= t25 ? 1.9 * d0 / (0.036 * d0 + (1.9 - 0.036 * d0) * exp(1.9 * t))
+                        : 25 * exp(-(t - t25));
+    worst = fmax(worst, fabs(r.v[k] - (cpow - d)));
+  }
+  if (worst > 1e-5) fail_msg("max |POW - closed form| = %g", worst);
+  rt_record_free(&r);
+  fdc_model_free(m);
+}
+
+/* The turn example flies its circle: psi = 0.3 t, V and H held. */
+static void test_turn_example(void **state) {
+  (void)state;
+  fdc_model *m = mu_load("diagrams/examples/f16_coordinated_turn.xml", NULL);
+  rt_record r;
+  rt_record_signals(&r, m,
+                    (const char *const[]){"f16.x.psi", "f16.x.V", "f16.x.H", NULL});
+  mu_run(m, &r);
+  for (int k = 0; k < r.rows; k++) {
+    assert_near(rt_at(&r, k, 0), 0.3 * r.t[k], 1e-6);
+    assert_near(rt_at(&r, k, 1), 502, 1e-6);
+    assert_near(rt_at(&r, k, 2), 0, 1e-4);
+  }
+  rt_record_free(&r);
+  fdc_model_free(m);
+}
+
 /* ---- trim ------------------------------------------------------------- */
 
 static char *free_inputs[] = {"thtl", "el", "ail", "rdr"};
@@ -331,6 +380,8 @@ int main(void) {
       cmocka_unit_test(test_check_case_physical_constants),
       cmocka_unit_test(test_check_case_intermediate_values),
       cmocka_unit_test(test_engine_lag_step_response),
+      cmocka_unit_test(test_engine_lag_large_gap),
+      cmocka_unit_test(test_turn_example),
       cmocka_unit_test(test_level_trims_130_to_800),
       cmocka_unit_test(test_coordinated_turn),
       cmocka_unit_test(test_lin_names_the_modes),
