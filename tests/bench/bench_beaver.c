@@ -24,6 +24,7 @@
 #include <nvector/nvector_serial.h>
 
 #include "beaver_fused.h"
+#include "bench_util.h"
 #include "build.h"
 #include "csvout.h"
 #include "instance.h"
@@ -32,27 +33,6 @@
 #include "solver.h"
 
 enum { NX = 12, BATCHES = 101 };
-
-static double clock_ns(clockid_t which) {
-  struct timespec ts;
-  clock_gettime(which, &ts);
-  return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
-}
-
-/* The evaluation timings use this thread's CPU time: on a busy machine
-   the time the thread spends descheduled is not the code's. */
-static double now_ns(void) { return clock_ns(CLOCK_THREAD_CPUTIME_ID); }
-static double wall_ns(void) { return clock_ns(CLOCK_MONOTONIC); }
-
-static int cmp_double(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-static double median(double *v, int n) {
-  qsort(v, (size_t)n, sizeof *v, cmp_double);
-  return v[n / 2];
-}
 
 static fdc_model *load(const char *path) {
   fdc_diag d;

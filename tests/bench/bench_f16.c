@@ -19,6 +19,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_util.h"
 #include "build.h"
 #include "csvout.h"
 #include "f16_fused.h"
@@ -28,23 +29,6 @@
 #include "solver.h"
 
 enum { NX = 13, BATCHES = 101, N = 20000 };
-
-static double clock_ns(clockid_t which) {
-  struct timespec ts;
-  clock_gettime(which, &ts);
-  return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
-}
-static double cpu_ns(void) { return clock_ns(CLOCK_THREAD_CPUTIME_ID); }
-static double wall_ns(void) { return clock_ns(CLOCK_MONOTONIC); }
-
-static int cmp_double(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-static double median(double *v, int n) {
-  qsort(v, (size_t)n, sizeof *v, cmp_double);
-  return v[n / 2];
-}
 
 static fdc_model *load(const char *rel) {
   char path[1024];
@@ -159,10 +143,10 @@ static double time_it(void (*what)(bench *), bench *bn) {
   for (int k = 0; k < 3 * N; k++)
     what(bn);
   for (int b = 0; b < BATCHES; b++) {
-    double t0 = cpu_ns();
+    double t0 = now_ns();
     for (int k = 0; k < N; k++)
       what(bn);
-    t[b] = (cpu_ns() - t0) / N;
+    t[b] = (now_ns() - t0) / N;
   }
   return median(t, BATCHES);
 }
@@ -177,10 +161,10 @@ static void per_block(bench *bn, double total) {
     const fdc_call *c = &m->rhs_calls[k];
     double t[BATCHES];
     for (int b = 0; b < BATCHES; b++) {
-      double t0 = cpu_ns();
+      double t0 = now_ns();
       for (int i = 0; i < N; i++)
         c->fn(c->b, 0.0);
-      t[b] = (cpu_ns() - t0) / N;
+      t[b] = (now_ns() - t0) / N;
     }
     double ns = median(t, BATCHES);
     sum += ns;

@@ -101,39 +101,30 @@ static void test_not_finite(void **state) {
   tb_free(tb);
 }
 
-static void expect_refused(const char *const *params, const char *text) {
-  char err[300];
-  fdc_test_block *tb = tb_try_new("Fcn", params, err, sizeof err);
-  if (tb) {
-    if (tb->b.in_width[0] == FDC_WIDTH_ANY) tb_input_width(tb, 0, 2);
-    int rc = tb_try_start(tb, err, sizeof err);
-    tb_free(tb);
-    if (rc == 0) fail_msg("accepted; expected '%s'", text);
-  }
-  if (!strstr(err, text)) fail_msg("message '%s' lacks '%s'", err, text);
-}
-
 static void test_refused(void **state) {
   (void)state;
-  expect_refused((const char *[]){"inputs", "x", "y", "a = x; b = 2*x + foo", NULL},
-                 "expression 2 ('b'), in '2*x + foo': Unexpected token \"foo\" found at "
-                 "position 6");
-  expect_refused((const char *[]){"inputs", "x", "y", "x +* 2", NULL},
-                 "expression 1 ('y1'), in 'x +* 2': Unexpected operator \"*\" found at "
-                 "position 3");
+  tb_assert_refused(
+      "Fcn", (const char *[]){"inputs", "x", "y", "a = x; b = 2*x + foo", NULL}, 2,
+      "expression 2 ('b'), in '2*x + foo': Unexpected token \"foo\" found at "
+      "position 6");
+  tb_assert_refused(
+      "Fcn", (const char *[]){"inputs", "x", "y", "x +* 2", NULL}, 2,
+      "expression 1 ('y1'), in 'x +* 2': Unexpected operator \"*\" found at "
+      "position 3");
   /* A result is only known to the expressions after it. */
-  expect_refused((const char *[]){"inputs", "x", "y", "a = b; b = x", NULL},
-                 "expression 1 ('a'), in 'b': Unexpected token \"b\"");
-  expect_refused((const char *[]){"inputs", "x", "outputs", "a c", "y", "a = x", NULL},
-                 "outputs names 'c', which is neither a result of y nor an input");
-  expect_refused((const char *[]){"inputs", "x", "y", " ; ", NULL},
-                 "y has no expression");
-  expect_refused((const char *[]){"inputs", "x 2y", "y", "x", NULL},
-                 "inputs: '2y' is not a name");
-  expect_refused((const char *[]){"inputs", "x", "params", "x", "y", "x", NULL},
-                 "the name 'x' is given twice");
-  expect_refused((const char *[]){"inputs", "x", "y", "a = x; a = 2", NULL},
-                 "'a' is already the result of expression 1");
+  tb_assert_refused("Fcn", (const char *[]){"inputs", "x", "y", "a = b; b = x", NULL}, 2,
+                    "expression 1 ('a'), in 'b': Unexpected token \"b\"");
+  tb_assert_refused("Fcn",
+                    (const char *[]){"inputs", "x", "outputs", "a c", "y", "a = x", NULL},
+                    2, "outputs names 'c', which is neither a result of y nor an input");
+  tb_assert_refused("Fcn", (const char *[]){"inputs", "x", "y", " ; ", NULL}, 2,
+                    "y has no expression");
+  tb_assert_refused("Fcn", (const char *[]){"inputs", "x 2y", "y", "x", NULL}, 2,
+                    "inputs: '2y' is not a name");
+  tb_assert_refused("Fcn", (const char *[]){"inputs", "x", "params", "x", "y", "x", NULL},
+                    2, "the name 'x' is given twice");
+  tb_assert_refused("Fcn", (const char *[]){"inputs", "x", "y", "a = x; a = 2", NULL}, 2,
+                    "'a' is already the result of expression 1");
 }
 
 int main(void) {

@@ -125,43 +125,39 @@ static void test_moving_point(void **state) {
   tb_free(tb);
 }
 
-static void expect_refused(const char *const *params, int width, const char *text) {
-  char err[300];
-  fdc_test_block *tb = tb_try_new("Lookup", params, err, sizeof err);
-  if (tb) {
-    tb_input_width(tb, 0, width);
-    int rc = tb_try_start(tb, err, sizeof err);
-    tb_free(tb);
-    if (rc == 0) fail_msg("accepted; expected '%s'", text);
-  }
-  if (!strstr(err, text)) fail_msg("message '%s' lacks '%s'", err, text);
-}
-
 static void test_refused(void **state) {
   (void)state;
-  expect_refused((const char *[]){"bp1", "0 1 1", "table", "1 2 3", NULL}, 1,
-                 "bp1 must be strictly increasing: bp1[3] = 1 follows bp1[2] = 1");
-  expect_refused(
+  tb_assert_refused("Lookup", (const char *[]){"bp1", "0 1 1", "table", "1 2 3", NULL}, 1,
+                    "bp1 must be strictly increasing: bp1[3] = 1 follows bp1[2] = 1");
+  tb_assert_refused(
+      "Lookup",
       (const char *[]){"bp1", "0 1", "bp2", "0 2 1", "table", "1 2 3; 4 5 6", NULL}, 2,
       "bp2 must be strictly increasing: bp2[3] = 1 follows bp2[2] = 2");
-  expect_refused((const char *[]){"bp1", "0 1", "table", "1 2 3", NULL}, 1,
-                 "table is 1x3 but the breakpoints (2) and 1 output need 1x2");
+  tb_assert_refused("Lookup", (const char *[]){"bp1", "0 1", "table", "1 2 3", NULL}, 1,
+                    "table is 1x3 but the breakpoints (2) and 1 output need 1x2");
   /* Transposed: the right count, the wrong shape. */
-  expect_refused(
+  tb_assert_refused(
+      "Lookup",
       (const char *[]){"bp1", "0 1", "bp2", "0 2 4", "table", "1 2; 3 4; 5 6", NULL}, 2,
       "table is 3x2 but the breakpoints (2 x 3) and 1 output need 2x3");
-  expect_refused((const char *[]){"bp1", "0 1", "bp3", "0 1", "table", "1 2; 3 4", NULL},
-                 2, "bp3 is given but bp2 is not");
-  expect_refused((const char *[]){"bp1", "0", "table", "1", NULL}, 1, "at least 2");
-  expect_refused(
+  tb_assert_refused(
+      "Lookup", (const char *[]){"bp1", "0 1", "bp3", "0 1", "table", "1 2; 3 4", NULL},
+      2, "bp3 is given but bp2 is not");
+  tb_assert_refused("Lookup", (const char *[]){"bp1", "0", "table", "1", NULL}, 1,
+                    "at least 2");
+  tb_assert_refused(
+      "Lookup",
       (const char *[]){"bp1", "0 1", "table", "1 2", "extrapolate", "cubic", NULL}, 1,
       "extrapolate is \"cubic\"");
-  expect_refused((const char *[]){"bp1", "0 1", "table", "1 2", "axes", "1 2", NULL}, 2,
-                 "axes is \"1 2\"");
-  expect_refused((const char *[]){"bp1", "0 1", "table", "1 2", "axes", "3", NULL}, 2,
-                 "axis 1 reads element 3 of u, which has width 2");
-  expect_refused((const char *[]){"bp1", "0 1", "table", "1 2", "outputs", "0", NULL}, 1,
-                 "outputs is 0");
+  tb_assert_refused("Lookup",
+                    (const char *[]){"bp1", "0 1", "table", "1 2", "axes", "1 2", NULL},
+                    2, "axes is \"1 2\"");
+  tb_assert_refused("Lookup",
+                    (const char *[]){"bp1", "0 1", "table", "1 2", "axes", "3", NULL}, 2,
+                    "axis 1 reads element 3 of u, which has width 2");
+  tb_assert_refused("Lookup",
+                    (const char *[]){"bp1", "0 1", "table", "1 2", "outputs", "0", NULL},
+                    1, "outputs is 0");
 }
 
 int main(void) {

@@ -223,3 +223,17 @@ void tb_assert_port(fdc_test_block *tb, int input, int index, const char *name, 
     _fail(file, line);
   }
 }
+
+void tb_assert_refused(const char *type, const char *const *params, int width,
+                       const char *text) {
+  char err[300] = "";
+  fdc_test_block *tb = tb_try_new(type, params, err, sizeof err);
+  if (tb) {
+    for (int i = 0; i < tb->b.nin; i++)
+      if (tb->b.in_width[i] == FDC_WIDTH_ANY) tb_input_width(tb, i, width);
+    int rc = tb_try_start(tb, err, sizeof err);
+    tb_free(tb);
+    if (rc == 0) fail_msg("%s accepted; expected a refusal saying '%s'", type, text);
+  }
+  if (!strstr(err, text)) fail_msg("message '%s' lacks '%s'", err, text);
+}

@@ -100,4 +100,12 @@ void tb_assert_port(fdc_test_block *tb, int input, int index, const char *name, 
  */
 void tb_assert_no_feedthrough(fdc_test_block *tb, int input, double t);
 
+/*
+ * Fails the test unless a block of `type` with these parameters is refused,
+ * by tb_try_new or by tb_try_start (inputs of width "any" given `width`),
+ * with a message that contains `text`.
+ */
+void tb_assert_refused(const char *type, const char *const *params, int width,
+                       const char *text);
+
 #endif
