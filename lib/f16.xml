@@ -56,7 +56,7 @@
         T = H >= 35000 ? 390 : 519*tfac;
         rho = 2.377e-3*tfac^4.14;
         ps = 1715*rho*T;
-        mu = 2.270e-8*T^1.5/(T + 198.6);
+        mu = 2.270e-8*T*sqrt(T)/(T + 198.6);
         g = g0;
         a = sqrt(1.4*1716.3*T);
         M = V/a;
@@ -100,7 +100,7 @@
     <block type="Constant" name="gm1"><param name="value" ref="GM1"/></block>
     <block type="Fcn" name="angles" doc="the tables' arguments in degrees">
       <param name="inputs">V alpha beta p q r psi theta phi xe ye H; thtl el ail rdr</param>
-      <param name="y">ad = alpha*180/_pi; bd = beta*180/_pi; abd = abs(bd)</param>
+      <param name="y">ad = alpha*(180/_pi); bd = beta*(180/_pi); abd = abs(bd)</param>
       <param name="outputs">ad bd abd el ail rdr</param>
     </block>
     <connect from="x" to="angles.u1"/>
@@ -158,18 +158,21 @@
       <param name="p1" ref="xcg"/>
       <param name="p2" ref="xcgr"/>
       <param name="y">
-        CYs = -0.02*bd + 0.021*(ail/20) + 0.086*(rdr/30);
+        da = ail/20;
+        dr = rdr/30;
+        qc = 0.5*qcV;
+        dcg = xcgr - xcg;
+        CYs = -0.02*bd + 0.021*da + 0.086*dr;
         CZs = CZ0*(1 - (bd/57.3)^2) - 0.19*(el/25);
         sb = bd >= 0 ? 1 : -1;
         Cls = sb*Cl0;
         Cns = sb*Cn0;
-        CX = CX0 + 0.5*qcV*CXq;
+        CX = CX0 + qc*CXq;
         CY = CYs + CYr*rb2V + CYp*pb2V;
-        CZ = CZs + 0.5*qcV*CZq;
-        Cl = Cls + DLDA*(ail/20) + DLDR*(rdr/30) + Clr*rb2V + Clp*pb2V;
-        Cm = Cm0 + 0.5*qcV*Cmq + CZ*(xcgr - xcg);
-        Cn = Cns + DNDA*(ail/20) + DNDR*(rdr/30) + Cnr*rb2V + Cnp*pb2V
-             - CY*(xcgr - xcg)*cbar/b
+        CZ = CZs + qc*CZq;
+        Cl = Cls + DLDA*da + DLDR*dr + Clr*rb2V + Clp*pb2V;
+        Cm = Cm0 + qc*Cmq + CZ*dcg;
+        Cn = Cns + DNDA*da + DNDR*dr + Cnr*rb2V + Cnp*pb2V - CY*dcg*cbar/b
       </param>
       <param name="outputs">CX CY CZ Cl Cm Cn; CX0 CYs CZs Cls Cm0 Cns DLDA DLDR DNDA DNDR</param>
     </block>
