@@ -31,8 +31,10 @@ if(FDC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The block registry: every blocks/<Name>.c, its leading comment as help.
-file(GLOB FDC_BLOCK_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/blocks/*.c)
+# The block registry: every blocks/core/<Name>.c (generic blocks) and
+# blocks/fdc/<Name>.c (FDC's aircraft blocks), its leading comment as help.
+file(GLOB FDC_BLOCK_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/blocks/core/*.c
+     ${PROJECT_SOURCE_DIR}/blocks/fdc/*.c)
 set(FDC_REGISTRY_C ${PROJECT_BINARY_DIR}/generated/registry_generated.c)
 string(REPLACE ";" "|" FDC_BLOCK_SOURCE_LIST "${FDC_BLOCK_SOURCES}")
 add_custom_command(
@@ -57,7 +59,8 @@ list(REMOVE_ITEM FDC_RUNTIME_SOURCES ${PROJECT_SOURCE_DIR}/runtime/main.c)
 add_library(fdc ${FDC_RUNTIME_SOURCES} ${FDC_BLOCK_SOURCES} ${FDC_REGISTRY_C} ${FDC_SCHEMA_C})
 target_include_directories(fdc
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${PROJECT_SOURCE_DIR}/blocks)
+  PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${PROJECT_SOURCE_DIR}/blocks/core
+          ${PROJECT_SOURCE_DIR}/blocks/fdc)
 target_compile_options(fdc PRIVATE ${FDC_WARNINGS})
 target_compile_definitions(fdc PRIVATE FDC_VERSION="${PROJECT_VERSION}"
   FDC_LIBDIR_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/fdc/lib"

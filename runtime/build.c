@@ -1431,6 +1431,10 @@ static int sort_blocks(builder *bd) {
 
 /* ---- allocation and init ------------------------------------------------ */
 
+/* A sampled block's output is its own: written at its hits only, never
+   aliased, skipped or shared. */
+static int is_sampled(const fdc_model_block *mb) { return mb->b.sample_period > 0; }
+
 /* A block whose output already holds what output() would write: a Constant
    pointed at its parameter, a Mux whose drivers write into it. */
 static int output_in_place(const fdc_model *m, const fdc_model_block *mb) {
@@ -1463,8 +1467,9 @@ static void place_mux_inputs(fdc_model *m) {
     for (int i = 0; i < mb->b.nin && ok; i++) {
       int s = mb->driver[i];
       const fdc_signal *sg = &m->signals[s];
-      ok = !placed[s] && s != mb->signal0 && sg->data >= m->sig &&
-           sg->data < m->sig + m->nsig && sg->width == mb->b.in_width[i];
+      ok = !placed[s] && s != mb->signal0 && !is_sampled(&m->blocks[sg->block]) &&
+           sg->data >= m->sig && sg->data < m->sig + m->nsig &&
+           sg->width == mb->b.in_width[i];
       for (int j = 0; j < i && ok; j++)
         ok = mb->driver[j] != s;
     }
@@ -1502,7 +1507,8 @@ static void alias_pass_throughs(fdc_model *m) {
   for (int k = 0; k < m->nblocks; k++) {
     fdc_model_block *mb = &m->blocks[m->order[k]];
     if (!mb->b.output_is_input) continue;
-    if (mb->b.nin < 1 || mb->b.nout != 1 || mb->b.in_width[0] != mb->b.out_width[0]) {
+    if (is_sampled(mb) || mb->b.nin < 1 || mb->b.nout != 1 ||
+        mb->b.in_width[0] != mb->b.out_width[0]) {
       mb->b.output_is_input = 0;
       continue;
     }
@@ -1517,8 +1523,8 @@ static void alias_pass_throughs(fdc_model *m) {
    whose states are its output also names its states and is logged by
    default by that output. */
 static int states_copied_out(const fdc_model_block *mb) {
-  return (mb->b.type->flags & FDC_STATES_ARE_OUTPUT) && mb->b.nout == 1 &&
-         mb->b.out_width[0] == mb->b.nx;
+  return (mb->b.type->flags & FDC_STATES_ARE_OUTPUT) && !is_sampled(mb) &&
+         mb->b.nout == 1 && mb->b.out_width[0] == mb->b.nx;
 }
 
 static int derivative_copied_in(const fdc_model_block *mb) {
@@ -1562,19 +1568,50 @@ static double **sole_writer(fdc_model *m, const fdc_derivative_copy *d) {
    Constant, a Mux), its input (a pass-through), or the runtime's copy of
    its states. */
 static int output_not_called(const fdc_model *m, const fdc_model_block *mb) {
-  return output_in_place(m, mb) || mb->b.output_is_input || states_copied_out(mb);
+  return is_sampled(mb) || output_in_place(m, mb) || mb->b.output_is_input ||
+         states_copied_out(mb);
+}
+
+/* The sampled blocks in evaluation order, their states moved from z0
+   (where init wrote them) to z, and the call list of a hit's pass. */
+static int list_sampled(fdc_model *m) {
+  m->sampled = calloc((size_t)m->nblocks + 1, sizeof *m->sampled);
+  m->hit_calls = calloc((size_t)m->nblocks + 1, sizeof *m->hit_calls);
+  if (!m->sampled || !m->hit_calls) return -1;
+  if (m->nz > 0) memcpy(m->z, m->z0, (size_t)m->nz * sizeof(double));
+  for (int k = 0; k < m->nblocks; k++) {
+    fdc_model_block *mb = &m->blocks[m->order[k]];
+    mb->b.z = m->z + (mb->b.z - m->z0);
+    if (is_sampled(mb)) m->sampled[m->nsampled++] = (fdc_sampled){&mb->b, 0, 0.0};
+  }
+  return 0;
+}
+
+/* The hit pass: every output called, in evaluation order, a sampled
+   block's among them. */
+static void list_hit_calls(fdc_model *m) {
+  int ns = 0;
+  for (int k = 0; k < m->nblocks; k++) {
+    fdc_model_block *mb = &m->blocks[m->order[k]];
+    fdc_call call = {mb->b.type->output, &mb->b};
+    if (is_sampled(mb))
+      m->hit_calls[m->nhit_calls++] = (fdc_hit_call){call, ns++};
+    else if (!output_not_called(m, mb))
+      m->hit_calls[m->nhit_calls++] = (fdc_hit_call){call, -1};
+  }
 }
 
 static int allocate(builder *bd) {
   fdc_model *m = bd->m;
-  long nsig = 0, nx = 0;
+  long nsig = 0, nx = 0, nz = 0;
   for (int s = 0; s < m->nsignals; s++)
     nsig += m->signals[s].width;
   for (int b = 0; b < m->nblocks; b++) {
     m->blocks[b].x_offset = (int)nx;
     nx += m->blocks[b].b.nx;
+    nz += m->blocks[b].b.nz;
   }
-  if (nsig > 50000000L || nx > 10000000L) {
+  if (nsig > 50000000L || nx > 10000000L || nz > 10000000L) {
     fdc_error_at(bd->diag, m->diagram_path, 0,
                  "the diagram is too large (%ld signal values, %ld states)", nsig, nx);
     return -1;
@@ -1586,7 +1623,11 @@ static int allocate(builder *bd) {
   m->work_x = calloc((size_t)nx + 1, sizeof(double));
   m->work_dx = calloc((size_t)nx + 1, sizeof(double));
   m->state_names = calloc((size_t)nx + 1, sizeof(char *));
-  if (!m->sig || !m->x0 || !m->work_x || !m->work_dx || !m->state_names)
+  m->nz = (int)nz;
+  m->z0 = calloc((size_t)nz + 1, sizeof(double));
+  m->z = calloc((size_t)nz + 1, sizeof(double));
+  if (!m->sig || !m->x0 || !m->work_x || !m->work_dx || !m->state_names || !m->z0 ||
+      !m->z)
     return out_of_memory(bd);
   long off = 0;
   for (int s = 0; s < m->nsignals; s++) {
@@ -1595,17 +1636,20 @@ static int allocate(builder *bd) {
     /* A Constant's output is its parameter: readers see the value itself,
        and an operating point that changes the value changes the signal. */
     fdc_model_block *owner = &m->blocks[m->signals[s].block];
-    if ((owner->b.type->flags & FDC_OUTPUT_IS_PARAMETER) && m->signals[s].port == 0 &&
-        owner->b.type->nparams > 0 && owner->values[0].v &&
+    if ((owner->b.type->flags & FDC_OUTPUT_IS_PARAMETER) && !is_sampled(owner) &&
+        m->signals[s].port == 0 && owner->b.type->nparams > 0 && owner->values[0].v &&
         owner->values[0].count == m->signals[s].width)
       m->signals[s].data = (double *)owner->values[0].v;
   }
   place_mux_inputs(m);
   bind_ports(m);
+  long z_offset = 0;
   for (int b = 0; b < m->nblocks; b++) {
     fdc_model_block *mb = &m->blocks[b];
     mb->b.x = m->x0 + mb->x_offset;
     mb->b.dx = m->work_dx + mb->x_offset;
+    mb->b.z = m->z0 + z_offset; /* init writes the initial values here */
+    z_offset += mb->b.nz;
   }
   int rc = 0;
   int nstateful = 0, nevented = 0;
@@ -1639,6 +1683,7 @@ static int allocate(builder *bd) {
   }
   m->nstateful = nstateful;
   m->nevented = nevented;
+  if (list_sampled(m) != 0) return out_of_memory(bd);
   alias_pass_throughs(m);
 
   /* The derivatives need the blocks upstream of every stateful block;
@@ -1717,6 +1762,7 @@ static int allocate(builder *bd) {
       m->derivative_ins[ncopies++] = d;
   }
   m->nderivative_ins = ncopies;
+  list_hit_calls(m);
   return rc;
 }
 

@@ -1,6 +1,7 @@
 /* instance.c: one block instance from its type and parameters. */
 #include "instance.h"
 
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
@@ -15,6 +16,14 @@ int fdc_block_fail(fdc_block *b, const char *fmt, ...) {
   return -1;
 }
 
+int fdc_block_retry(fdc_block *b, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(b->message, sizeof b->message, fmt, ap);
+  va_end(ap);
+  return FDC_BLOCK_RETRY;
+}
+
 void fdc_block_begin(fdc_block *b, const fdc_block_type *type, const char *path) {
   memset(b, 0, sizeof *b);
   b->type = type;
@@ -22,6 +31,7 @@ void fdc_block_begin(fdc_block *b, const fdc_block_type *type, const char *path)
   b->nin = type->ninputs;
   b->nout = type->noutputs;
   b->nx = type->nstates;
+  b->nz = type->ndiscrete;
   for (int i = 0; i < type->ninputs && i < FDC_MAX_PORTS; i++) {
     b->in_width[i] = type->inputs[i].width;
     b->direct[i] = (unsigned char)(type->inputs[i].direct != 0);
@@ -86,6 +96,18 @@ int fdc_block_setup(fdc_block *b) {
                           FDC_MAX_BLOCK_STATES);
   if (b->nx > 0 && !t->derivative)
     return fdc_block_fail(b, "block has states but no derivative function");
+  if (b->nz < 0 || b->nz > FDC_MAX_BLOCK_STATES)
+    return fdc_block_fail(b, "%d sampled states asked for; at most %d allowed", b->nz,
+                          FDC_MAX_BLOCK_STATES);
+  if (!(b->sample_period >= 0 && b->sample_period < INFINITY) ||
+      !(b->sample_offset >= 0 && b->sample_offset < INFINITY))
+    return fdc_block_fail(b,
+                          "sample period %g and offset %g: both must be finite and >= 0",
+                          b->sample_period, b->sample_offset);
+  if (b->sample_period > 0 && !t->update)
+    return fdc_block_fail(b, "block is sampled but has no update function");
+  if (b->nz > 0 && !(b->sample_period > 0))
+    return fdc_block_fail(b, "block has sampled states but no sample period");
   char name[64];
   for (int i = 0; i < b->nin; i++) {
     int w = b->in_width[i];

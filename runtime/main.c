@@ -149,7 +149,7 @@ static int cmd_run(fdc_cli *cli) {
     failed = 1;
   }
   int code = res.exit_code;
-  if (res.message[0]) fprintf(stderr, "fdcrun: %s\n", res.message);
+  if (res.message[0]) fprintf(stderr, res.located ? "%s\n" : "fdcrun: %s\n", res.message);
   if (failed) {
     /* Never a silent success. A file is cut back to its last whole row,
        so that what is there can be read. */

@@ -36,24 +36,38 @@ static void copy_states_out(const fdc_model *m, const double *x) {
   }
 }
 
-void fdc_model_outputs(fdc_model *m, double t, const double *x) {
+/* Records which block returned st (not FDC_BLOCK_OK) and returns st. */
+static int note_failure(fdc_model *m, const fdc_block *b, int st) {
+  m->failed = b;
+  m->failed_status = st;
+  return st;
+}
+
+int fdc_model_outputs(fdc_model *m, double t, const double *x) {
   bind_states(m, x, NULL);
   copy_states_out(m, x);
   const fdc_call *c = m->out_calls, *end = c + m->nout_calls;
-  for (; c < end; c++)
-    c->fn(c->b, t);
+  for (; c < end; c++) {
+    int st = c->fn(c->b, t);
+    if (st != FDC_BLOCK_OK) return note_failure(m, c->b, st);
+  }
+  return FDC_BLOCK_OK;
 }
 
-void fdc_model_derivatives(fdc_model *m, double t, const double *x, double *dx) {
+int fdc_model_derivatives(fdc_model *m, double t, const double *x, double *dx) {
   bind_states(m, x, dx);
   copy_states_out(m, x);
   for (int k = 0; k < m->nwriters; k++)
     *m->writers[k].slot = dx + m->writers[k].x_offset;
   const fdc_call *c = m->rhs_calls, *end = c + m->nrhs_calls;
-  for (; c < end; c++)
-    c->fn(c->b, t);
+  int st = FDC_BLOCK_OK;
+  for (; c < end; c++) {
+    st = c->fn(c->b, t);
+    if (st != FDC_BLOCK_OK) break;
+  }
   for (int k = 0; k < m->nwriters; k++)
     *m->writers[k].slot = m->writers[k].home;
+  if (st != FDC_BLOCK_OK) return note_failure(m, c->b, st);
   for (int k = 0; k < m->nderivative_ins; k++) {
     const fdc_derivative_copy *d = &m->derivative_ins[k];
     const double *from = d->in;
@@ -61,6 +75,7 @@ void fdc_model_derivatives(fdc_model *m, double t, const double *x, double *dx) 
     for (int i = 0; i < d->n; i++)
       to[i] = from[i];
   }
+  return FDC_BLOCK_OK;
 }
 
 double fdc_model_next_event(const fdc_model *m, double t) {
@@ -70,7 +85,74 @@ double fdc_model_next_event(const fdc_model *m, double t) {
     double e = mb->b.type->next_event(&mb->b, t);
     if (e > t && e < next) next = e;
   }
+  for (int k = 0; k < m->nsampled; k++)
+    if (m->sampled[k].next > t && m->sampled[k].next < next) next = m->sampled[k].next;
   return next;
+}
+
+/* ---- sample hits ---------------------------------------------------------- */
+
+/* How far apart two times may be and still be one hit: a hit computed as
+   offset + k period and an output time as start + k dt-out differ by
+   rounding only. */
+static double hit_tolerance(double t) { return 1e-12 * fmax(1.0, fabs(t)); }
+
+static int is_due(const fdc_sampled *s, double t) {
+  return s->next <= t + hit_tolerance(t);
+}
+
+int fdc_model_hit_due(const fdc_model *m, double t) {
+  for (int k = 0; k < m->nsampled; k++)
+    if (is_due(&m->sampled[k], t)) return 1;
+  return 0;
+}
+
+/* The outputs at t in evaluation order, sampled blocks' only when hit
+   (or all of them: first), then the updates of those hit. */
+static int hit_pass(fdc_model *m, double t, const double *x, int first) {
+  bind_states(m, x, NULL);
+  copy_states_out(m, x);
+  for (int k = 0; k < m->nhit_calls; k++) {
+    const fdc_hit_call *h = &m->hit_calls[k];
+    if (h->sampled >= 0 && !first && !is_due(&m->sampled[h->sampled], t)) continue;
+    int st = h->call.fn(h->call.b, t);
+    if (st != FDC_BLOCK_OK) return note_failure(m, h->call.b, st);
+  }
+  for (int k = 0; k < m->nsampled; k++) {
+    fdc_sampled *s = &m->sampled[k];
+    if (!is_due(s, t)) continue;
+    int st = s->b->type->update(s->b, t);
+    if (st != FDC_BLOCK_OK) return note_failure(m, s->b, st);
+    s->k++;
+    s->next = s->b->sample_offset + (double)s->k * s->b->sample_period;
+  }
+  return FDC_BLOCK_OK;
+}
+
+int fdc_model_start_samples(fdc_model *m, double t0, const double *x) {
+  if (m->nz > 0) memcpy(m->z, m->z0, (size_t)m->nz * sizeof(double));
+  for (int k = 0; k < m->nsampled; k++) {
+    fdc_sampled *s = &m->sampled[k];
+    double offset = s->b->sample_offset, period = s->b->sample_period;
+    double first = t0 > offset ? ceil((t0 - offset) / period) : 0;
+    s->k = (long)first;
+    /* A hit that rounding put just before t0 is t0's. */
+    if (s->k > 0 && offset + (double)(s->k - 1) * period >= t0 - hit_tolerance(t0))
+      s->k--;
+    s->next = offset + (double)s->k * period;
+  }
+  return hit_pass(m, t0, x, 1);
+}
+
+double fdc_model_next_hit(const fdc_model *m) {
+  double next = INFINITY;
+  for (int k = 0; k < m->nsampled; k++)
+    next = fmin(next, m->sampled[k].next);
+  return next;
+}
+
+int fdc_model_sample(fdc_model *m, double t, const double *x) {
+  return hit_pass(m, t, x, 0);
 }
 
 const fdc_model_block *fdc_model_find_nonfinite(fdc_model *m, double t, const double *x,
@@ -88,7 +170,8 @@ const fdc_model_block *fdc_model_find_nonfinite(fdc_model *m, double t, const do
   for (int k = 0; k < m->nblocks; k++) {
     fdc_model_block *mb = &m->blocks[m->order[k]];
     mb->b.x = x + mb->x_offset;
-    mb->b.type->output(&mb->b, t);
+    /* A sampled block's output is held: not evaluated off its hits. */
+    if (!(mb->b.sample_period > 0)) (void)mb->b.type->output(&mb->b, t);
     for (int o = 0; o < mb->b.nout; o++) {
       const fdc_signal *s = &m->signals[mb->signal0 + o];
       for (int e = 0; e < s->width; e++) {
@@ -104,7 +187,7 @@ const fdc_model_block *fdc_model_find_nonfinite(fdc_model *m, double t, const do
   for (int k = 0; k < m->nstateful; k++) {
     fdc_model_block *mb = &m->blocks[m->stateful[k]];
     mb->b.dx = m->work_dx + mb->x_offset;
-    mb->b.type->derivative(&mb->b, t);
+    (void)mb->b.type->derivative(&mb->b, t);
     for (int i = 0; i < mb->b.nx; i++) {
       if (!isfinite(mb->b.dx[i])) {
         snprintf(what, len, "derivative of state '%s' is %g",
@@ -261,6 +344,10 @@ void fdc_model_free(fdc_model *m) {
   free(m->writers);
   free(m->stateful);
   free(m->evented);
+  free(m->sampled);
+  free(m->hit_calls);
+  free(m->z0);
+  free(m->z);
   free(m->x0);
   for (int i = 0; i < m->nx; i++)
     free(m->state_names ? m->state_names[i] : NULL);

@@ -72,9 +72,24 @@ typedef struct fdc_stop_condition {
 /* One step of an evaluation: a block function and its block, packed so
    that the right-hand side is a single pass over a small array. */
 typedef struct fdc_call {
-  void (*fn)(fdc_block *b, double t);
+  fdc_block_status (*fn)(fdc_block *b, double t);
   fdc_block *b;
 } fdc_call;
+
+/* A sampled block and its next hit, offset + k * period. */
+typedef struct fdc_sampled {
+  fdc_block *b;
+  long k;      /* index of the next hit */
+  double next; /* its time */
+} fdc_sampled;
+
+/* One output in a sample hit's pass: every output in evaluation order,
+   the sampled blocks' among them (sampled >= 0: its index in
+   model->sampled, called only when that block is hit). */
+typedef struct fdc_hit_call {
+  fdc_call call;
+  int sampled;
+} fdc_hit_call;
 
 /* The runtime's own copies in place of calling an integrator: its states
    into its output, and its input into its derivatives. */
@@ -123,6 +138,18 @@ typedef struct fdc_model {
   int nstateful;
   int *evented; /* blocks with next_event */
   int nevented;
+  fdc_sampled *sampled; /* sampled blocks, in evaluation order; their
+                           outputs are in neither call list */
+  int nsampled;
+  fdc_hit_call *hit_calls; /* the pass at a sample hit */
+  int nhit_calls;
+  double *z0; /* the sampled states as init wrote them */
+  double *z;  /* the sampled states now (each block's b.z points here) */
+  int nz;
+  /* The block whose function last returned other than FDC_BLOCK_OK (its
+     reason in its message), and what it returned. */
+  const fdc_block *failed;
+  int failed_status;
 
   fdc_signal *signals;
   int nsignals;
@@ -149,17 +176,37 @@ typedef struct fdc_model {
   fdc_name_index state_ix;  /* state names -> state */
 } fdc_model;
 
-/* Outputs of every block at (t, x), in evaluation order. */
-void fdc_model_outputs(fdc_model *m, double t, const double *x);
+/* Outputs of every block at (t, x), in evaluation order; a sampled
+   block's output is held. FDC_BLOCK_OK, or the first other status a block
+   returned (the evaluation stops there; m->failed names the block). */
+int fdc_model_outputs(fdc_model *m, double t, const double *x);
 
 /* Every state derivative into dx: outputs of only the blocks the
    derivatives depend on, then the derivatives. Signals no state depends
    on (additional outputs) are left as they were: fdc_model_outputs
-   brings every signal up to date. */
-void fdc_model_derivatives(fdc_model *m, double t, const double *x, double *dx);
+   brings every signal up to date. Status as fdc_model_outputs. */
+int fdc_model_derivatives(fdc_model *m, double t, const double *x, double *dx);
 
-/* The earliest block event strictly after t (INFINITY if none). */
+/* The earliest block event or sample hit strictly after t (INFINITY if
+   none). */
 double fdc_model_next_event(const fdc_model *m, double t);
+
+/*
+ * The sampled states back to their initial values and the hits from t0
+ * on; then every output at (t0, x), each sampled block's once (its first
+ * value), and the update of those hit at t0. Status as fdc_model_outputs.
+ */
+int fdc_model_start_samples(fdc_model *m, double t0, const double *x);
+
+/* The earliest pending sample hit (INFINITY if none). */
+double fdc_model_next_hit(const fdc_model *m);
+
+/* 1 when some sampled block's next hit is at or before t (to rounding). */
+int fdc_model_hit_due(const fdc_model *m, double t);
+
+/* The hit at t: every output at (t, x) with the sampled blocks hit at t,
+   then their updates, in evaluation order. Status as fdc_model_outputs. */
+int fdc_model_sample(fdc_model *m, double t, const double *x);
 
 /*
  * After a non-finite value: the first block in evaluation order with a

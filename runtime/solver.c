@@ -28,14 +28,32 @@ typedef struct run {
   N_Vector y;
   SUNMatrix A;
   SUNLinearSolver LS;
-  int *root_info; /* nstops flags: which stop condition ARKODE found */
+  int *root_info;    /* nstops flags: which stop condition ARKODE found */
+  int block_failed;  /* a block returned FDC_BLOCK_FAIL (m->failed) */
+  int block_retried; /* the last right-hand side met FDC_BLOCK_RETRY */
+  double block_t;    /* when */
 } run;
+
+/* A block's status other than OK in the right-hand side: a retry asks
+   ARKODE for a smaller step (a positive return is a recoverable error),
+   a failure stops the run. */
+static int block_status(run *r, int st, double t) {
+  r->block_t = t;
+  if (st > 0) {
+    r->block_retried = 1;
+    return 1;
+  }
+  r->block_failed = 1;
+  return -1;
+}
 
 static int rhs(realtype t, N_Vector y, N_Vector ydot, void *user) {
   run *r = user;
   fdc_model *m = r->m;
   double *dx = N_VGetArrayPointer(ydot);
-  fdc_model_derivatives(m, t, N_VGetArrayPointer(y), dx);
+  int st = fdc_model_derivatives(m, t, N_VGetArrayPointer(y), dx);
+  if (st != FDC_BLOCK_OK) return block_status(r, st, t);
+  r->block_retried = 0;
   for (int i = 0; i < m->nx; i++) {
     if (!isfinite(dx[i])) {
       if (!r->nonfinite) r->nonfinite_t = t;
@@ -54,7 +72,11 @@ static double stop_value(const fdc_model *m, const fdc_stop_condition *c) {
 static int roots(realtype t, N_Vector y, realtype *g, void *user) {
   run *r = user;
   fdc_model *m = r->m;
-  fdc_model_outputs(m, t, N_VGetArrayPointer(y));
+  int st = fdc_model_outputs(m, t, N_VGetArrayPointer(y));
+  if (st != FDC_BLOCK_OK) {
+    block_status(r, FDC_BLOCK_FAIL, t); /* no smaller step for a root search */
+    return -1;
+  }
   for (int i = 0; i < m->nstops; i++)
     g[i] = stop_value(m, &m->stops[i]) - m->stops[i].threshold;
   return 0;
@@ -182,9 +204,38 @@ static void destroy(run *r) {
   free(r->root_info);
 }
 
+/*
+ * The run's end when a block returned other than OK (m->failed): located
+ * at the block's element, with its reason. Outside the solver's
+ * right-hand side a retry is a failure too.
+ */
+static int block_failure(const fdc_model *m, double t, fdc_run_result *res) {
+  const fdc_model_block *mb = (const fdc_model_block *)m->failed; /* b comes first */
+  const char *why = mb->b.message[0]       ? mb->b.message
+                    : m->failed_status > 0 ? "a value outside the block's domain"
+                                           : "the block failed";
+  char kept[80] = "no output rows written";
+  if (res->rows > 0)
+    snprintf(kept, sizeof kept, "output kept up to t = %.10g", res->t_end);
+  res->status = res->exit_code = FDC_ERR_SOLVER;
+  res->located = 1;
+  if (mb->line > 0)
+    snprintf(res->message, sizeof res->message,
+             "%s:%ld: error: simulation failed at t = %.10g: block '%s' (%s): %s; %s",
+             mb->file, mb->line, t, mb->path, mb->b.type->name, why, kept);
+  else
+    snprintf(res->message, sizeof res->message,
+             "%s: error: simulation failed at t = %.10g: block '%s' (%s): %s; %s",
+             mb->file ? mb->file : "fdc", t, mb->path, mb->b.type->name, why, kept);
+  return res->status;
+}
+
 static int write_row(const fdc_sink *sink, fdc_model *m, double t, const double *x,
                      fdc_run_result *res) {
-  fdc_model_outputs(m, t, x);
+  if (fdc_model_outputs(m, t, x) != FDC_BLOCK_OK) {
+    block_failure(m, t, res);
+    return -1;
+  }
   if (sink && sink->row && sink->row(sink->ctx, m, t) != 0) {
     res->status = FDC_ERR_IO;
     res->exit_code = FDC_ERR_IO;
@@ -223,6 +274,13 @@ static int simulate_algebraic(fdc_model *m, const fdc_sink *sink,
   for (long k = 1;; k++) {
     double t = x->start + (double)k * x->dt_out;
     if (t > x->stop || x->stop - t < 1e-12 * fabs(x->stop)) t = x->stop;
+    /* The sample hits up to this row's time, the one at it included. */
+    while (fdc_model_hit_due(m, t)) {
+      double th = fmin(fdc_model_next_hit(m), t);
+      m->t_segment = th;
+      if (fdc_model_sample(m, th, m->work_x) != FDC_BLOCK_OK)
+        return block_failure(m, th, res);
+    }
     m->t_segment = t;
     if (write_row(sink, m, t, m->work_x, res) != 0) return res->status;
     int s = initial_stop(m);
@@ -252,6 +310,8 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
     snprintf(res->message, sizeof res->message, "writing the output header failed");
     return res->status;
   }
+  if (m->nsampled > 0 && fdc_model_start_samples(m, x->start, m->work_x) != FDC_BLOCK_OK)
+    return block_failure(m, x->start, res);
   if (write_row(sink, m, x->start, m->work_x, res) != 0) return res->status;
   int s0 = initial_stop(m);
   if (s0 >= 0) {
@@ -289,6 +349,8 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
     double t_out = x->start + (double)k_out * x->dt_out;
     if (t_out > x->stop || x->stop - t_out < 1e-12 * fabs(x->stop)) t_out = x->stop;
     double target = t_out < next_event ? t_out : next_event;
+    /* A sample hit within rounding of the output time is taken there. */
+    if (m->nsampled > 0 && fdc_model_hit_due(m, t_out)) target = t_out;
     set_stop(&r, target);
     double tret = t;
     int flag = advance(&r, target, &tret);
@@ -301,6 +363,8 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
                  "interrupted at t = %.10g; output kept up to "
                  "t = %.10g",
                  tret, res->t_end);
+      } else if (r.block_failed || r.block_retried) {
+        block_failure(m, r.block_t, res);
       } else if (r.nonfinite) {
         char what[400] = "a value is not finite";
         const fdc_model_block *b =
@@ -347,9 +411,15 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
       destroy(&r);
       return res->status;
     }
-    if (t >= next_event) {
+    if (t >= next_event || (m->nsampled > 0 && fdc_model_hit_due(m, t))) {
       /* Exactly at a discontinuity: the next segment starts here, fresh. */
       m->t_segment = t;
+      if (m->nsampled > 0 && fdc_model_hit_due(m, t) &&
+          fdc_model_sample(m, t, y) != FDC_BLOCK_OK) {
+        counters(&r, res);
+        block_failure(m, t, res);
+        break;
+      }
       restart(&r, t);
       next_event = fdc_model_next_event(m, t);
     }

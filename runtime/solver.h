@@ -34,7 +34,8 @@ typedef struct fdc_run_result {
   long steps;
   long rhs_evals;
   long rows;
-  char message[600];
+  int located; /* message begins with the failed block's file:line */
+  char message[900];
 } fdc_run_result;
 
 /*

@@ -1,34 +1,94 @@
 /*
- * fdc/block.h: the contract between the fdc runtime and a block type.
+ * fdc/block.h: the contract between the fdc runtime and a block type
+ * (contract 2).
  *
- * A block type is a static description (ports, parameters, state count,
- * direct feedthrough) plus a handful of functions. The runtime owns every
- * buffer: it parses the parameters, resolves port widths, wires each input
- * to its driver's output buffer and hands the block slices of the state and
- * state-derivative vectors. While the solver runs, a block only reads its
- * inputs, parameters and states and writes its outputs or derivatives; it
- * allocates nothing. It reads b->u, b->y, b->x and b->dx afresh in each
- * call and keeps none of them: the runtime may point them elsewhere between
- * calls (an output straight into the solver's derivative vector, say).
- * So output() writes every element of every output and never reads what
- * y held before: y may point into the solver's dx, which holds whatever
- * the solver left there, not the block's last output.
+ * A block type is a static description (ports, parameters, state counts,
+ * direct feedthrough, hints) plus a handful of functions. The runtime owns
+ * every buffer: it parses the parameters, resolves port widths, wires each
+ * input to its driver's output buffer and hands the block slices of the
+ * state, state-derivative and sampled-state vectors. While the solver
+ * runs, a block only reads its inputs, parameters and states and writes
+ * its outputs, derivatives or sampled states; it allocates nothing. It
+ * reads b->u, b->y, b->x, b->dx and b->z afresh in each call and keeps
+ * none of them: the runtime may point them elsewhere between calls (an
+ * output straight into the solver's derivative vector, say). So output()
+ * writes every element of every output and never reads what y held
+ * before: y may point into the solver's dx, which holds whatever the
+ * solver left there, not the block's last output.
  *
  * Life of a block instance:
  *   setup(b)          shapes from parameters: number of inputs (variadic
- *                     types), port widths, number of states, feedthrough.
+ *                     types), port widths, number of states (b->nx) and
+ *                     of sampled states (b->nz), feedthrough, and the
+ *                     sample time (b->sample_period, b->sample_offset).
  *   init(b, x0)       widths are all known: validate, prepare work data,
- *                     write the initial state into x0[0 .. nx-1].
- *   output(b, t)      y = g(t, x, u)           (every evaluation)
+ *                     write the initial state into x0[0 .. nx-1] and the
+ *                     initial sampled state into b->z[0 .. nz-1].
+ *   output(b, t)      y = g(t, x, z, u)        (every evaluation; for a
+ *                                               sampled block see below)
  *   derivative(b, t)  dx = f(t, x, u)          (blocks with states)
+ *   update(b, t)      z = h(t, z, u)           (sampled blocks, at hits)
  *   next_event(b, t)  the next time > t at which this block is
  *                     discontinuous; the solver stops there and restarts.
  *   release(b)        frees what init made.
  *
- * A block type lives in blocks/<Name>.c as `const fdc_block_type
+ * Status. output, derivative and update return an fdc_block_status:
+ *   FDC_BLOCK_OK     all is well.
+ *   FDC_BLOCK_RETRY  a value is outside the block's valid domain (a
+ *                    non-positive temperature, a zero airspeed): inside
+ *                    the solver's right-hand side the solver is asked to
+ *                    retry with a smaller step (SUNDIALS' recoverable
+ *                    error); if the run fails in the end, its message
+ *                    names the block and the reason. Anywhere else
+ *                    (initial outputs, output rows, trim, linearisation,
+ *                    sample hits) a retry is a failure.
+ *   FDC_BLOCK_FAIL   stop: the message is shown located at the block's
+ *                    element and the run ends as a failed simulation.
+ * The reason goes in b->message: `return fdc_block_retry(b, "...")` or
+ * `return fdc_block_fail(b, "...")` set it and return the status.
+ *
+ * Sampled (discrete) states. A block whose setup sets b->sample_period > 0
+ * is sampled, with hits at t_k = sample_offset + k * sample_period
+ * (k = 0, 1, ...; those at or after the start). The runtime
+ *   - calls its output() once at the start, to give y a first value, and
+ *     then only at its hits, holding y in between (nothing else writes
+ *     its output buffer: a sampled block's output is never aliased);
+ *   - at a hit t_k, once every output at t_k is computed (in evaluation
+ *     order, continuous blocks and the sampled blocks hit at t_k), calls
+ *     update() of the blocks hit at t_k in evaluation order, which write
+ *     z from z and u(t_k);
+ *   - makes every hit an event: the solver stops exactly at t_k and
+ *     restarts there, as for next_event.
+ * An output row at a hit time shows the values after the hit's outputs
+ * (Simulink's convention): a zero-order hold shows u(t_k) at t_k, a unit
+ * delay u(t_{k-1}). A sampled block declares direct feedthrough as any
+ * block does: a unit delay's input is not direct (its output is z), so
+ * it breaks algebraic loops. The type's ndiscrete is the fixed count of
+ * sampled states (setup may change b->nz); b->z is the runtime's storage.
+ *
+ * Hints. The flags FDC_OUTPUT_IS_PARAMETER, FDC_OUTPUT_IS_INPUTS,
+ * FDC_STATES_ARE_OUTPUT, FDC_DERIVATIVE_IS_INPUT and b->output_is_input
+ * are promises a block makes about what its functions compute. The
+ * runtime may use them to skip a call or share a buffer, or ignore them
+ * (a reference plan runs every block and gives every signal its own
+ * buffer): the functions must compute the same thing either way.
+ *
+ * Tables. Port and parameter tables are written with index enums and
+ * designated initializers, and their counts with FDC_COUNT:
+ *   enum { IN_X, IN_U };
+ *   static const fdc_port_spec inputs[] = {
+ *       [IN_X] = {.name = "x", .width = 12, .direct = 1, .doc = "..."},
+ *       [IN_U] = {.name = "u", .width = 2, .direct = 1, .doc = "..."},
+ *   };
+ *   ... .inputs = inputs, .ninputs = FDC_COUNT(inputs), ...
+ * and the code reads b->u[IN_X], b->p[P_K], never a bare index.
+ *
+ * A generic block type lives in blocks/core/<Name>.c, one of FDC's
+ * aircraft blocks in blocks/fdc/<Name>.c, as `const fdc_block_type
  * fdc_block_<Name>`; the build registers every such file, and the file's
  * leading comment (equations, ports, parameters) is what `fdcrun help
- * <Name>` prints.
+ * <Name>` prints. A program linking libfdc adds its own types with
+ * fdc_register_block_type (fdc/registry.h).
  *
  * Discontinuous sources (Step, Pulse, ...) choose their branch from
  * *b->t_segment, the start time of the current integration segment, not
@@ -53,6 +113,16 @@ extern "C" {
 #define FDC_SAME_AS_INPUT(k)       (-100 - (k))
 #define FDC_IS_SAME_AS_INPUT(w)    ((w) <= -100)
 #define FDC_SAME_AS_INPUT_INDEX(w) (-100 - (w))
+
+/* The number of entries of a table: a port or parameter count. */
+#define FDC_COUNT(a) ((int)(sizeof(a) / sizeof((a)[0])))
+
+/* What output, derivative and update return (see the top comment). */
+typedef enum fdc_block_status {
+  FDC_BLOCK_OK = 0,
+  FDC_BLOCK_RETRY = 1,
+  FDC_BLOCK_FAIL = -1
+} fdc_block_status;
 
 /* Parameter shape: any number of rows or columns. */
 #define FDC_ANY_SIZE (-1)
@@ -114,18 +184,30 @@ struct fdc_block {
   const double *x;                /* nx states */
   double *dx;                     /* nx derivatives */
 
+  int nz;    /* sampled states (set from the type's ndiscrete; setup may
+                change it) */
+  double *z; /* nz sampled states: the runtime's storage, written by init
+                (the initial values) and update */
+  /* Set by setup for a sampled block: hits at sample_offset + k *
+     sample_period; a period of 0 means the block is not sampled. */
+  double sample_period, sample_offset;
+
   const fdc_value *p; /* parameters, in the order of type->params */
   void *work;         /* block-owned data made by init */
-  /* init may set this when, for these parameters, output 0 is input 0
-     unchanged (an xfix that fixes nothing): the runtime may then point the
-     output at the input's values and skip output(). */
+  /* A hint (see the top comment): init may set this when, for these
+     parameters, output 0 is input 0 unchanged (an xfix that fixes
+     nothing): the runtime may then point the output at the input's values
+     and skip output(). */
   int output_is_input;
   const double *t_segment; /* start of the current integration segment */
 
-  char message[256]; /* set by fdc_block_fail */
+  char message[256]; /* set by fdc_block_fail and fdc_block_retry */
 };
 
-/* Flags in fdc_block_type.flags */
+/* Flags in fdc_block_type.flags. FDC_STATES_ARE_OUTPUT,
+   FDC_OUTPUT_IS_PARAMETER, FDC_OUTPUT_IS_INPUTS and FDC_DERIVATIVE_IS_INPUT
+   are hints: the runtime may use or ignore them, so the block's functions
+   compute the same values as the shortcut would. */
 enum {
   /* The type has one input spec used as a pattern: setup sets nin and the
      ports are named <spec name>1 .. <spec name>N. */
@@ -144,7 +226,13 @@ enum {
   FDC_OUTPUT_IS_INPUTS = 1u << 4,
   /* The derivatives are input 0, unchanged (an integrator): the runtime
      may copy them itself and skip derivative(). */
-  FDC_DERIVATIVE_IS_INPUT = 1u << 5
+  FDC_DERIVATIVE_IS_INPUT = 1u << 5,
+  /* setup may make the block sampled (a Ts parameter) even when the
+     type's ndiscrete is 0: the type has an update function. */
+  FDC_MAY_SAMPLE = 1u << 6,
+  /* setup may give the block states even when the type's nstates is 0:
+     the type has a derivative function. */
+  FDC_MAY_HAVE_STATES = 1u << 7
 };
 
 struct fdc_block_type {
@@ -157,15 +245,17 @@ struct fdc_block_type {
   int noutputs;
   const fdc_param_spec *params;
   int nparams;
-  int nstates; /* fixed state count; setup may change b->nx */
+  int nstates;   /* fixed state count; setup may change b->nx */
+  int ndiscrete; /* fixed sampled-state count; setup may change b->nz */
   unsigned flags;
 
-  int (*setup)(fdc_block *b);                         /* optional */
-  int (*init)(fdc_block *b, double *x0);              /* optional */
-  void (*output)(fdc_block *b, double t);             /* required */
-  void (*derivative)(fdc_block *b, double t);         /* required when nx > 0 */
-  double (*next_event)(const fdc_block *b, double t); /* optional */
-  void (*release)(fdc_block *b);                      /* optional */
+  int (*setup)(fdc_block *b);                             /* optional */
+  int (*init)(fdc_block *b, double *x0);                  /* optional */
+  fdc_block_status (*output)(fdc_block *b, double t);     /* required */
+  fdc_block_status (*derivative)(fdc_block *b, double t); /* when nx > 0 */
+  fdc_block_status (*update)(fdc_block *b, double t);     /* when sampled */
+  double (*next_event)(const fdc_block *b, double t);     /* optional */
+  void (*release)(fdc_block *b);                          /* optional */
 };
 
 /*
@@ -174,6 +264,17 @@ struct fdc_block_type {
  *   return fdc_block_fail(b, "K must be square, got %dx%d", r, c);
  */
 int fdc_block_fail(fdc_block *b, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/*
+ * Records why output, derivative or update found a value outside the
+ * block's domain and returns FDC_BLOCK_RETRY:
+ *   if (T <= 0) return fdc_block_retry(b, "temperature %g K at H = %g m", T, H);
+ */
+int fdc_block_retry(fdc_block *b, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 2, 3)))
 #endif

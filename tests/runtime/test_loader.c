@@ -342,14 +342,19 @@ static void test_blocks_lists_every_type(void **state) {
 }
 
 /*
- * The leading comment of blocks/<name>.c without its comment markup:
+ * The leading comment of blocks/core/<name>.c or blocks/fdc/<name>.c
+ * without its comment markup:
  * "/" "*" and "*" "/" removed, and from every line the indentation, one
  * '*' and one space after it. Blank lines at either end are dropped.
  */
 static char *leading_comment(const char *name) {
   char path[600];
-  snprintf(path, sizeof path, "blocks/%s.c", name);
+  snprintf(path, sizeof path, "blocks/core/%s.c", name);
   char *src = rt_read_file(path);
+  if (!src) {
+    snprintf(path, sizeof path, "blocks/fdc/%s.c", name);
+    src = rt_read_file(path);
+  }
   assert_non_null(src);
   assert_int_equal(strncmp(src, "/*", 2), 0);
   char *end = strstr(src, "*/");
@@ -736,10 +741,11 @@ static void test_cli_load_applies_init(void **state) {
 static fdc_call hooked[8];
 static int nhooked, output_calls;
 
-static void counted_output(fdc_block *b, double t) {
+static fdc_block_status counted_output(fdc_block *b, double t) {
   output_calls++;
   for (int k = 0; k < nhooked; k++)
-    if (hooked[k].b == b) hooked[k].fn(b, t);
+    if (hooked[k].b == b) return hooked[k].fn(b, t);
+  return FDC_BLOCK_OK;
 }
 
 /* With no outputs asked for, each evaluation of the linearisation runs the
