@@ -1609,7 +1609,10 @@ static int allocate(builder *bd) {
   for (int b = 0; b < m->nblocks; b++) {
     m->blocks[b].x_offset = (int)nx;
     nx += m->blocks[b].b.nx;
-    nz += m->blocks[b].b.nz;
+    fdc_block *blk = &m->blocks[b].b;
+    if (FDC_IS_SAME_AS_INPUT(blk->nz)) /* as wide as an input, now resolved */
+      blk->nz = blk->in_width[FDC_SAME_AS_INPUT_INDEX(blk->nz)];
+    nz += blk->nz;
   }
   if (nsig > 50000000L || nx > 10000000L || nz > 10000000L) {
     fdc_error_at(bd->diag, m->diagram_path, 0,

@@ -96,7 +96,8 @@ int fdc_block_setup(fdc_block *b) {
                           FDC_MAX_BLOCK_STATES);
   if (b->nx > 0 && !t->derivative)
     return fdc_block_fail(b, "block has states but no derivative function");
-  if (b->nz < 0 || b->nz > FDC_MAX_BLOCK_STATES)
+  int nz_follows = FDC_IS_SAME_AS_INPUT(b->nz) && FDC_SAME_AS_INPUT_INDEX(b->nz) < b->nin;
+  if (!nz_follows && (b->nz < 0 || b->nz > FDC_MAX_BLOCK_STATES))
     return fdc_block_fail(b, "%d sampled states asked for; at most %d allowed", b->nz,
                           FDC_MAX_BLOCK_STATES);
   if (!(b->sample_period >= 0 && b->sample_period < INFINITY) ||
@@ -106,7 +107,7 @@ int fdc_block_setup(fdc_block *b) {
                           b->sample_period, b->sample_offset);
   if (b->sample_period > 0 && !t->update)
     return fdc_block_fail(b, "block is sampled but has no update function");
-  if (b->nz > 0 && !(b->sample_period > 0))
+  if (b->nz != 0 && !(b->sample_period > 0))
     return fdc_block_fail(b, "block has sampled states but no sample period");
   char name[64];
   for (int i = 0; i < b->nin; i++) {

@@ -1,6 +1,7 @@
 /*
- * registry.c: lookup in the generated table of block types, and the help
- * text that `fdcrun help TYPE` prints.
+ * registry.c: lookup in the generated table of built-in block types and
+ * in the types a program registered, and the help text that `fdcrun help
+ * TYPE` prints.
  */
 #include "fdc/registry.h"
 
@@ -11,6 +12,10 @@
 #include "registry_table.h"
 #include "suggest.h"
 #include "value.h"
+
+/* The registered types, in the order registered. */
+static const fdc_block_type **registered;
+static int nregistered;
 
 /* The table's entry for name (binary search: the generator sorts by name),
    or NULL. */
@@ -30,38 +35,79 @@ static const fdc_registry_entry *find_entry(const char *name) {
 
 const fdc_block_type *fdc_find_block_type(const char *name) {
   const fdc_registry_entry *e = find_entry(name);
-  return e ? e->type : NULL;
+  if (e) return e->type;
+  for (int i = 0; i < nregistered; i++)
+    if (strcmp(registered[i]->name, name) == 0) return registered[i];
+  return NULL;
+}
+
+static int by_name(const void *a, const void *b) {
+  const fdc_block_type *const *x = a, *const *y = b;
+  return strcmp((*x)->name, (*y)->name);
 }
 
 /* The table pairs each type with its help text, so the list of types alone
-   is made once, on the first call, as large as the table. NULL (and a
-   count of 0) only when that allocation fails. */
+   is made on the first call after a change, as large as the table and the
+   registrations. NULL (and a count of 0) only when that allocation fails. */
+static const fdc_block_type **list;
+static int list_count = -1;
+
 const fdc_block_type *const *fdc_block_types(int *count) {
-  static const fdc_block_type **list;
-  if (!list) {
-    const fdc_block_type **l = malloc(((size_t)fdc_registry_count + 1) * sizeof *l);
+  int n = fdc_registry_count + nregistered;
+  if (list_count != n) {
+    const fdc_block_type **l = malloc(((size_t)n + 1) * sizeof *l);
     if (!l) {
       *count = 0;
       return NULL;
     }
     for (int i = 0; i < fdc_registry_count; i++)
       l[i] = fdc_registry_table[i].type;
+    for (int i = 0; i < nregistered; i++)
+      l[fdc_registry_count + i] = registered[i];
+    qsort(l, (size_t)n, sizeof *l, by_name);
+    free(list);
     list = l;
+    list_count = n;
   }
-  *count = fdc_registry_count;
+  *count = n;
   return list;
+}
+
+int fdc_register_block_type(const fdc_block_type *type, char *err, size_t errlen) {
+  char why[300];
+  if (!type || fdc_check_block_type(type, why, sizeof why) != 0) {
+    snprintf(err, errlen, "block type '%s' refused: %s",
+             type && type->name ? type->name : "?", type ? why : "no type given");
+    return -1;
+  }
+  if (fdc_find_block_type(type->name)) {
+    snprintf(err, errlen, "block type '%s' refused: the name is taken by %s type",
+             type->name, find_entry(type->name) ? "a built-in" : "an earlier registered");
+    return -1;
+  }
+  const fdc_block_type **r = realloc(registered, ((size_t)nregistered + 1) * sizeof *r);
+  if (!r) {
+    snprintf(err, errlen, "block type '%s' refused: out of memory", type->name);
+    return -1;
+  }
+  registered = r;
+  registered[nregistered++] = type;
+  return 0;
 }
 
 static const char *type_name_at(int i, const void *ctx) {
   (void)ctx;
-  return fdc_registry_table[i].type->name;
+  return i < fdc_registry_count ? fdc_registry_table[i].type->name
+                                : registered[i - fdc_registry_count]->name;
 }
 
 const char *fdc_nearest_block_type(const char *name) {
-  return fdc_nearest_name(name, fdc_registry_count, type_name_at, NULL);
+  return fdc_nearest_name(name, fdc_registry_count + nregistered, type_name_at, NULL);
 }
 
-static const char *help_of(const fdc_block_type *type) {
+/* A type's help: its own text, else its built-in file's comment. */
+const char *fdc_block_type_help(const fdc_block_type *type) {
+  if (type->help) return type->help;
   const fdc_registry_entry *e = find_entry(type->name);
   return e && e->type == type ? e->help : "";
 }
@@ -95,7 +141,7 @@ static void print_ports(FILE *f, const char *title, const fdc_port_spec *ports, 
 
 void fdc_print_block_help(const fdc_block_type *type, void *stdio_file) {
   FILE *f = stdio_file;
-  fprintf(f, "%s\n\n", help_of(type));
+  fprintf(f, "%s\n\n", fdc_block_type_help(type));
   print_ports(f, "Inputs", type->inputs, type->ninputs,
               (type->flags & FDC_VARIADIC_INPUTS) != 0, 1);
   print_ports(f, "Outputs", type->outputs, type->noutputs,

@@ -13,4 +13,8 @@ typedef struct fdc_registry_entry {
 extern const fdc_registry_entry fdc_registry_table[];
 extern const int fdc_registry_count;
 
+/* The help text of a type: its own, or its built-in file's comment ("" if
+   neither). */
+const char *fdc_block_type_help(const fdc_block_type *type);
+
 #endif

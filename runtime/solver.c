@@ -32,6 +32,7 @@ typedef struct run {
   int block_failed;  /* a block returned FDC_BLOCK_FAIL (m->failed) */
   int block_retried; /* the last right-hand side met FDC_BLOCK_RETRY */
   double block_t;    /* when */
+  double retry_t;    /* where the last retry restarted */
 } run;
 
 /* A block's status other than OK in the right-hand side: a retry asks
@@ -173,6 +174,41 @@ static int advance(run *r, double tout, double *tret) {
 
 static int restart(run *r, double t) {
   return r->implicit ? ARKStepReset(r->mem, t, r->y) : ERKStepReset(r->mem, t, r->y);
+}
+
+/* Most retries in a row at one time before a block's retry fails the run. */
+enum { MAX_RETRIES = 20 };
+
+/*
+ * ERKStep (SUNDIALS 6.4) gives up on any nonzero return of the right-hand
+ * side, a positive one too; a block's retry is honoured here instead: the
+ * integration restarts at the last accepted step t (where ARKODE left y)
+ * with a quarter of the step it tried, at most MAX_RETRIES times in a row
+ * at one t. 1 when it restarted, 0 when no smaller step is to be had.
+ */
+static int retry_smaller(run *r, double t, double fixed_step, int *left) {
+  if (t > r->retry_t) *left = MAX_RETRIES; /* progress since the last retry */
+  r->retry_t = t;
+  if (fixed_step > 0 || (*left)-- <= 0) return 0;
+  double h = 0;
+  if (r->implicit)
+    ARKStepGetCurrentStep(r->mem, &h);
+  else
+    ERKStepGetCurrentStep(r->mem, &h);
+  if (!(h > 0) || restart(r, t) != 0) return 0;
+  int rc = r->implicit ? ARKStepSetInitStep(r->mem, 0.25 * h)
+                       : ERKStepSetInitStep(r->mem, 0.25 * h);
+  r->block_retried = 0;
+  return rc == 0;
+}
+
+/* After a retry's restart has gone well: later restarts (events) estimate
+   their first step again. */
+static void unforce_step(run *r) {
+  if (r->implicit)
+    ARKStepSetInitStep(r->mem, 0.0);
+  else
+    ERKStepSetInitStep(r->mem, 0.0);
 }
 
 static void counters(run *r, fdc_run_result *res) {
@@ -324,6 +360,7 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
   memset(&r, 0, sizeof r);
   r.m = m;
   r.interrupt = interrupt;
+  r.retry_t = -INFINITY;
   /* The implicit method's Newton matrix is dense, nx^2 doubles: a diagram
      with 10^5 states would ask for 80 GB. */
   if (x->method == FDC_METHOD_IMPLICIT && m->nx > FDC_MAX_DENSE_STATES) {
@@ -343,6 +380,7 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
   }
   double t = x->start;
   long k_out = 1;
+  int retries_left = MAX_RETRIES;
   double next_event = fdc_model_next_event(m, t);
   /* Output times are start + k dt, computed by product so they do not drift. */
   for (;;) {
@@ -355,6 +393,15 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
     double tret = t;
     int flag = advance(&r, target, &tret);
     double *y = N_VGetArrayPointer(r.y);
+    if (flag < 0 && r.block_retried && !r.block_failed && !(interrupt && *interrupt) &&
+        retry_smaller(&r, tret, x->step, &retries_left)) {
+      t = tret;
+      continue;
+    }
+    if (flag >= 0 && retries_left < MAX_RETRIES) {
+      retries_left = MAX_RETRIES;
+      unforce_step(&r);
+    }
     if (flag < 0) {
       counters(&r, res);
       if (interrupt && *interrupt) {

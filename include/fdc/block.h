@@ -185,7 +185,8 @@ struct fdc_block {
   double *dx;                     /* nx derivatives */
 
   int nz;    /* sampled states (set from the type's ndiscrete; setup may
-                change it) */
+                change it, or set FDC_SAME_AS_INPUT(k): as many as input
+                k's resolved width) */
   double *z; /* nz sampled states: the runtime's storage, written by init
                 (the initial values) and update */
   /* Set by setup for a sampled block: hits at sample_offset + k *
@@ -238,6 +239,9 @@ enum {
 struct fdc_block_type {
   const char *name;    /* as written in a diagram's type attribute */
   const char *summary; /* one line for `fdcrun blocks` */
+  /* The description `fdcrun help` prints (equations, ports, parameters).
+     A built-in type leaves it NULL: its file's leading comment is used. */
+  const char *help;
 
   const fdc_port_spec *inputs;
   int ninputs;

@@ -97,6 +97,9 @@ int tb_try_start(fdc_test_block *tb, char *err, size_t errlen) {
     tb->out[i] = calloc((size_t)b->out_width[i], sizeof(double));
     b->y[i] = tb->out[i];
   }
+  if (FDC_IS_SAME_AS_INPUT(b->nz)) b->nz = b->in_width[FDC_SAME_AS_INPUT_INDEX(b->nz)];
+  tb->z = calloc((size_t)b->nz + 1, sizeof(double));
+  b->z = tb->z;
   tb->x = calloc((size_t)b->nx + 1, sizeof(double));
   tb->dx = calloc((size_t)b->nx + 1, sizeof(double));
   b->x = tb->x;
@@ -125,15 +128,23 @@ const double *tb_out(fdc_test_block *tb, int output) {
 }
 
 double *tb_x(fdc_test_block *tb) { return tb->x; }
+double *tb_z(fdc_test_block *tb) { return tb->z; }
 const double *tb_dx(fdc_test_block *tb) { return tb->dx; }
 
 void tb_segment(fdc_test_block *tb, double t_segment) { tb->t_segment = t_segment; }
 
-void tb_output(fdc_test_block *tb, double t) { tb->b.type->output(&tb->b, t); }
+fdc_block_status tb_output(fdc_test_block *tb, double t) {
+  return tb->b.type->output(&tb->b, t);
+}
 
-void tb_derivative(fdc_test_block *tb, double t) {
+fdc_block_status tb_derivative(fdc_test_block *tb, double t) {
   if (!tb->b.type->derivative) fail_msg("block has no derivative function");
-  tb->b.type->derivative(&tb->b, t);
+  return tb->b.type->derivative(&tb->b, t);
+}
+
+fdc_block_status tb_update(fdc_test_block *tb, double t) {
+  if (!tb->b.type->update) fail_msg("block has no update function");
+  return tb->b.type->update(&tb->b, t);
 }
 
 double tb_next_event(fdc_test_block *tb, double t) {
@@ -154,6 +165,7 @@ void tb_free(fdc_test_block *tb) {
   }
   free(tb->x);
   free(tb->dx);
+  free(tb->z);
   free(tb);
 }
 

@@ -31,6 +31,7 @@ typedef struct fdc_test_block {
   double *out[FDC_MAX_PORTS];
   double *x;
   double *dx;
+  double *z;
   double t_segment;
   int set_up;
   int started;
@@ -58,13 +59,16 @@ void tb_start(fdc_test_block *tb);
 double *tb_in(fdc_test_block *tb, int input);
 const double *tb_out(fdc_test_block *tb, int output);
 double *tb_x(fdc_test_block *tb); /* the states, initialised by init */
+double *tb_z(fdc_test_block *tb); /* the sampled states, initialised by init */
 const double *tb_dx(fdc_test_block *tb);
 
 /* Sets the segment start time that discontinuous blocks look at. */
 void tb_segment(fdc_test_block *tb, double t_segment);
 
-void tb_output(fdc_test_block *tb, double t);
-void tb_derivative(fdc_test_block *tb, double t);
+/* The block's functions; each returns what the block's function did. */
+fdc_block_status tb_output(fdc_test_block *tb, double t);
+fdc_block_status tb_derivative(fdc_test_block *tb, double t);
+fdc_block_status tb_update(fdc_test_block *tb, double t);
 double tb_next_event(fdc_test_block *tb, double t);
 
 void tb_free(fdc_test_block *tb);
