@@ -1988,6 +1988,19 @@ static int read_stops(builder *bd, const xmlNode *top) {
 
 /* ---- entry ----------------------------------------------------------------- */
 
+/* The sampled blocks' first outputs at the start, so that what reads the
+   built model (trim, lin) sees them held; a run starts them again. */
+static int first_samples(builder *bd) {
+  fdc_model *m = bd->m;
+  if (m->nsampled == 0 || fdc_model_start_samples(m, m->exp.start, m->x0) == FDC_BLOCK_OK)
+    return 0;
+  const fdc_model_block *mb = (const fdc_model_block *)m->failed; /* b comes first */
+  fdc_error_at(bd->diag, mb->file, mb->line, "block '%s' (%s): at the start: %s",
+               mb->path, mb->b.type->name,
+               mb->b.message[0] ? mb->b.message : "refused to start");
+  return -1;
+}
+
 static void free_builder(builder *bd) {
   for (int s = 0; s < bd->nscopes; s++) {
     scope *sc = &bd->scopes[s];
@@ -2060,6 +2073,7 @@ fdc_model *fdc_build(const fdc_loader *l, const fdc_build_options *opt, fdc_diag
   if (rc == 0) rc = read_experiment(bd, l->top);
   if (rc == 0) rc = read_log(bd, l->top);
   if (rc == 0) rc = read_stops(bd, l->top);
+  if (rc == 0) rc = first_samples(bd);
   free_builder(bd);
   if (rc != 0 || diag->errors) {
     fdc_model_free(m);

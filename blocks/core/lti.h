@@ -10,6 +10,23 @@
 
 #include "fdc/block.h"
 
+/* The matrices' entries in a block's fdc_param_spec table. */
+#define LTI_MATRIX_PARAM_SPEC(id, what)                                                  \
+  {                                                                                      \
+    .name = id, .kind = FDC_NUMBER, .rows = FDC_ANY_SIZE, .cols = FDC_ANY_SIZE,          \
+    .unit = "", .doc = what                                                              \
+  }
+#define LTI_D_PARAM_SPEC                                                                 \
+  {                                                                                      \
+    .name = "D", .kind = FDC_NUMBER, .rows = FDC_ANY_SIZE, .cols = FDC_ANY_SIZE,         \
+    .default_value = "0", .unit = "", .doc = "feedthrough matrix, p x m"                 \
+  }
+#define LTI_X0_PARAM_SPEC                                                                \
+  {                                                                                      \
+    .name = "x0", .kind = FDC_NUMBER, .rows = 1, .cols = FDC_ANY_SIZE,                   \
+    .default_value = "0", .unit = "", .doc = "initial state, n values"                   \
+  }
+
 /* The parameter indices of the five matrices in a block's table. */
 typedef struct lti_params {
   int A, B, C, D, x0;

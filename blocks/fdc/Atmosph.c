@@ -119,6 +119,11 @@ static fdc_block_status output(fdc_block *b, double t) {
   const double Re = par(b, P_REARTH);
   double *y = b->y[OUT_YATM];
   const double T = T0 + lambda * H;
+  /* Outside the formulas' domain (far above the troposphere, or below
+     the Earth's centre) the powers below are not numbers. */
+  if (!(T > 0))
+    return fdc_block_retry(b, "temperature %g K at H = %g m: not positive", T, H);
+  if (!(Re + H > 0)) return fdc_block_retry(b, "H = %g m is below the Earth's centre", H);
   const double ratio = Re / (Re + H);
   const double g = par(b, P_G0) * ratio * ratio;
   const double ps = par(b, P_P0) * pow(T / T0, -g / (lambda * R));

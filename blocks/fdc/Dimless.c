@@ -54,6 +54,8 @@ static fdc_block_status output(fdc_block *b, double t) {
   (void)t;
   const double *x = b->u[IN_X];
   const double *gm1 = b->p[P_GM1].v;
+  if (x[X_V] == 0)
+    return fdc_block_retry(b, "airspeed V is 0: the rates divided by V are undefined");
   const double half_span_over_V = gm1[GM1_B] / (2 * x[X_V]);
   double *y = b->y[OUT_YDL];
   y[0] = x[X_P] * half_span_over_V;

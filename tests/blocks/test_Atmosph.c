@@ -83,6 +83,21 @@ static void test_tropopause_with_constant_g(void **state) {
   tb_free(tb);
 }
 
+/* T = 288.15 - 0.0065 H is 0 at H = 44330.77 m (hand): above it the
+   formulas have no value, and the block asks for a retry. */
+static void test_no_temperature_is_a_retry(void **state) {
+  (void)state;
+  fdc_test_block *tb = tb_new("Atmosph", NULL);
+  tb_start(tb);
+  tb_in(tb, 0)[11] = 44400.0; /* H */
+  assert_int_equal(tb_output(tb, 0.0), FDC_BLOCK_RETRY);
+  assert_non_null(strstr(tb->b.message, "K at H = 44400 m: not positive"));
+  tb_in(tb, 0)[11] = 44300.0; /* T = 0.2 K: still a number */
+  assert_int_equal(tb_output(tb, 0.0), FDC_BLOCK_OK);
+  assert_near(tb_out(tb, 0)[2], 0.2, 1e-9);
+  tb_free(tb);
+}
+
 static void test_parameters_used(void **state) {
   (void)state;
   /* closed form: H = Rearth halves the distance ratio, g = g0/4 */
@@ -130,6 +145,7 @@ int main(void) {
       cmocka_unit_test(test_1500_m),
       cmocka_unit_test(test_tropopause_with_constant_g),
       cmocka_unit_test(test_parameters_used),
+      cmocka_unit_test(test_no_temperature_is_a_retry),
       cmocka_unit_test(test_bad_parameters),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

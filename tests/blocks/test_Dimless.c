@@ -34,6 +34,17 @@ static void test_manoeuvre(void **state) {
   tb_free(tb);
 }
 
+/* V = 0 is outside the block's domain: a retry, not a division by zero. */
+static void test_zero_airspeed_is_a_retry(void **state) {
+  (void)state;
+  fdc_test_block *tb = tb_new("Dimless", beaver);
+  tb_start(tb);
+  memset(tb_in(tb, 0), 0, 12 * sizeof(double));
+  assert_int_equal(tb_output(tb, 0.0), FDC_BLOCK_RETRY);
+  assert_non_null(strstr(tb->b.message, "airspeed V is 0"));
+  tb_free(tb);
+}
+
 static void test_closed_form(void **state) {
   (void)state;
   /* cbar = 1, b = 2, V = 10, p = q = r = 1: b/2V = 0.1, cbar/V = 0.1 (not
@@ -76,6 +87,7 @@ int main(void) {
       cmocka_unit_test(test_ports),
       cmocka_unit_test(test_manoeuvre),
       cmocka_unit_test(test_closed_form),
+      cmocka_unit_test(test_zero_airspeed_is_a_retry),
       cmocka_unit_test(test_bad_parameters),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
