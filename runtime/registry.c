@@ -178,7 +178,8 @@ void fdc_print_block_help(const fdc_block_type *type, void *stdio_file) {
   else
     fprintf(f, "none\n");
   if (type->ndiscrete > 0)
-    fprintf(f, "Sampled: %d sampled states, updated at each sample hit\n", type->ndiscrete);
+    fprintf(f, "Sampled: %d sampled states, updated at each sample hit\n",
+            type->ndiscrete);
   else if (type->update)
     fprintf(f, "Sampled: at each sample hit (sampled states set by parameters)\n");
 }
