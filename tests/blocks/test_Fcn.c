@@ -87,14 +87,14 @@ static void test_feedthrough(void **state) {
   tb_free(tb);
 }
 
-/* A result that is not finite leaves a message naming it. */
+/* A result that is not finite asks for a retry, with a message naming it. */
 static void test_not_finite(void **state) {
   (void)state;
   fdc_test_block *tb =
       tb_new("Fcn", (const char *[]){"inputs", "x", "y", "r = 1/x; s = sqrt(x)", NULL});
   tb_start(tb);
   tb_in(tb, 0)[0] = 0.0;
-  tb_output(tb, 1.5);
+  assert_int_equal(tb_output(tb, 1.5), FDC_BLOCK_RETRY);
   assert_true(isinf(tb_out(tb, 0)[0]));
   if (!strstr(tb->b.message, "result 'r' (expression 1, '1/x') is inf at t = 1.5"))
     fail_msg("message '%s'", tb->b.message);
