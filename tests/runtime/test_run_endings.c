@@ -55,6 +55,45 @@ static void test_solver_failure_keeps_the_rows(void **state) {
 }
 
 /*
+ * An expression that leaves its domain: sqrt(x) of x = 1 - t is NaN from
+ * t = 1 on. The Fcn asks for a retry; no step gets past t = 1, so the run
+ * fails there, exit 4, its message located at the Fcn's element and naming
+ * the result and the expression, every row before kept.
+ */
+static void test_expression_out_of_domain(void **state) {
+  (void)state;
+  char dir[256], diagram[512], csv[512];
+  rt_tmpdir("fcn_nan", dir, sizeof dir);
+  hs_write(
+      dir, "d.xml",
+      "<diagram name=\"sqrt of a falling state\">\n"
+      "  <experiment stop=\"3\" dt-out=\"0.05\"/>\n"
+      "  <block type=\"Constant\" name=\"rate\"><param "
+      "name=\"value\">-1</param></block>\n"
+      "  <block type=\"Integrator\" name=\"i\"><param name=\"x0\">1</param></block>\n"
+      "  <block type=\"Fcn\" name=\"f\"><param name=\"inputs\">x</param>"
+      "<param name=\"y\">s = sqrt(x)</param></block>\n"
+      "  <block type=\"Integrator\" name=\"j\"/>\n"
+      "  <connect from=\"rate.y\" to=\"i.u\"/>\n"
+      "  <connect from=\"i.y\" to=\"f.u1\"/>\n"
+      "  <connect from=\"f.y1\" to=\"j.u\"/>\n"
+      "</diagram>\n");
+  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
+  snprintf(csv, sizeof csv, "%s/out.csv", dir);
+  hs_run r = hs_fdcrun((const char *[]){diagram, "-o", csv, NULL}, 0);
+  assert_int_equal(r.status, 4);
+  assert_non_null(strstr(r.err, "d.xml:5: error: simulation failed at t = "));
+  assert_non_null(
+      strstr(r.err, "block 'f' (Fcn): result 's' (expression 1, 'sqrt(x)') is"));
+  double kept = time_in(r.err, "output kept up to t = ");
+  assert_true(kept <= 1.0 + 1e-12 && kept > 0.9);
+  double t_last = NAN, x_last = NAN;
+  long rows = hs_check_csv(csv, 1, &t_last, &x_last);
+  assert_int_equal(rows, (long)(kept / 0.05 + 0.5) + 1);
+  rt_rm_rf(dir);
+}
+
+/*
  * H' = -2 from H = 10: H crosses 0 at t = 5 exactly. alpha'' = 0.2 from
  * rest: alpha = 0.1 t^2 reaches 0.4 at t = 2 exactly. Neither time is an
  * output time (dt-out 0.3), so only root finding lands on it.
@@ -211,6 +250,7 @@ static void test_full_disk(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_solver_failure_keeps_the_rows),
+      cmocka_unit_test(test_expression_out_of_domain),
       cmocka_unit_test(test_stop_below_found_exactly),
       cmocka_unit_test(test_stop_above_with_exit_code),
       cmocka_unit_test(test_interrupt_keeps_the_rows),
