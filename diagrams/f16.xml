@@ -17,8 +17,11 @@
 
   The controls are the Constant u: u.y.thtl (0..1), u.y.el, u.y.ail,
   u.y.rdr (deg). Mass and inertia are the book's rounded 2nd-edition set
-  (GM1, GM2: the one its published numbers come from); the physical set is
-  ref="f16data.GM1_physical" and ref="f16data.GM2_physical" below.
+  (GM1, GM2: the one its published numbers come from). The physical
+  inertias are one option away: (set f16.GM2=0) makes pqrdot work its
+  coefficients out from Jx Jy Jz Jxz; the whole physical set, mass
+  included, is ref="f16data.GM1_physical" and ref="f16data.GM2_physical"
+  below.
 -->
 <diagram name="F-16 (Stevens and Lewis), level trim at 502 ft/s, sea level, xcg 0.35">
   <include lib="f16.xml"/>

@@ -103,6 +103,21 @@ static void test_check_case_physical_constants(void **state) {
   fdc_model_free(m);
 }
 
+/* One option away: GM2 = 0 works the coefficients out from the exact
+   inertias, the rounded mass kept. The data sheet's figures for that
+   choice: VTdot, alphadot, betadot within 1e-7, Pdot, Qdot, Rdot 2e-4. */
+static void test_check_case_exact_inertia_one_option(void **state) {
+  (void)state;
+  double dx[NX];
+  const char *const sets[] = {"f16.xcg", "0.4", "f16.GM2", "0", NULL};
+  fdc_model *m = at_check_case(sets, dx);
+  for (int i = 0; i < 3; i++)
+    assert_rel(dx[i], published[i], 1e-6);
+  for (int i = 6; i < 9; i++)
+    assert_rel(dx[i], published[i], 3e-4);
+  fdc_model_free(m);
+}
+
 /* The subsystems' intermediate values at the check case (f16-model.md 3.1). */
 static void test_check_case_intermediate_values(void **state) {
   (void)state;
@@ -378,6 +393,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_check_case_rounded_constants),
       cmocka_unit_test(test_check_case_physical_constants),
+      cmocka_unit_test(test_check_case_exact_inertia_one_option),
       cmocka_unit_test(test_check_case_intermediate_values),
       cmocka_unit_test(test_engine_lag_step_response),
       cmocka_unit_test(test_engine_lag_large_gap),
