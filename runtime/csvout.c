@@ -109,7 +109,7 @@ static void write_pending(fdc_csv *c) {
 
 int fdc_csv_row(void *ctx, const fdc_model *m, double t) {
   fdc_csv *c = ctx;
-  if (c->err) return c->err != 0;
+  if (c->err) return 1; /* the sink failed before: no more rows */
   /* A row is built whole in the pending buffer (fdc_csv_begin made room
      for the widest), so a failed write never leaves half a row that a
      reader would take as data. */

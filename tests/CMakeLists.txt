@@ -41,3 +41,12 @@ if(FDC_CLANG_FORMAT)
     COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${FDC_CLANG_FORMAT}
             -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/tools/check_format.cmake)
 endif()
+
+# Static analysis: cppcheck over runtime/ and blocks/ with no finding but
+# the commented ones in .ci/cppcheck-suppressions.txt (tools/cppcheck.sh;
+# tools/install-deps.sh installs cppcheck; without it the check is not
+# registered).
+find_program(FDC_CPPCHECK cppcheck)
+if(FDC_CPPCHECK)
+  add_test(NAME style/cppcheck COMMAND ${PROJECT_SOURCE_DIR}/tools/cppcheck.sh)
+endif()

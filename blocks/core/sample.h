@@ -24,7 +24,9 @@
 /* Sets the block's sample period and offset from its parameters ts and
    offset: 0, or -1 with the message set. */
 static inline int sample_time_read(fdc_block *b, int ts, int offset) {
-  double period = b->p[ts].v[0], first = b->p[offset].v[0];
+  const fdc_value *pv = &b->p[ts], *ov = &b->p[offset];
+  double period = pv->v[0];
+  double first = ov->v[0];
   if (!(period > 0) || !isfinite(period))
     return fdc_block_fail(b, "parameter 'Ts' is %g; the sample period must be positive",
                           period);
