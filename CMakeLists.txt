@@ -24,6 +24,7 @@ pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 pkg_check_modules(GRAPHVIZ REQUIRED IMPORTED_TARGET libgvc libcgraph)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 
 set(FDC_WARNINGS -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
                  -Wno-unused-parameter)
@@ -36,8 +37,10 @@ if(FDC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The block registry: every blocks/<Name>.c, its leading comment as help.
-file(GLOB FDC_BLOCK_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/blocks/*.c)
+# The block registry: every blocks/core/<Name>.c (generic blocks) and
+# blocks/fdc/<Name>.c (FDC's aircraft blocks), its leading comment as help.
+file(GLOB FDC_BLOCK_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/blocks/core/*.c
+     ${PROJECT_SOURCE_DIR}/blocks/fdc/*.c)
 set(FDC_REGISTRY_C ${PROJECT_BINARY_DIR}/generated/registry_generated.c)
 string(REPLACE ";" "|" FDC_BLOCK_SOURCE_LIST "${FDC_BLOCK_SOURCES}")
 add_custom_command(
@@ -80,7 +83,7 @@ set(FDC_LIBRARY_DEFINITIONS FDC_VERSION="${PROJECT_VERSION}"
   FDC_LIB_FROM_LIBDIR="${FDC_LIB_FROM_LIBDIR}" FDC_LIB_FROM_BINDIR="${FDC_LIB_FROM_BINDIR}")
 set(FDC_LIBRARY_DEPENDENCIES PkgConfig::LIBXML2 SUNDIALS::arkode SUNDIALS::kinsol
   SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
-  PkgConfig::LAPACKE PkgConfig::PLPLOT PkgConfig::GRAPHVIZ ${CMAKE_DL_LIBS} m)
+  PkgConfig::LAPACKE PkgConfig::MUPARSER PkgConfig::PLPLOT PkgConfig::GRAPHVIZ ${CMAKE_DL_LIBS} m)
 find_library(FDC_MATIO_LIBRARY matio HINTS ${MATIO_LIBRARY_DIRS} REQUIRED)
 get_filename_component(FDC_MATIO_REAL ${FDC_MATIO_LIBRARY} REALPATH)
 get_filename_component(FDC_MATIO_FILE ${FDC_MATIO_REAL} NAME)
@@ -104,7 +107,8 @@ foreach(lib IN ITEMS fdc fdc_shared)
   endif()
   target_include_directories(${lib}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-    PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${PROJECT_SOURCE_DIR}/blocks)
+    PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${PROJECT_SOURCE_DIR}/blocks/core
+            ${PROJECT_SOURCE_DIR}/blocks/fdc)
   target_compile_options(${lib} PRIVATE ${FDC_WARNINGS})
   target_compile_definitions(${lib} PRIVATE ${FDC_LIBRARY_DEFINITIONS}
     FDC_MATIO_SONAME="${FDC_MATIO_SONAME}")

@@ -77,3 +77,12 @@ endif()
 # installed fdcrun, then moved (tests/install/run.sh).
 add_test(NAME install/prefix
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+
+# Static analysis: cppcheck over runtime/ and blocks/ with no finding but
+# the commented ones in .ci/cppcheck-suppressions.txt (tools/cppcheck.sh;
+# tools/install-deps.sh installs cppcheck; without it the check is not
+# registered).
+find_program(FDC_CPPCHECK cppcheck)
+if(FDC_CPPCHECK)
+  add_test(NAME style/cppcheck COMMAND ${PROJECT_SOURCE_DIR}/tools/cppcheck.sh)
+endif()
