@@ -1,1027 +1,113 @@
 /*
- * build.c: flattening, wiring, widths and ordering (see build.h).
+ * build.c: a netlist into an ordered, allocated model (see build.h).
  *
- * The graph is kept as endpoints: every primitive input and output and
- * every subsystem inport and outport of every instance. A <connect> gives
- * its destination endpoint a source; following sources from a primitive
- * input through any number of subsystem ports ends at the primitive
- * output that drives it. Subsystem ports are aliases only: nothing of
- * them is left when the model runs.
+ * Signals (one per primitive output), widths, the subsystem ports' names
+ * and declared widths, the evaluation order, the state vector, init, and
+ * the experiment, log and stop settings read from the netlist's text.
  */
 #define _POSIX_C_SOURCE 200809L
 #include "build.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "fdc/registry.h"
 #include "instance.h"
 #include "names.h"
 #include "solver.h"
-#include "suggest.h"
 #include "value.h"
 
-#define MAX_DEPTH  64
-#define MAX_BLOCKS 100000
-/* Block and subsystem instances together: nesting multiplies them. */
-#define MAX_INSTANCES MAX_BLOCKS
-/* Parameter text taken in by all instances together (nesting multiplies
-   it too), and the errors after which building stops. */
-#define MAX_PARAM_TEXT (64L * 1024 * 1024)
-#define MAX_ERRORS     50
-
-enum { EP_PRIM_IN, EP_PRIM_OUT, EP_SUB_IN, EP_SUB_OUT };
-
-typedef struct endpoint {
-  int kind;
-  int owner; /* block index (PRIM_*) or scope index (SUB_*) */
-  int port;
-  int src;             /* endpoint that drives this one, or -1 */
-  const xmlNode *via;  /* the <connect> that set src */
-  const xmlNode *decl; /* SUB_*: the <inport>/<outport> element */
-  int width;           /* SUB_*: declared width, or 0 */
-} endpoint;
-
-typedef struct child {
-  char *name;
-  int is_sub;
-  int index; /* block index or scope index */
-  const xmlNode *el;
-} child;
-
-typedef struct sparam {
-  char *name;
-  char *text;           /* NULL when not set */
-  const xmlNode *where; /* element the text came from */
-} sparam;
-
-typedef struct scope {
-  int parent;
-  const xmlNode *def; /* <subsystem> or the top <diagram> */
-  const xmlNode *use; /* the <block> that instances it (NULL at the top) */
-  char *path;         /* "" at the top */
-  sparam *params;
-  int nparams;
-  char **in_names, **out_names;
-  int nin, nout;
-  int in_base, out_base; /* endpoint indices */
-  child *children;
-  int nchildren;
-  fdc_name_index child_ix, in_ix, out_ix, param_ix; /* names -> indices */
-} scope;
+/* Errors after which reading the log and stop settings stops. */
+#define MAX_ERRORS 50
 
 typedef struct builder {
-  const fdc_loader *l;
+  fdc_netlist *nl;
   const fdc_build_options *opt;
   fdc_diag *diag;
   fdc_model *m;
-  int cap_blocks;
-  scope *scopes;
-  int nscopes, cap_scopes;
-  endpoint *eps;
-  int neps, cap_eps;
-  int *in_base, *out_base; /* per block: endpoint indices */
-  int *block_scope;        /* per block: the scope it was made in */
-  int *drv_memo;           /* per endpoint: its primitive driver, once traced */
-  int full;                /* an instance or text limit was hit: stop instancing */
-  int oom;                 /* memory ran out (said once) */
-  long param_text;         /* bytes of parameter text taken in so far */
+  int oom; /* memory ran out (said once) */
 } builder;
 
 static char *join_path(const char *a, const char *b) {
   size_t n = strlen(a) + strlen(b) + 2;
   char *p = malloc(n);
-  if (!p) return NULL;
-  if (*a)
-    snprintf(p, n, "%s.%s", a, b);
-  else
-    snprintf(p, n, "%s", b);
+  if (p) snprintf(p, n, "%s.%s", a, b);
   return p;
 }
 
-static int is_el(const xmlNode *n, const char *name) {
-  return n->type == XML_ELEMENT_NODE && xmlStrcmp(n->name, (const xmlChar *)name) == 0;
-}
+#define ERR(place, ...) fdc_error_at(bd->diag, (place)->file, (place)->line, __VA_ARGS__)
 
-#define ERR(node, ...)                                                                   \
-  fdc_error_at(bd->diag, fdc_node_file(node), fdc_node_line(node), __VA_ARGS__)
+static int stop_building(const builder *bd) { return bd->diag->errors > MAX_ERRORS; }
 
-/* Building stops at a limit or after many errors: a hostile file could
-   otherwise keep it busy (and suggesting names) for hours. */
-static int stop_building(const builder *bd) {
-  return bd->full || bd->diag->errors > MAX_ERRORS;
-}
-
-/* Memory ran out: said once, and building stops as at a limit. -1. */
+/* Memory ran out: said once. -1. */
 static int out_of_memory(builder *bd) {
   if (!bd->oom) fdc_error_at(bd->diag, bd->m->diagram_path, 0, "out of memory");
-  bd->oom = bd->full = 1;
+  bd->oom = 1;
   return -1;
-}
-
-/* Counts the parameter text an instance takes in (each use of a subsystem
-   copies what it holds); -1 past the limit, reported once. */
-static int take_text(builder *bd, const xmlNode *at, const char *text) {
-  bd->param_text += text ? (long)strlen(text) : 0;
-  if (bd->param_text <= MAX_PARAM_TEXT) return 0;
-  if (!bd->full)
-    ERR(at,
-        "the parameter values of all block instances add up to more than %ld MiB of "
-        "text (each use of a subsystem copies its parameters)",
-        MAX_PARAM_TEXT >> 20);
-  bd->full = 1;
-  return -1;
-}
-
-/* ---- growth ------------------------------------------------------------ */
-
-/* Room for element n of an array that grows one element at a time: the
-   size doubles at each power of two, so n additions cost O(n) whatever
-   the allocator does (some, and the sanitizers, copy on every realloc).
-   Only for arrays grown through this alone. */
-static void *room_for(void *p, int n, size_t elem) {
-  if (n > 0 && (n & (n - 1)) != 0) return p;
-  return realloc(p, (size_t)(n ? 2 * n : 1) * elem);
-}
-
-static int new_endpoint(builder *bd, int kind, int owner, int port) {
-  if (bd->neps == bd->cap_eps) {
-    int cap = bd->cap_eps ? 2 * bd->cap_eps : 256;
-    endpoint *e = realloc(bd->eps, (size_t)cap * sizeof *e);
-    if (!e) return out_of_memory(bd);
-    bd->eps = e;
-    bd->cap_eps = cap;
-  }
-  endpoint *e = &bd->eps[bd->neps];
-  memset(e, 0, sizeof *e);
-  e->kind = kind;
-  e->owner = owner;
-  e->port = port;
-  e->src = -1;
-  return bd->neps++;
-}
-
-static int new_block(builder *bd) {
-  fdc_model *m = bd->m;
-  if (m->nblocks >= MAX_BLOCKS) return -1;
-  if (m->nblocks == bd->cap_blocks) {
-    int cap = bd->cap_blocks ? 2 * bd->cap_blocks : 64;
-    fdc_model_block *b = realloc(m->blocks, (size_t)cap * sizeof *b);
-    int *ib = realloc(bd->in_base, (size_t)cap * sizeof *ib);
-    if (ib) bd->in_base = ib;
-    int *ob = realloc(bd->out_base, (size_t)cap * sizeof *ob);
-    if (ob) bd->out_base = ob;
-    int *bs = realloc(bd->block_scope, (size_t)cap * sizeof *bs);
-    if (bs) bd->block_scope = bs;
-    if (!b || !ib || !ob || !bs) {
-      if (b) m->blocks = b;
-      return out_of_memory(bd);
-    }
-    m->blocks = b;
-    bd->cap_blocks = cap;
-  }
-  memset(&m->blocks[m->nblocks], 0, sizeof m->blocks[0]);
-  return m->nblocks++;
-}
-
-/*
- * After an error located in a subsystem's definition: which instance it
- * is, out to the diagram ("in 'beaver.eom', an instance of subsystem
- * EOM"), since one definition may be instanced many times.
- */
-static void note_instances(builder *bd, int s) {
-  for (; s >= 0 && bd->scopes[s].use; s = bd->scopes[s].parent) {
-    const scope *sc = &bd->scopes[s];
-    char *type = fdc_attr(sc->def, "type");
-    fdc_note_at(bd->diag, fdc_node_file(sc->use), fdc_node_line(sc->use),
-                "in '%s', an instance of subsystem %s", sc->path, type ? type : "?");
-    xmlFree(type);
-  }
 }
 
 static void note_block_instances(builder *bd, int b) {
-  note_instances(bd, bd->block_scope[b]);
+  fdc_netlist_note_scope(bd->nl, bd->diag, bd->nl->blocks[b].scope);
 }
 
-static int new_scope(builder *bd) {
-  if (bd->nscopes == bd->cap_scopes) {
-    int cap = bd->cap_scopes ? 2 * bd->cap_scopes : 16;
-    scope *s = realloc(bd->scopes, (size_t)cap * sizeof *s);
-    if (!s) return out_of_memory(bd);
-    bd->scopes = s;
-    bd->cap_scopes = cap;
-  }
-  memset(&bd->scopes[bd->nscopes], 0, sizeof bd->scopes[0]);
-  return bd->nscopes++;
-}
-
-/* ---- parameters -------------------------------------------------------- */
-
-/* The element's text on the heap; NULL after reporting (out of memory). */
-static char *node_text(builder *bd, const xmlNode *n) {
-  xmlChar *c = xmlNodeGetContent((xmlNode *)n);
-  char *s = strdup(c ? (const char *)c : "");
-  xmlFree(c);
-  if (!s) out_of_memory(bd);
-  return s;
-}
-
-static fdc_override *find_override(builder *bd, const char *path, const char *name) {
-  size_t n = strlen(path);
-  for (int i = 0; i < bd->opt->noverrides; i++) {
-    /* key is path.name: compared in place, whatever the lengths. */
-    const char *key = bd->opt->overrides[i].key;
-    if (strncmp(key, path, n) == 0 && key[n] == '.' && strcmp(key + n + 1, name) == 0)
-      return &bd->opt->overrides[i];
-  }
-  return NULL;
-}
-
-/*
- * The text of a ref= as seen from scope s: a parameter of s or an
- * enclosing instance, else a data file entry. *where gets the element the
- * text came from. NULL if nothing of that name is in scope (or, with
- * bd->oom set, out of memory).
- */
-static char *resolve_ref(builder *bd, int s, const char *ref, const xmlNode **where) {
-  if (!strchr(ref, '.')) {
-    for (int k = s; k >= 0; k = bd->scopes[k].parent) {
-      scope *sc = &bd->scopes[k];
-      int i = fdc_name_find(&sc->param_ix, ref);
-      if (i >= 0 && sc->params[i].text) {
-        *where = sc->params[i].where;
-        char *text = strdup(sc->params[i].text);
-        if (!text) out_of_memory(bd);
-        return text;
-      }
-    }
-  }
-  xmlNode *d = fdc_loader_find_data(bd->l, ref);
-  if (!d) return NULL;
-  *where = d;
-  return node_text(bd, d);
-}
-
-typedef struct ref_names {
-  const char **names;
-  int n;
-} ref_names;
-
-static const char *ref_name_at(int i, const void *ctx) {
-  const ref_names *r = ctx;
-  return r->names[i];
-}
-
-/* The name in scope nearest to a ref= that names nothing. */
-static const char *nearest_ref(builder *bd, int s, const char *ref) {
-  int cap = bd->l->ndata;
-  for (int k = s; k >= 0; k = bd->scopes[k].parent)
-    cap += bd->scopes[k].nparams;
-  ref_names r = {malloc(((size_t)cap + 1) * sizeof(char *)), 0};
-  if (!r.names) return NULL;
-  for (int k = s; k >= 0; k = bd->scopes[k].parent)
-    for (int i = 0; i < bd->scopes[k].nparams; i++)
-      r.names[r.n++] = bd->scopes[k].params[i].name;
-  for (int i = 0; i < bd->l->ndata; i++)
-    r.names[r.n++] = bd->l->data[i].name;
-  const char *best = fdc_nearest_name(ref, r.n, ref_name_at, &r);
-  free(r.names);
-  return best;
-}
-
-/* The text a <param> element stands for, in scope s (caller frees); NULL
-   after reporting. */
-static char *param_text(builder *bd, int s, const xmlNode *p, const xmlNode **where) {
-  char *ref = fdc_attr(p, "ref");
-  *where = p;
-  if (!ref) return node_text(bd, p);
-  char *own = node_text(bd, p);
-  if (!own) {
-    xmlFree(ref);
-    return NULL;
-  }
-  int has_text = 0;
-  for (const char *c = own; *c; c++)
-    if (*c != ' ' && *c != '\t' && *c != '\n' && *c != '\r') has_text = 1;
-  free(own);
-  char *name = fdc_attr(p, "name");
-  char *out = NULL;
-  /* Who the parameter belongs to, for the message. */
-  char owner[400] = "";
-  char *bname = p->parent ? fdc_attr(p->parent, "name") : NULL;
-  char *btype = p->parent ? fdc_attr(p->parent, "type") : NULL;
-  if (bname) {
-    char *path = join_path(bd->scopes[s].path, bname);
-    snprintf(owner, sizeof owner, "block '%s': ", path ? path : bname);
-    free(path);
-  } else if (btype) {
-    snprintf(owner, sizeof owner, "subsystem %s: ", btype);
-  }
-  xmlFree(bname);
-  xmlFree(btype);
-  if (has_text) {
-    ERR(p, "%sparameter '%s' has both ref='%s' and a value; give one", owner, name, ref);
-  } else {
-    out = resolve_ref(bd, s, ref, where);
-    if (!out && !bd->oom) {
-      char near[200] = "";
-      const char *best = nearest_ref(bd, s, ref);
-      if (best) snprintf(near, sizeof near, " (did you mean '%s'?)", best);
-      if (bd->scopes[s].use)
-        ERR(p,
-            "%sparameter '%s': ref '%s' names no parameter of subsystem '%s' (or above) "
-            "and "
-            "no data entry%s",
-            owner, name, ref, bd->scopes[s].path, near);
-      else
-        ERR(p, "%sparameter '%s': ref '%s' names no data entry%s", owner, name, ref,
-            near[0] ? near : " (is the <data> file included?)");
-    }
-  }
-  xmlFree(ref);
-  xmlFree(name);
-  return out;
-}
-
-static const char *spec_name_at(int i, const void *ctx) {
-  const fdc_block_type *t = ctx;
-  return t->params[i].name;
-}
-
-/* A file parameter (FDC_FILE): the block gets the checked real path.
-   base_file: the file the text was written in; NULL for --set. */
-static int resolve_file(builder *bd, const xmlNode *at, const char *block,
-                        const char *pname, const char *base_file, fdc_value *v) {
-  if (!v->text || !v->text[0]) return 0;
-  char err[1400];
-  char *real = fdc_loader_file_path(bd->l, base_file, v->text, err, sizeof err);
-  if (!real) {
-    ERR(at, "block '%s': parameter '%s': %s", block, pname, err);
-    return -1;
-  }
-  free((void *)v->text);
-  v->text = real;
-  return 0;
-}
-
-/* ---- instancing -------------------------------------------------------- */
-
-static int instantiate(builder *bd, int s, int depth);
-
-static const char *type_candidate(int i, const void *ctx) {
-  const builder *bd = ctx;
-  int n;
-  const fdc_block_type *const *types = fdc_block_types(&n);
-  if (i < n) return types[i]->name;
-  return bd->l->defs[i - n].name;
-}
-
-static int make_primitive(builder *bd, int s, const xmlNode *el,
-                          const fdc_block_type *type, const char *name) {
-  scope *sc = &bd->scopes[s];
-  int bi = bd->m->nblocks + bd->nscopes < MAX_INSTANCES ? new_block(bd) : -1;
-  if (bi < 0) {
-    if (!bd->oom)
-      ERR(el, "too many blocks (at most %d block and subsystem instances)",
-          MAX_INSTANCES);
-    bd->full = 1;
-    return -1;
-  }
-  fdc_model_block *mb = &bd->m->blocks[bi];
-  bd->block_scope[bi] = s;
-  mb->path = join_path(sc->path, name);
-  mb->file = strdup(fdc_node_file(el));
-  mb->line = fdc_node_line(el);
-  mb->values = calloc((size_t)type->nparams + 1, sizeof *mb->values);
-  unsigned char *given = calloc((size_t)type->nparams + 1, 1);
-  if (!mb->path || !mb->file || !mb->values || !given) {
-    /* The model frees values through the block's type, not set yet. */
-    free(mb->values);
-    mb->values = NULL;
-    free(given);
-    return out_of_memory(bd);
-  }
-  int rc = 0;
-  for (const xmlNode *p = el->children; p; p = p->next) {
-    if (!is_el(p, "param")) continue;
-    char *pname = fdc_attr(p, "name");
-    int k = fdc_param_index(type, pname);
-    if (k < 0) {
-      const char *near = fdc_nearest_name(pname, type->nparams, spec_name_at, type);
-      if (near)
-        ERR(p, "block '%s': %s has no parameter '%s' (did you mean '%s'?)", mb->path,
-            type->name, pname, near);
-      else
-        ERR(p, "block '%s': %s has no parameter '%s'", mb->path, type->name, pname);
-      rc = -1;
-    } else if (given[k]) {
-      ERR(p, "block '%s': parameter '%s' is given twice", mb->path, pname);
-      rc = -1;
-    } else {
-      const xmlNode *where;
-      char *text = param_text(bd, s, p, &where);
-      fdc_override *ov = find_override(bd, mb->path, pname);
-      if (ov) {
-        free(text);
-        text = strdup(ov->value);
-        if (!text) out_of_memory(bd);
-        ov->used = 1;
-        where = p;
-      }
-      char err[300];
-      if (!text || take_text(bd, p, text) != 0) {
-        rc = -1;
-      } else if (fdc_value_parse(text, type->params[k].kind, &mb->values[k], err,
-                                 sizeof err) != 0) {
-        if (ov)
-          ERR(el, "block '%s': --set %s: %s", mb->path, ov->key, err);
-        else if (where != p)
-          ERR(p, "block '%s': parameter '%s' (value from %s:%ld): %s", mb->path, pname,
-              fdc_node_file(where), fdc_node_line(where), err);
-        else
-          ERR(p, "block '%s': parameter '%s': %s", mb->path, pname, err);
-        rc = -1;
-      } else if (type->params[k].kind == FDC_FILE &&
-                 resolve_file(bd, p, mb->path, pname, ov ? NULL : fdc_node_file(where),
-                              &mb->values[k]) != 0) {
-        rc = -1;
-      } else {
-        given[k] = 1;
-      }
-      free(text);
-    }
-    xmlFree(pname);
-  }
-  /* --set may also give a parameter the diagram leaves at its default. */
-  for (int k = 0; k < type->nparams && rc == 0; k++) {
-    if (given[k]) continue;
-    fdc_override *ov = find_override(bd, mb->path, type->params[k].name);
-    if (!ov) continue;
-    char err[300];
-    ov->used = 1;
-    if (fdc_value_parse(ov->value, type->params[k].kind, &mb->values[k], err,
-                        sizeof err) != 0) {
-      ERR(el, "block '%s': --set %s: %s", mb->path, ov->key, err);
-      rc = -1;
-    } else if (type->params[k].kind == FDC_FILE &&
-               resolve_file(bd, el, mb->path, type->params[k].name, NULL,
-                            &mb->values[k]) != 0) {
-      rc = -1;
-    } else {
-      given[k] = 1;
-    }
-  }
-  if (rc == 0) {
-    char err[300];
-    int bad = fdc_params_complete(type, mb->values, given, err, sizeof err);
-    if (bad >= 0) {
-      ERR(el, "block '%s': %s", mb->path, err);
-      rc = -1;
-    }
-    /* A file named by a default is taken relative to the block's file. */
-    for (int k = 0; k < type->nparams && rc == 0; k++)
-      if (!given[k] && type->params[k].kind == FDC_FILE &&
-          resolve_file(bd, el, mb->path, type->params[k].name, fdc_node_file(el),
-                       &mb->values[k]) != 0)
-        rc = -1;
-  }
-  /* Missing values stay zeroed so that freeing is uniform. */
-  free(given);
-  fdc_block_begin(&mb->b, type, mb->path);
-  mb->b.p = mb->values;
-  mb->b.t_segment = &bd->m->t_segment;
-  if (rc == 0 && fdc_block_setup(&mb->b) != 0) {
-    ERR(el, "block '%s' (%s): %s", mb->path, type->name, mb->b.message);
-    rc = -1;
-  }
-  bd->in_base[bi] = bd->neps;
-  for (int i = 0; rc == 0 && i < mb->b.nin; i++)
-    if (new_endpoint(bd, EP_PRIM_IN, bi, i) < 0) rc = -1;
-  bd->out_base[bi] = bd->neps;
-  for (int i = 0; rc == 0 && i < mb->b.nout; i++)
-    if (new_endpoint(bd, EP_PRIM_OUT, bi, i) < 0) rc = -1;
-  if (rc != 0) {
-    mb->b.nin = mb->b.nout = 0;
-    note_instances(bd, s);
-  }
-  return rc == 0 ? bi : -1;
-}
-
-/* The <inport>s (out = 0) or <outport>s (out = 1) of a definition, in
-   order: endpoints of one side are consecutive (base + k). */
-static int add_side(builder *bd, int s, const xmlNode *def, int out) {
-  const char *element = out ? "outport" : "inport";
-  int rc = 0;
-  for (const xmlNode *n = def->children; n; n = n->next) {
-    if (!is_el(n, element)) continue;
-    char *name = fdc_attr(n, "name");
-    scope *sc = &bd->scopes[s];
-    char ***names = out ? &sc->out_names : &sc->in_names;
-    int *count = out ? &sc->nout : &sc->nin;
-    char **grown = room_for(*names, *count, sizeof(char *));
-    if (grown) *names = grown;
-    char *copy = grown && name ? strdup(name) : NULL;
-    int ep = copy ? new_endpoint(bd, out ? EP_SUB_OUT : EP_SUB_IN, s, *count) : -1;
-    if (ep < 0) {
-      free(copy);
-      xmlFree(name);
-      return out_of_memory(bd);
-    }
-    (*names)[*count] = copy;
-    int dup = fdc_name_add(out ? &sc->out_ix : &sc->in_ix, copy, *count);
-    if (dup == -2) {
-      rc = out_of_memory(bd);
-    } else if (dup >= 0) {
-      ERR(n, "%s '%s' is declared twice", element, name);
-      rc = -1;
-    }
-    if (*count == 0) *(out ? &sc->out_base : &sc->in_base) = ep;
-    bd->eps[ep].decl = n;
-    char *w = fdc_attr(n, "width");
-    if (w) bd->eps[ep].width = atoi(w);
-    xmlFree(w);
-    (*count)++;
-    xmlFree(name);
-  }
-  return rc;
-}
-
-/* Inports first, then outports, so that each kind's endpoints are
-   consecutive: in_base + k and out_base + k. */
-static int add_ports(builder *bd, int s, const xmlNode *def) {
-  scope *sc = &bd->scopes[s];
-  sc->nin = sc->nout = 0;
-  /* Both sides, so that a duplicate inport does not hide the outports'
-     errors. */
-  int in = add_side(bd, s, def, 0), out = add_side(bd, s, def, 1);
-  return in != 0 || out != 0 ? -1 : 0;
-}
-
-static const char *sparam_name_at(int i, const void *ctx) {
-  const scope *sc = ctx;
-  return sc->params[i].name;
-}
-
-static int make_subsystem(builder *bd, int s, const xmlNode *el, const xmlNode *def,
-                          const char *name, int depth) {
-  char *type = fdc_attr(def, "type");
-  /* A definition that appears among its own ancestors contains itself. */
-  for (int k = s; k >= 0; k = bd->scopes[k].parent) {
-    if (bd->scopes[k].def == def) {
-      char chain[900] = "";
-      for (int j = s; j >= 0 && bd->scopes[j].use; j = bd->scopes[j].parent) {
-        char piece[200];
-        char *t = fdc_attr(bd->scopes[j].def, "type");
-        snprintf(piece, sizeof piece, "%s%s", t, chain[0] ? " > " : "");
-        xmlFree(t);
-        memmove(chain + strlen(piece), chain, strlen(chain) + 1);
-        memcpy(chain, piece, strlen(piece));
-      }
-      ERR(el, "subsystem '%s' contains itself: %s > %s", type, chain, type);
-      xmlFree(type);
-      return -1;
-    }
-  }
-  if (depth >= MAX_DEPTH) {
-    ERR(el, "subsystems nested more than %d deep", MAX_DEPTH);
-    xmlFree(type);
-    return -1;
-  }
-  if (bd->m->nblocks + bd->nscopes >= MAX_INSTANCES) {
-    ERR(el, "too many blocks (at most %d block and subsystem instances)", MAX_INSTANCES);
-    bd->full = 1;
-    xmlFree(type);
-    return -1;
-  }
-  int c = new_scope(bd);
-  if (c < 0) {
-    xmlFree(type);
-    return -1;
-  }
-  scope *cs = &bd->scopes[c];
-  cs->parent = s;
-  cs->def = def;
-  cs->use = el;
-  cs->path = join_path(bd->scopes[s].path, name);
-  if (!cs->path) {
-    xmlFree(type);
-    return out_of_memory(bd);
-  }
-  int rc = 0;
-  /* Declared parameters with their defaults. */
-  for (const xmlNode *p = def->children; p; p = p->next) {
-    if (!is_el(p, "parameter")) continue;
-    cs = &bd->scopes[c];
-    sparam *params = room_for(cs->params, cs->nparams, sizeof *cs->params);
-    if (!params) {
-      xmlFree(type);
-      return out_of_memory(bd);
-    }
-    cs->params = params;
-    sparam *sp = &cs->params[cs->nparams++];
-    sp->name = fdc_attr(p, "name");
-    sp->text = NULL;
-    int dup = fdc_name_add(&cs->param_ix, sp->name, cs->nparams - 1);
-    char *text = dup == -2 ? NULL : node_text(bd, p);
-    if (!text) {
-      xmlFree(type);
-      return out_of_memory(bd);
-    }
-    if (dup >= 0) {
-      ERR(p, "subsystem %s declares parameter '%s' twice", type, sp->name);
-      rc = -1;
-    }
-    char *ref = fdc_attr(p, "ref");
-    int has_text = 0;
-    for (const char *ch = text; *ch; ch++)
-      if (*ch != ' ' && *ch != '\t' && *ch != '\n' && *ch != '\r') has_text = 1;
-    sp->where = p;
-    if (ref) {
-      /* A default by reference is looked up where the subsystem is used. */
-      const xmlNode *where;
-      sp->text = param_text(bd, s, p, &where);
-      sp->where = where;
-      free(text);
-      if (!sp->text) rc = -1;
-    } else {
-      sp->text = has_text ? text : NULL;
-      if (!has_text) free(text);
-    }
-    xmlFree(ref);
-  }
-  /* Values given where it is used. */
-  for (const xmlNode *p = el->children; p; p = p->next) {
-    if (!is_el(p, "param")) continue;
-    char *pname = fdc_attr(p, "name");
-    cs = &bd->scopes[c];
-    int k = fdc_name_find(&cs->param_ix, pname);
-    if (k < 0) {
-      const char *near = fdc_nearest_name(pname, cs->nparams, sparam_name_at, cs);
-      if (near)
-        ERR(p, "block '%s': subsystem %s has no parameter '%s' (did you mean '%s'?)",
-            cs->path, type, pname, near);
-      else
-        ERR(p, "block '%s': subsystem %s has no parameter '%s'", cs->path, type, pname);
-      rc = -1;
-    } else {
-      const xmlNode *where;
-      char *text = param_text(bd, s, p, &where);
-      if (!text) rc = -1;
-      free(cs->params[k].text);
-      cs->params[k].text = text;
-      cs->params[k].where = where;
-    }
-    xmlFree(pname);
-  }
-  cs = &bd->scopes[c];
-  for (int i = 0; i < cs->nparams; i++) {
-    fdc_override *ov = find_override(bd, cs->path, cs->params[i].name);
-    if (ov) {
-      free(cs->params[i].text);
-      cs->params[i].text = strdup(ov->value);
-      cs->params[i].where = el;
-      ov->used = 1;
-      if (!cs->params[i].text) rc = out_of_memory(bd);
-    }
-    if (!cs->params[i].text && rc == 0) {
-      ERR(el, "block '%s': subsystem %s needs parameter '%s'", cs->path, type,
-          cs->params[i].name);
-      rc = -1;
-    }
-    if (rc == 0 && take_text(bd, el, cs->params[i].text) != 0) rc = -1;
-  }
-  xmlFree(type);
-  if (add_ports(bd, c, def) != 0) rc = -1;
-  if (rc != 0) return -1;
-  if (instantiate(bd, c, depth + 1) != 0) return -1;
-  return c;
-}
-
-/* Finds child `name` of scope s, or -1. */
-static int find_child(const scope *sc, const char *name) {
-  return fdc_name_find(&sc->child_ix, name);
-}
-
-static const char *child_name_at(int i, const void *ctx) {
-  const scope *sc = ctx;
-  return sc->children[i].name;
-}
-
-typedef struct port_names {
-  builder *bd;
-  int block, inputs;
-  char buf[64];
-} port_names;
-
-static const char *prim_port_at(int i, const void *ctx) {
-  port_names *pn = (port_names *)ctx;
-  const fdc_block *b = &pn->bd->m->blocks[pn->block].b;
-  return pn->inputs ? fdc_input_name(b, i, pn->buf, sizeof pn->buf)
-                    : fdc_output_name(b, i, pn->buf, sizeof pn->buf);
-}
-
-static const char *name_list_at(int i, const void *ctx) {
-  char *const *list = ctx;
-  return list[i];
-}
-
-/*
- * The endpoint a connect reference names. want_input: the `to` side.
- * -1 after reporting.
- */
-static int endpoint_of(builder *bd, int s, const xmlNode *conn, const char *ref,
-                       int want_input) {
-  scope *sc = &bd->scopes[s];
-  const char *attr = want_input ? "to" : "from";
-  if (strchr(ref, '[')) {
-    ERR(conn, "%s='%s': connections join whole ports; use a Selector for elements", attr,
-        ref);
-    return -1;
-  }
-  const char *dot = strchr(ref, '.');
-  if (!dot) {
-    /* The enclosing subsystem's own port. */
-    char **names = want_input ? sc->out_names : sc->in_names;
-    int n = want_input ? sc->nout : sc->nin;
-    int i = fdc_name_find(want_input ? &sc->out_ix : &sc->in_ix, ref);
-    if (i >= 0) return (want_input ? sc->out_base : sc->in_base) + i;
-    if (!sc->use) {
-      ERR(conn, "%s='%s': write block.port (the top level has no ports)", attr, ref);
-      return -1;
-    }
-    const char *near = fdc_nearest_name(ref, n, name_list_at, names);
-    ERR(conn, "%s='%s': subsystem '%s' has no %s '%s'%s%s%s", attr, ref, sc->path,
-        want_input ? "outport" : "inport", ref, near ? " (did you mean '" : "",
-        near ? near : "", near ? "'?)" : "");
-    return -1;
-  }
-  if (strchr(dot + 1, '.')) {
-    ERR(conn, "%s='%s': a connection names block.port of a block at this level", attr,
-        ref);
-    return -1;
-  }
-  char block[128];
-  snprintf(block, sizeof block, "%.*s", (int)(dot - ref), ref);
-  const char *port = dot + 1;
-  int ci = find_child(sc, block);
-  if (ci < 0) {
-    const char *near = fdc_nearest_name(block, sc->nchildren, child_name_at, sc);
-    if (near)
-      ERR(conn, "%s='%s': no block '%s' here (did you mean '%s'?)", attr, ref, block,
-          near);
-    else
-      ERR(conn, "%s='%s': no block '%s' here", attr, ref, block);
-    return -1;
-  }
-  child *ch = &sc->children[ci];
-  if (ch->index < 0) return -1; /* its own error was reported */
-  if (!ch->is_sub) {
-    fdc_model_block *mb = &bd->m->blocks[ch->index];
-    int n = want_input ? mb->b.nin : mb->b.nout;
-    char buf[64];
-    for (int i = 0; i < n; i++) {
-      const char *pn = want_input ? fdc_input_name(&mb->b, i, buf, sizeof buf)
-                                  : fdc_output_name(&mb->b, i, buf, sizeof buf);
-      if (strcmp(pn, port) == 0)
-        return (want_input ? bd->in_base : bd->out_base)[ch->index] + i;
-    }
-    port_names ctx = {bd, ch->index, want_input, ""};
-    const char *near = fdc_nearest_name(port, n, prim_port_at, &ctx);
-    char suggestion[100] = "";
-    if (near) snprintf(suggestion, sizeof suggestion, " (did you mean '%s'?)", near);
-    ERR(conn, "%s='%s': %s block '%s' has no %s '%s'%s", attr, ref, mb->b.type->name,
-        block, want_input ? "input" : "output", port, suggestion);
-    return -1;
-  }
-  scope *cs = &bd->scopes[ch->index];
-  char **names = want_input ? cs->in_names : cs->out_names;
-  int n = want_input ? cs->nin : cs->nout;
-  int i = fdc_name_find(want_input ? &cs->in_ix : &cs->out_ix, port);
-  if (i >= 0) return (want_input ? cs->in_base : cs->out_base) + i;
-  const char *near = fdc_nearest_name(port, n, name_list_at, names);
-  char *type = fdc_attr(cs->def, "type");
-  ERR(conn, "%s='%s': subsystem %s '%s' has no %s '%s'%s%s%s", attr, ref, type, block,
-      want_input ? "inport" : "outport", port, near ? " (did you mean '" : "",
-      near ? near : "", near ? "'?)" : "");
-  xmlFree(type);
-  return -1;
-}
-
-/* The dotted name of endpoint e ("ac.eom.x") on the heap, whatever its
-   length: it names a signal (an alias), so it must not be cut short. */
-static char *endpoint_name(builder *bd, int e) {
-  endpoint *ep = &bd->eps[e];
+/* "block.input" for messages, cut to fit buf. */
+static void describe_input(const fdc_model_block *mb, int i, char *buf, size_t len) {
   char pb[64];
-  if (ep->kind == EP_PRIM_IN || ep->kind == EP_PRIM_OUT) {
-    fdc_model_block *mb = &bd->m->blocks[ep->owner];
-    const char *pn = ep->kind == EP_PRIM_IN
-                         ? fdc_input_name(&mb->b, ep->port, pb, sizeof pb)
-                         : fdc_output_name(&mb->b, ep->port, pb, sizeof pb);
-    return join_path(mb->path, pn);
-  }
-  scope *sc = &bd->scopes[ep->owner];
-  return join_path(sc->path, ep->kind == EP_SUB_IN ? sc->in_names[ep->port]
-                                                   : sc->out_names[ep->port]);
+  snprintf(buf, len, "%s.%s", mb->path, fdc_input_name(&mb->b, i, pb, sizeof pb));
 }
 
-/* The same for a message, cut to fit buf. */
-static void describe_endpoint(builder *bd, int e, char *buf, size_t len) {
-  char *name = endpoint_name(bd, e);
-  snprintf(buf, len, "%s", name ? name : "?");
-  free(name);
-}
-
-static int instantiate(builder *bd, int s, int depth) {
-  int rc = 0;
-  const xmlNode *def = bd->scopes[s].def;
-  for (const xmlNode *el = def->children; el; el = el->next) {
-    if (!is_el(el, "block")) continue;
-    if (stop_building(bd)) return -1;
-    char *name = fdc_attr(el, "name");
-    char *type = fdc_attr(el, "type");
-    scope *sc = &bd->scopes[s];
-    int dup = find_child(sc, name);
-    if (dup >= 0) {
-      ERR(el, "two blocks are named '%s' here", name);
-      fdc_note_at(bd->diag, fdc_node_file(sc->children[dup].el),
-                  fdc_node_line(sc->children[dup].el), "the first '%s' is here", name);
-      rc = -1;
-    }
-    const fdc_block_type *prim = fdc_find_block_type(type);
-    const xmlNode *sub = prim ? NULL : fdc_loader_find_def(bd->l, type);
-    int index = -1, is_sub = 0;
-    if (prim) {
-      index = make_primitive(bd, s, el, prim, name);
-    } else if (sub) {
-      is_sub = 1;
-      index = make_subsystem(bd, s, el, sub, name, depth);
-    } else {
-      int n;
-      fdc_block_types(&n);
-      const char *near = fdc_nearest_name(type, n + bd->l->ndefs, type_candidate, bd);
-      if (near)
-        ERR(el, "block '%s': unknown block type '%s' (did you mean '%s'?)", name, type,
-            near);
-      else
-        ERR(el, "block '%s': unknown block type '%s'", name, type);
-    }
-    if (index < 0) rc = -1;
-    sc = &bd->scopes[s];
-    child *children = room_for(sc->children, sc->nchildren, sizeof *sc->children);
-    if (children) sc->children = children;
-    char *copy = children && name ? strdup(name) : NULL;
-    if (copy) {
-      child *ch = &sc->children[sc->nchildren++];
-      ch->name = copy;
-      ch->is_sub = is_sub;
-      ch->index = index;
-      ch->el = el;
-    }
-    if (!copy || fdc_name_add(&sc->child_ix, copy, sc->nchildren - 1) == -2)
-      rc = out_of_memory(bd);
-    xmlFree(name);
-    xmlFree(type);
-  }
-  for (const xmlNode *el = def->children; el; el = el->next) {
-    if (!is_el(el, "connect")) continue;
-    if (stop_building(bd)) return -1;
-    char *from = fdc_attr(el, "from");
-    char *to = fdc_attr(el, "to");
-    int src = endpoint_of(bd, s, el, from, 0);
-    int dst = endpoint_of(bd, s, el, to, 1);
-    if (src >= 0 && dst >= 0) {
-      endpoint *d = &bd->eps[dst];
-      if (d->src >= 0) {
-        char was[300], name[300];
-        describe_endpoint(bd, d->src, was, sizeof was);
-        describe_endpoint(bd, dst, name, sizeof name);
-        ERR(el, "'%s' has two drivers: '%s' (line %ld) and '%s'", name, was,
-            fdc_node_line(d->via), from);
-        rc = -1;
-      } else {
-        d->src = src;
-        d->via = el;
-      }
-    } else {
-      rc = -1;
-    }
-    xmlFree(from);
-    xmlFree(to);
-  }
-  return rc;
-}
-
-/* ---- wiring, widths, aliases ------------------------------------------ */
-
-/*
- * The primitive output at the end of the chain from endpoint e; -1 when
- * the chain ends at an unconnected port, -2 when subsystem ports are wired
- * in a ring. *last receives the last endpoint reached.
- */
-static int trace_driver(builder *bd, int e, int *last) {
-  int steps = 0, result;
-  int *memo = bd->drv_memo; /* per endpoint: result and last, -3 when not yet traced */
-  int first = bd->eps[e].kind == EP_PRIM_OUT ? e : bd->eps[e].src;
-  int cur = first;
-  *last = e;
-  for (;;) {
-    if (cur < 0 || bd->eps[cur].kind == EP_PRIM_OUT) {
-      result = cur < 0 ? -1 : cur;
-      break;
-    }
-    if (memo && memo[2 * cur] != -3) {
-      result = memo[2 * cur];
-      if (result < 0) *last = memo[2 * cur + 1];
-      break;
-    }
-    *last = cur;
-    if (++steps > bd->neps) {
-      result = -2;
-      break;
-    }
-    cur = bd->eps[cur].src;
-  }
-  /* Every port on the way shares the outcome: remember it, so that a long
-     chain of subsystem ports is followed once, not once per reader. */
-  for (int k = first, n = 0; memo && k >= 0 && n < steps && memo[2 * k] == -3;
-       k = bd->eps[k].src, n++) {
-    memo[2 * k] = result;
-    memo[2 * k + 1] = *last;
-  }
-  return result;
-}
-
-static int wire(builder *bd) {
+/* The netlist's instances become the model's blocks (moved, not copied),
+   with one signal per output and each input's driving signal. */
+static int take_blocks(builder *bd) {
+  fdc_netlist *nl = bd->nl;
   fdc_model *m = bd->m;
-  int rc = 0;
-  bd->drv_memo = malloc(((size_t)bd->neps + 1) * 2 * sizeof(int));
-  for (int e = 0; bd->drv_memo && e < 2 * bd->neps; e++)
-    bd->drv_memo[e] = -3;
-  /* Signals: one per primitive output, in block order. */
+  m->blocks = calloc((size_t)nl->nblocks + 1, sizeof *m->blocks);
+  if (!m->blocks) return out_of_memory(bd);
   int nsig = 0;
-  for (int b = 0; b < m->nblocks; b++)
-    nsig += m->blocks[b].b.nout;
+  for (int b = 0; b < nl->nblocks; b++) {
+    fdc_net_block *nb = &nl->blocks[b];
+    fdc_model_block *mb = &m->blocks[b];
+    mb->b = nb->b;
+    mb->path = nb->path;
+    mb->file = nb->file;
+    mb->line = nb->line;
+    mb->values = nb->values;
+    mb->b.t_segment = &m->t_segment;
+    mb->signal0 = nsig;
+    nsig += mb->b.nout;
+    nb->path = nb->file = NULL;
+    nb->values = NULL;
+    nb->b.type = NULL; /* the model releases it now */
+  }
+  m->nblocks = nl->nblocks;
   m->signals = calloc((size_t)nsig + 1, sizeof *m->signals);
   if (!m->signals) return out_of_memory(bd);
   m->nsignals = nsig;
-  int k = 0;
+  int rc = 0;
   for (int b = 0; b < m->nblocks; b++) {
     fdc_model_block *mb = &m->blocks[b];
-    mb->signal0 = k;
-    for (int o = 0; o < mb->b.nout; o++, k++) {
+    for (int o = 0; o < mb->b.nout; o++) {
+      fdc_signal *sg = &m->signals[mb->signal0 + o];
       char pb[64];
-      m->signals[k].name = join_path(mb->path, fdc_output_name(&mb->b, o, pb, sizeof pb));
-      if (!m->signals[k].name) return out_of_memory(bd);
-      m->signals[k].block = b;
-      m->signals[k].port = o;
+      sg->name = join_path(mb->path, fdc_output_name(&mb->b, o, pb, sizeof pb));
+      if (!sg->name) return out_of_memory(bd);
+      sg->block = b;
+      sg->port = o;
     }
-  }
-  /* Drivers of every primitive input. */
-  for (int b = 0; b < m->nblocks; b++) {
-    fdc_model_block *mb = &m->blocks[b];
     for (int i = 0; i < mb->b.nin; i++) {
-      int e = bd->in_base[b] + i, last;
-      int drv = trace_driver(bd, e, &last);
-      char name[300];
-      describe_endpoint(bd, e, name, sizeof name);
-      if (drv < 0) {
-        if (last == e) {
-          fdc_error_at(bd->diag, mb->file, mb->line, "input '%s' has no driver", name);
-          note_block_instances(bd, b);
-        } else if (drv == -2) {
-          char port[300];
-          describe_endpoint(bd, last, port, sizeof port);
-          const xmlNode *at = bd->eps[last].via;
-          fdc_error_at(bd->diag, fdc_node_file(at), fdc_node_line(at),
-                       "input '%s' has no driver: subsystem ports are wired in a ring "
-                       "(through '%s') that no block output feeds",
-                       name, port);
-        } else {
-          char port[300];
-          describe_endpoint(bd, last, port, sizeof port);
-          const endpoint *lp = &bd->eps[last];
-          /* An open inport is the using block's omission, so point there;
-             an open outport is the definition's. */
-          const xmlNode *use = lp->kind == EP_SUB_IN ? bd->scopes[lp->owner].use : NULL;
-          const xmlNode *at = use ? use : lp->decl ? lp->decl : bd->eps[e].via;
-          fdc_error_at(bd->diag, fdc_node_file(at), fdc_node_line(at),
-                       "input '%s' has no driver: %s '%s' is not connected", name,
-                       lp->kind == EP_SUB_IN ? "subsystem input" : "subsystem output",
-                       port);
-          if (use && lp->decl)
-            fdc_note_at(bd->diag, fdc_node_file(lp->decl), fdc_node_line(lp->decl),
-                        "inport '%s' is declared here",
-                        bd->scopes[lp->owner].in_names[lp->port]);
-        }
-        rc = -1;
+      const fdc_net_input *in = &nl->blocks[b].in[i];
+      if (in->block < 0) {
+        /* Only a netlist made by calls can get here: the diagram reader
+           reports an undriven input as it follows the connections. */
+        char name[300];
+        describe_input(mb, i, name, sizeof name);
+        fdc_error_at(bd->diag, mb->file, mb->line, "input '%s' has no driver", name);
         mb->driver[i] = -1;
-      } else {
-        endpoint *dp = &bd->eps[drv];
-        mb->driver[i] = m->blocks[dp->owner].signal0 + dp->port;
+        rc = -1;
+        continue;
       }
+      mb->driver[i] = m->blocks[in->block].signal0 + in->port;
     }
   }
   return rc;
@@ -1149,10 +235,10 @@ static int check_input_widths(builder *bd) {
          one. */
       if (blk->in_width[i] != have) {
         char name[300];
-        describe_endpoint(bd, bd->in_base[b] + i, name, sizeof name);
-        const xmlNode *at = bd->eps[bd->in_base[b] + i].via;
-        fdc_error_at(bd->diag, at ? fdc_node_file(at) : mb->file,
-                     at ? fdc_node_line(at) : mb->line,
+        describe_input(mb, i, name, sizeof name);
+        const fdc_net_place *at = &bd->nl->blocks[b].in[i].via;
+        fdc_error_at(bd->diag, at->file ? at->file : mb->file,
+                     at->file ? at->line : mb->line,
                      "width mismatch: '%s' has width %d but '%s' takes width %d",
                      m->signals[s].name, have, name, blk->in_width[i]);
         note_width_from_params(bd, mb, i);
@@ -1231,48 +317,35 @@ static int make_aliases(builder *bd) {
       free_list(names, n);
     }
   }
-  m->aliases = calloc((size_t)bd->neps + 1, sizeof *m->aliases);
+  const fdc_netlist *nl = bd->nl;
+  m->aliases = calloc((size_t)nl->naliases + 1, sizeof *m->aliases);
   if (!m->aliases) return out_of_memory(bd);
-  for (int e = 0; e < bd->neps; e++) {
-    endpoint *ep = &bd->eps[e];
-    if (ep->kind != EP_SUB_IN && ep->kind != EP_SUB_OUT) continue;
-    int last;
-    int drv = trace_driver(bd, e, &last);
-    if (drv < 0) continue;
-    const endpoint *dp = &bd->eps[drv];
-    int s = m->blocks[dp->owner].signal0 + dp->port;
+  for (int k = 0; k < nl->naliases; k++) {
+    const fdc_net_alias *na = &nl->aliases[k];
+    int s = m->blocks[na->block].signal0 + na->port;
     fdc_signal *sg = &m->signals[s];
-    char *name = endpoint_name(bd, e);
-    if (!name) return out_of_memory(bd);
-    if (ep->width > 0 && ep->width != sg->width) {
+    if (na->width > 0 && na->width != sg->width) {
       /* An inport is given the wrong width by the connection that feeds it
          (where the subsystem is used); an outport by its definition. */
-      const xmlNode *at = ep->kind == EP_SUB_IN && ep->via ? ep->via : ep->decl;
-      fdc_error_at(
-          bd->diag, fdc_node_file(at), fdc_node_line(at),
+      int at_via = na->inport && na->via.file;
+      const fdc_net_place *at = at_via ? &na->via : &na->decl;
+      ERR(at,
           "width mismatch: port '%s' is declared with width %d but carries '%s' of "
           "width %d",
-          name, ep->width, sg->name, sg->width);
-      if (at != ep->decl)
-        fdc_note_at(bd->diag, fdc_node_file(ep->decl), fdc_node_line(ep->decl),
-                    "'%s' is declared here", name);
-      free(name);
+          na->name, na->width, sg->name, sg->width);
+      if (at_via)
+        fdc_note_at(bd->diag, na->decl.file, na->decl.line, "'%s' is declared here",
+                    na->name);
       rc = -1;
       continue;
     }
-    char *el = fdc_attr(ep->decl, "elements");
-    if (el) {
+    if (na->elements) {
       char **names;
-      int n = split_elements(el, &names);
-      if (n < 0) {
-        xmlFree(el);
-        free(name);
-        return out_of_memory(bd);
-      }
+      int n = split_elements(na->elements, &names);
+      if (n < 0) return out_of_memory(bd);
       if (n != sg->width) {
-        fdc_error_at(bd->diag, fdc_node_file(ep->decl), fdc_node_line(ep->decl),
-                     "port '%s' names %d elements but carries width %d", name, n,
-                     sg->width);
+        ERR(&na->decl, "port '%s' names %d elements but carries width %d", na->name, n,
+            sg->width);
         free_list(names, n);
         rc = -1;
       } else if (!sg->elements) {
@@ -1280,9 +353,9 @@ static int make_aliases(builder *bd) {
       } else {
         free_list(names, n);
       }
-      xmlFree(el);
     }
-    m->aliases[m->naliases].name = name;
+    m->aliases[m->naliases].name = strdup(na->name);
+    if (!m->aliases[m->naliases].name) return out_of_memory(bd);
     m->aliases[m->naliases].signal = s;
     m->naliases++;
   }
@@ -1722,8 +795,9 @@ static int allocate(builder *bd) {
 
 /* ---- experiment, log, stop conditions ------------------------------------ */
 
-static int number_attr(builder *bd, const xmlNode *el, const char *name, double *out) {
-  char *v = fdc_attr(el, name);
+static int number_attr(builder *bd, const fdc_net_setting *el, const char *name,
+                       double *out) {
+  const char *v = fdc_net_setting_get(el, name);
   if (!v) return 0;
   char *end;
   double d = strtod(v, &end);
@@ -1731,12 +805,11 @@ static int number_attr(builder *bd, const xmlNode *el, const char *name, double 
   while (*end == ' ')
     end++;
   if (end == v || *end || !isfinite(d)) {
-    ERR(el, "%s='%s' is not a finite number", name, v);
+    ERR(&el->at, "%s='%s' is not a finite number", name, v);
     rc = -1;
   } else {
     *out = d;
   }
-  xmlFree(v);
   return rc;
 }
 
@@ -1763,7 +836,7 @@ int fdc_experiment_check(fdc_experiment *x, fdc_diag *diag, const char *file, lo
   return 0;
 }
 
-static int read_experiment(builder *bd, const xmlNode *top) {
+static int read_experiment(builder *bd) {
   fdc_experiment *x = &bd->m->exp;
   x->start = 0;
   x->stop = 10;
@@ -1773,9 +846,10 @@ static int read_experiment(builder *bd, const xmlNode *top) {
   x->max_steps = 100000;
   x->dt_out = 0;
   int rc = 0;
-  const xmlNode *at = NULL; /* the last <experiment>: where its times are checked */
-  for (const xmlNode *el = top->children; el; el = el->next) {
-    if (!is_el(el, "experiment")) continue;
+  /* The last <experiment>: where its times are checked. */
+  const fdc_net_setting *at = NULL;
+  for (int k = 0; k < bd->nl->nexperiments; k++) {
+    const fdc_net_setting *el = &bd->nl->experiments[k];
     at = el;
     double order = 0, max_steps = (double)x->max_steps;
     rc |= number_attr(bd, el, "start", &x->start);
@@ -1789,32 +863,31 @@ static int read_experiment(builder *bd, const xmlNode *top) {
     rc |= number_attr(bd, el, "max-steps", &max_steps);
     /* Converting an out-of-range double to an integer is undefined. */
     if (order > 100) {
-      ERR(el, "order='%g': ARKODE's methods go up to order 8 or so", order);
+      ERR(&el->at, "order='%g': ARKODE's methods go up to order 8 or so", order);
       rc = -1;
     } else if (max_steps > 1e15) {
-      ERR(el, "max-steps='%g' is above 1e15", max_steps);
+      ERR(&el->at, "max-steps='%g' is above 1e15", max_steps);
       rc = -1;
     } else {
       x->order = (int)order;
       x->max_steps = (long)max_steps;
     }
-    char *method = fdc_attr(el, "method");
+    const char *method = fdc_net_setting_get(el, "method");
     if (method) {
       char err[300];
       if (fdc_method_parse(method, x, err, sizeof err) != 0) {
-        ERR(el, "method='%s': %s", method, err);
+        ERR(&el->at, "method='%s': %s", method, err);
         rc = -1;
       }
-      xmlFree(method);
     }
   }
   if (rc != 0) return -1;
   x->dt_out_given = x->dt_out > 0;
-  return fdc_experiment_check(x, bd->diag, at ? fdc_node_file(at) : bd->m->diagram_path,
-                              at ? fdc_node_line(at) : 0);
+  return fdc_experiment_check(x, bd->diag, at ? at->at.file : bd->m->diagram_path,
+                              at ? at->at.line : 0);
 }
 
-static int add_log(builder *bd, const char *ref, const xmlNode *where) {
+static int add_log(builder *bd, const char *ref, const fdc_net_place *where) {
   fdc_model *m = bd->m;
   int s, e;
   char err[600];
@@ -1847,7 +920,7 @@ static int add_log(builder *bd, const char *ref, const xmlNode *where) {
   return 0;
 }
 
-static int read_log(builder *bd, const xmlNode *top) {
+static int read_log(builder *bd) {
   int rc = 0;
   fdc_model *m = bd->m;
   if (bd->opt->nextra_log > 0) {
@@ -1855,18 +928,10 @@ static int read_log(builder *bd, const xmlNode *top) {
       rc |= add_log(bd, bd->opt->extra_log[i], NULL);
     return rc ? -1 : 0;
   }
-  int any = 0;
-  for (const xmlNode *el = top->children; el; el = el->next) {
-    if (!is_el(el, "log")) continue;
-    any = 1;
-    for (const xmlNode *s = el->children; s; s = s->next) {
-      if (!is_el(s, "signal")) continue;
-      char *ref = fdc_attr(s, "ref");
-      rc |= stop_building(bd) ? -1 : add_log(bd, ref, s);
-      xmlFree(ref);
-    }
-  }
-  if (!any) {
+  const fdc_netlist *nl = bd->nl;
+  for (int k = 0; k < nl->nlog; k++)
+    rc |= stop_building(bd) ? -1 : add_log(bd, nl->log[k].ref, &nl->log[k].at);
+  if (!nl->has_log) {
     /* Without a log section: every state, by its signal. */
     for (int k = 0; k < m->nstateful; k++) {
       fdc_model_block *mb = &m->blocks[m->stateful[k]];
@@ -1885,13 +950,13 @@ static int read_log(builder *bd, const xmlNode *top) {
   return rc ? -1 : 0;
 }
 
-static int read_stops(builder *bd, const xmlNode *top) {
+static int read_stops(builder *bd) {
   fdc_model *m = bd->m;
   int rc = 0;
-  for (const xmlNode *el = top->children; el; el = el->next) {
-    if (!is_el(el, "stop")) continue;
+  for (int k = 0; k < bd->nl->nstops; k++) {
+    const fdc_net_setting *el = &bd->nl->stops[k];
     if (stop_building(bd)) return -1;
-    char *ref = fdc_attr(el, "signal");
+    const char *ref = fdc_net_setting_get(el, "signal");
     char err[600];
     int s, e;
     double below = NAN, above = NAN, code = 0;
@@ -1900,25 +965,22 @@ static int read_stops(builder *bd, const xmlNode *top) {
     if (bad) {
       rc = -1;
     } else if (fdc_model_find_signal(m, ref, &s, &e, err, sizeof err) != 0) {
-      ERR(el, "stop: %s", err);
+      ERR(&el->at, "stop: %s", err);
       rc = -1;
     } else if (e < 0 && m->signals[s].width != 1) {
-      ERR(el, "stop: '%s' has %d elements; name one (signal.element or signal[k])", ref,
-          m->signals[s].width);
+      ERR(&el->at, "stop: '%s' has %d elements; name one (signal.element or signal[k])",
+          ref, m->signals[s].width);
       rc = -1;
     } else if (isnan(below) == isnan(above)) {
-      ERR(el, "stop: give exactly one of below= or above=");
+      ERR(&el->at, "stop: give exactly one of below= or above=");
       rc = -1;
     } else if (code > 255) {
-      ERR(el, "stop: exit code %g is above 255", code);
+      ERR(&el->at, "stop: exit code %g is above 255", code);
       rc = -1;
     } else {
       fdc_stop_condition *stops =
           realloc(m->stops, (size_t)(m->nstops + 1) * sizeof *stops);
-      if (!stops) {
-        xmlFree(ref);
-        return out_of_memory(bd);
-      }
+      if (!stops) return out_of_memory(bd);
       m->stops = stops;
       fdc_stop_condition *c = &m->stops[m->nstops++];
       c->signal = s;
@@ -1932,86 +994,37 @@ static int read_stops(builder *bd, const xmlNode *top) {
       c->text = strdup(text);
       if (!c->text) rc = out_of_memory(bd);
     }
-    xmlFree(ref);
   }
   return rc;
 }
 
 /* ---- entry ----------------------------------------------------------------- */
 
-static void free_builder(builder *bd) {
-  for (int s = 0; s < bd->nscopes; s++) {
-    scope *sc = &bd->scopes[s];
-    free(sc->path);
-    for (int i = 0; i < sc->nparams; i++) {
-      xmlFree(sc->params[i].name);
-      free(sc->params[i].text);
-    }
-    free(sc->params);
-    for (int i = 0; i < sc->nin; i++)
-      free(sc->in_names[i]);
-    free(sc->in_names);
-    for (int i = 0; i < sc->nout; i++)
-      free(sc->out_names[i]);
-    free(sc->out_names);
-    for (int i = 0; i < sc->nchildren; i++)
-      free(sc->children[i].name);
-    free(sc->children);
-    fdc_name_index_free(&sc->child_ix);
-    fdc_name_index_free(&sc->in_ix);
-    fdc_name_index_free(&sc->out_ix);
-    fdc_name_index_free(&sc->param_ix);
-  }
-  free(bd->scopes);
-  free(bd->eps);
-  free(bd->in_base);
-  free(bd->out_base);
-  free(bd->block_scope);
-  free(bd->drv_memo);
-}
-
-fdc_model *fdc_build(const fdc_loader *l, const fdc_build_options *opt, fdc_diag *diag) {
+fdc_model *fdc_build(fdc_netlist *nl, const fdc_build_options *opt, fdc_diag *diag) {
   static const fdc_build_options none = {0};
   builder bdv;
   builder *bd = &bdv;
   memset(bd, 0, sizeof *bd);
-  bd->l = l;
+  bd->nl = nl;
   bd->opt = opt ? opt : &none;
   bd->diag = diag;
   bd->m = calloc(1, sizeof *bd->m);
   fdc_model *m = bd->m;
   if (!m) {
-    fdc_error_at(diag, fdc_node_file(l->top), 0, "out of memory");
+    fdc_error_at(diag, nl->path, 0, "out of memory");
     return NULL;
   }
-  m->diagram_path = strdup(fdc_node_file(l->top));
-  int top = m->diagram_path ? new_scope(bd) : out_of_memory(bd);
-  int rc = top;
-  if (top >= 0) {
-    bd->scopes[top].parent = -1;
-    bd->scopes[top].def = l->top;
-    bd->scopes[top].path = strdup("");
-    rc = bd->scopes[top].path ? instantiate(bd, top, 0) : out_of_memory(bd);
-  }
-  for (int i = 0; rc == 0 && i < bd->opt->noverrides; i++) {
-    if (!bd->opt->overrides[i].used) {
-      fdc_error_at(diag, NULL, 0,
-                   "--set %s: no block or subsystem parameter of that name",
-                   bd->opt->overrides[i].key);
-      rc = -1;
-    }
-  }
-  if (rc == 0) rc = wire(bd);
+  m->diagram_path = strdup(nl->path);
+  int rc = m->diagram_path ? take_blocks(bd) : out_of_memory(bd);
   if (rc == 0) rc = resolve_widths(bd);
   if (rc == 0) rc = make_aliases(bd);
   if (rc == 0) rc = check_input_widths(bd);
   if (rc == 0) rc = sort_blocks(bd);
   if (rc == 0) rc = allocate(bd);
   if (rc == 0 && fdc_model_index_names(m) != 0) rc = out_of_memory(bd);
-  if (rc == 0) rc = read_experiment(bd, l->top);
-  if (rc == 0) rc = read_log(bd, l->top);
-  if (rc == 0) rc = read_stops(bd, l->top);
-  free_builder(bd);
+  if (rc == 0) rc = read_experiment(bd);
+  if (rc == 0) rc = read_log(bd);
+  if (rc == 0) rc = read_stops(bd);
   if (rc != 0 || diag->errors) {
     fdc_model_free(m);
     return NULL;
@@ -2022,9 +1035,14 @@ fdc_model *fdc_build(const fdc_loader *l, const fdc_build_options *opt, fdc_diag
 fdc_model *fdc_model_load(const char *path, const char *const *lib_dirs, int nlib_dirs,
                           const fdc_build_options *opt, fdc_diag *diag) {
   fdc_loader l;
+  fdc_netlist nl;
+  memset(&nl, 0, sizeof nl);
   fdc_model *m = NULL;
-  if (fdc_loader_load(&l, path, lib_dirs, nlib_dirs, diag) == 0)
-    m = fdc_build(&l, opt, diag);
+  if (fdc_loader_load(&l, path, lib_dirs, nlib_dirs, diag) == 0 &&
+      fdc_netlist_from_xml(&nl, &l, opt ? opt->overrides : NULL,
+                           opt ? opt->noverrides : 0, diag) == 0)
+    m = fdc_build(&nl, opt, diag);
+  fdc_netlist_free(&nl);
   fdc_loader_free(&l);
   return m;
 }

@@ -1,25 +1,18 @@
 /*
- * build.h: from loaded XML to an ordered, allocated model.
+ * build.h: from a netlist to an ordered, allocated model.
  *
- * Flattens the subsystem hierarchy (any depth) into primitive block
- * instances, resolves parameters (inline text, or ref= to a subsystem
- * parameter or a data file entry), follows connections through subsystem
- * ports to each input's one driver, resolves widths, and orders the
- * blocks by their direct-feedthrough dependencies. Every problem is
- * reported located at the element that causes it.
+ * Takes a netlist (netlist.h; its instances are moved into the model).
+ * Gives a model (model.h): one signal per output with its width and
+ * names, the blocks in an evaluation order that respects their direct
+ * feedthrough, the state vector with its names, every block initialised,
+ * and the experiment, log and stop settings read from the netlist's
+ * text. Every problem is reported located where it was written.
  */
 #ifndef FDC_BUILD_H
 #define FDC_BUILD_H
 
-#include "loader.h"
 #include "model.h"
-
-/* A --set PATH.PARAM=VALUE from the command line. */
-typedef struct fdc_override {
-  const char *key;   /* "ac.aero.AM" */
-  const char *value; /* the text */
-  int used;
-} fdc_override;
+#include "netlist_xml.h"
 
 typedef struct fdc_build_options {
   fdc_override *overrides;
@@ -28,8 +21,9 @@ typedef struct fdc_build_options {
   int nextra_log;
 } fdc_build_options;
 
-/* NULL after reporting every error found to diag. */
-fdc_model *fdc_build(const fdc_loader *l, const fdc_build_options *opt, fdc_diag *diag);
+/* NULL after reporting every error found to diag. The caller still frees
+   nl (fdc_netlist_free). opt's overrides are the netlist reader's. */
+fdc_model *fdc_build(fdc_netlist *nl, const fdc_build_options *opt, fdc_diag *diag);
 
 /*
  * Checks an experiment's times once they are final (after the diagram is
@@ -39,7 +33,8 @@ fdc_model *fdc_build(const fdc_loader *l, const fdc_build_options *opt, fdc_diag
  */
 int fdc_experiment_check(fdc_experiment *x, fdc_diag *diag, const char *file, long line);
 
-/* Loads and builds in one call (extra library dirs as for the loader). */
+/* Loads, reads the netlist and builds in one call (extra library dirs as
+   for the loader). */
 fdc_model *fdc_model_load(const char *path, const char *const *lib_dirs, int nlib_dirs,
                           const fdc_build_options *opt, fdc_diag *diag);
 
