@@ -504,140 +504,6 @@ static int sort_blocks(builder *bd) {
 
 /* ---- allocation and init ------------------------------------------------ */
 
-/* A block whose output already holds what output() would write: a Constant
-   pointed at its parameter, a Mux whose drivers write into it. */
-static int output_in_place(const fdc_model *m, const fdc_model_block *mb) {
-  if (mb->b.nout != 1) return 0;
-  const double *out = m->signals[mb->signal0].data;
-  if (mb->b.type->flags & FDC_OUTPUT_IS_PARAMETER) return out == mb->values[0].v;
-  if (!(mb->b.type->flags & FDC_OUTPUT_IS_INPUTS)) return 0;
-  long off = 0;
-  for (int i = 0; i < mb->b.nin; i++) {
-    if (m->signals[mb->driver[i]].data != out + off) return 0;
-    off += mb->b.in_width[i];
-  }
-  return 1;
-}
-
-/*
- * Has each Mux's drivers write straight into the Mux's output, where every
- * driver is a distinct signal of its own buffer (not a Constant's
- * parameter, not already placed in another Mux). Outer Muxes go first (in
- * reverse evaluation order), so an inner Mux moved into an outer one then
- * places its own drivers at its new place.
- */
-static void place_mux_inputs(fdc_model *m) {
-  unsigned char *placed = calloc((size_t)m->nsignals + 1, 1);
-  if (!placed) return;
-  for (int k = m->nblocks - 1; k >= 0; k--) {
-    fdc_model_block *mb = &m->blocks[m->order[k]];
-    if (!(mb->b.type->flags & FDC_OUTPUT_IS_INPUTS) || mb->b.nout != 1) continue;
-    int ok = 1;
-    for (int i = 0; i < mb->b.nin && ok; i++) {
-      int s = mb->driver[i];
-      const fdc_signal *sg = &m->signals[s];
-      ok = !placed[s] && s != mb->signal0 && sg->data >= m->sig &&
-           sg->data < m->sig + m->nsig && sg->width == mb->b.in_width[i];
-      for (int j = 0; j < i && ok; j++)
-        ok = mb->driver[j] != s;
-    }
-    if (!ok) continue;
-    double *out = m->signals[mb->signal0].data;
-    long off = 0;
-    for (int i = 0; i < mb->b.nin; i++) {
-      m->signals[mb->driver[i]].data = out + off;
-      placed[mb->driver[i]] = 1;
-      off += mb->b.in_width[i];
-    }
-  }
-  free(placed);
-}
-
-/* Every block's port pointers at its signals' values, where they are now. */
-static void bind_ports(fdc_model *m) {
-  for (int b = 0; b < m->nblocks; b++) {
-    fdc_model_block *mb = &m->blocks[b];
-    for (int o = 0; o < mb->b.nout; o++)
-      mb->b.y[o] = m->signals[mb->signal0 + o].data;
-    for (int i = 0; i < mb->b.nin; i++)
-      mb->b.u[i] = m->signals[mb->driver[i]].data;
-  }
-}
-
-/*
- * A block whose init found output 0 to be input 0 unchanged reads as its
- * driver: its output points at the driver's values and it is not called.
- * In evaluation order, so that a pass-through fed by another one points at
- * the values themselves. Then every block's port pointers again.
- */
-static void alias_pass_throughs(fdc_model *m) {
-  int any = 0;
-  for (int k = 0; k < m->nblocks; k++) {
-    fdc_model_block *mb = &m->blocks[m->order[k]];
-    if (!mb->b.output_is_input) continue;
-    if (mb->b.nin < 1 || mb->b.nout != 1 || mb->b.in_width[0] != mb->b.out_width[0]) {
-      mb->b.output_is_input = 0;
-      continue;
-    }
-    m->signals[mb->signal0].data = m->signals[mb->driver[0]].data;
-    any = 1;
-  }
-  if (any) bind_ports(m);
-}
-
-/* The integrator-like blocks whose output and derivative the runtime
-   copies itself (FDC_STATES_ARE_OUTPUT, FDC_DERIVATIVE_IS_INPUT). A block
-   whose states are its output also names its states and is logged by
-   default by that output. */
-static int states_copied_out(const fdc_model_block *mb) {
-  return (mb->b.type->flags & FDC_STATES_ARE_OUTPUT) && mb->b.nout == 1 &&
-         mb->b.out_width[0] == mb->b.nx;
-}
-
-static int derivative_copied_in(const fdc_model_block *mb) {
-  return (mb->b.type->flags & FDC_DERIVATIVE_IS_INPUT) && mb->b.nin >= 1 &&
-         mb->b.in_width[0] == mb->b.nx;
-}
-
-static int overlaps(const double *p, int n, const double *q, int nq) {
-  return p < q + nq && q < p + n;
-}
-
-/*
- * The output slot of the one block that writes an integrator's input,
- * when that block is evaluated for the derivatives and no other block
- * evaluated for them, and no other integrator, reads or writes those
- * values: the output may then point into dx during the evaluation
- * (fdc_model_derivatives). NULL otherwise, and the derivatives are copied.
- */
-static double **sole_writer(fdc_model *m, const fdc_derivative_copy *d) {
-  double **writer = NULL;
-  for (int k = 0; k < m->nderivative_ins; k++) {
-    const fdc_derivative_copy *e = &m->derivative_ins[k];
-    if (e != d && overlaps(e->in, e->n, d->in, d->n)) return NULL;
-  }
-  for (int k = 0; k < m->nrhs_calls; k++) {
-    fdc_block *b = m->rhs_calls[k].b;
-    for (int i = 0; i < b->nin; i++)
-      if (overlaps(b->u[i], b->in_width[i], d->in, d->n)) return NULL;
-    /* A derivative() call writes dx, not its outputs. */
-    if (m->rhs_calls[k].fn != b->type->output) continue;
-    for (int o = 0; o < b->nout; o++) {
-      if (!overlaps(b->y[o], b->out_width[o], d->in, d->n)) continue;
-      if (writer || b->y[o] != d->in || b->out_width[o] != d->n) return NULL;
-      writer = &b->y[o];
-    }
-  }
-  return writer;
-}
-
-/* Nothing to call for the block's output: it is in place already (a
-   Constant, a Mux), its input (a pass-through), or the runtime's copy of
-   its states. */
-static int output_not_called(const fdc_model *m, const fdc_model_block *mb) {
-  return output_in_place(m, mb) || mb->b.output_is_input || states_copied_out(mb);
-}
-
 static int allocate(builder *bd) {
   fdc_model *m = bd->m;
   long nsig = 0, nx = 0;
@@ -661,20 +527,13 @@ static int allocate(builder *bd) {
   m->state_names = calloc((size_t)nx + 1, sizeof(char *));
   if (!m->sig || !m->x0 || !m->work_x || !m->work_dx || !m->state_names)
     return out_of_memory(bd);
+  /* Every signal in a buffer of its own (the plan may move some). */
   long off = 0;
   for (int s = 0; s < m->nsignals; s++) {
     m->signals[s].data = m->sig + off;
     off += m->signals[s].width;
-    /* A Constant's output is its parameter: readers see the value itself,
-       and an operating point that changes the value changes the signal. */
-    fdc_model_block *owner = &m->blocks[m->signals[s].block];
-    if ((owner->b.type->flags & FDC_OUTPUT_IS_PARAMETER) && m->signals[s].port == 0 &&
-        owner->b.type->nparams > 0 && owner->values[0].v &&
-        owner->values[0].count == m->signals[s].width)
-      m->signals[s].data = (double *)owner->values[0].v;
   }
-  place_mux_inputs(m);
-  bind_ports(m);
+  fdc_model_bind_ports(m);
   for (int b = 0; b < m->nblocks; b++) {
     fdc_model_block *mb = &m->blocks[b];
     mb->b.x = m->x0 + mb->x_offset;
@@ -699,7 +558,7 @@ static int allocate(builder *bd) {
     if (mb->b.type->next_event) m->evented[nevented++] = b;
     for (int i = 0; i < mb->b.nx; i++) {
       char *name;
-      if (states_copied_out(mb)) {
+      if (fdc_states_are_output(mb)) {
         name = fdc_element_name_dup(&m->signals[mb->signal0], i);
       } else {
         size_t len = strlen(mb->path) + 16; /* ".x[k]" */
@@ -712,84 +571,6 @@ static int allocate(builder *bd) {
   }
   m->nstateful = nstateful;
   m->nevented = nevented;
-  alias_pass_throughs(m);
-
-  /* The derivatives need the blocks upstream of every stateful block;
-     the rest (additional outputs) is evaluated only when logged. */
-  unsigned char *needed = calloc((size_t)m->nblocks + 1, 1);
-  int *stack = malloc(((size_t)m->nblocks + 1) * sizeof *stack);
-  if (!needed || !stack) {
-    free(needed);
-    free(stack);
-    return out_of_memory(bd);
-  }
-  int top = 0;
-  m->nrhs = nstateful;
-  for (int k = 0; k < nstateful; k++) {
-    needed[m->stateful[k]] = 1;
-    stack[top++] = m->stateful[k];
-  }
-  while (top > 0) {
-    fdc_model_block *mb = &m->blocks[stack[--top]];
-    for (int i = 0; i < mb->b.nin; i++) {
-      int from = m->signals[mb->driver[i]].block;
-      if (!needed[from]) {
-        needed[from] = 1;
-        m->nrhs++;
-        stack[top++] = from;
-      }
-    }
-  }
-  free(stack);
-
-  /* The call lists the evaluations run through: every output called, in
-     evaluation order, for the outputs; those the derivatives need, then
-     the derivatives, for the derivatives. */
-  m->out_calls = malloc(((size_t)m->nblocks + 1) * sizeof *m->out_calls);
-  m->rhs_calls = malloc(((size_t)m->nrhs + (size_t)nstateful + 1) * sizeof *m->rhs_calls);
-  m->state_outs = malloc(((size_t)nstateful + 1) * sizeof *m->state_outs);
-  m->derivative_ins = malloc(((size_t)nstateful + 1) * sizeof *m->derivative_ins);
-  m->writers = malloc(((size_t)nstateful + 1) * sizeof *m->writers);
-  if (!m->out_calls || !m->rhs_calls || !m->state_outs || !m->derivative_ins ||
-      !m->writers) {
-    free(needed);
-    return out_of_memory(bd);
-  }
-  m->nout_calls = m->nrhs_calls = m->nstate_outs = m->nderivative_ins = m->nwriters = 0;
-  for (int k = 0; k < m->nblocks; k++) {
-    fdc_model_block *mb = &m->blocks[m->order[k]];
-    if (output_not_called(m, mb)) continue;
-    fdc_call call = {mb->b.type->output, &mb->b};
-    m->out_calls[m->nout_calls++] = call;
-    if (needed[m->order[k]]) m->rhs_calls[m->nrhs_calls++] = call;
-  }
-  free(needed);
-  for (int k = 0; k < nstateful; k++) {
-    fdc_model_block *mb = &m->blocks[m->stateful[k]];
-    if (states_copied_out(mb))
-      m->state_outs[m->nstate_outs++] =
-          (fdc_state_copy){mb->b.y[0], mb->x_offset, mb->b.nx};
-    if (derivative_copied_in(mb))
-      m->derivative_ins[m->nderivative_ins++] =
-          (fdc_derivative_copy){mb->b.u[0], mb->x_offset, mb->b.nx};
-    else
-      m->rhs_calls[m->nrhs_calls++] = (fdc_call){mb->b.type->derivative, &mb->b};
-  }
-  /* A copy with one writer becomes that writer, pointed into dx. Each is
-     judged against every copy, so the lists are split only after (in
-     place: neither list's end passes the copy being moved). */
-  for (int k = 0; k < m->nderivative_ins; k++)
-    m->writers[k].slot = sole_writer(m, &m->derivative_ins[k]);
-  int ncopies = 0;
-  for (int k = 0; k < m->nderivative_ins; k++) {
-    double **slot = m->writers[k].slot;
-    const fdc_derivative_copy d = m->derivative_ins[k];
-    if (slot)
-      m->writers[m->nwriters++] = (fdc_writer){slot, *slot, d.x_offset};
-    else
-      m->derivative_ins[ncopies++] = d;
-  }
-  m->nderivative_ins = ncopies;
   return rc;
 }
 
@@ -935,7 +716,7 @@ static int read_log(builder *bd) {
     /* Without a log section: every state, by its signal. */
     for (int k = 0; k < m->nstateful; k++) {
       fdc_model_block *mb = &m->blocks[m->stateful[k]];
-      if (states_copied_out(mb)) {
+      if (fdc_states_are_output(mb)) {
         fdc_log_item *log = realloc(m->log, (size_t)(m->nlog + 1) * sizeof *log);
         if (!log) return out_of_memory(bd);
         m->log = log;
@@ -1021,6 +802,7 @@ fdc_model *fdc_build(fdc_netlist *nl, const fdc_build_options *opt, fdc_diag *di
   if (rc == 0) rc = check_input_widths(bd);
   if (rc == 0) rc = sort_blocks(bd);
   if (rc == 0) rc = allocate(bd);
+  if (rc == 0 && fdc_plan_make(m, bd->opt->plan) != 0) rc = out_of_memory(bd);
   if (rc == 0 && fdc_model_index_names(m) != 0) rc = out_of_memory(bd);
   if (rc == 0) rc = read_experiment(bd);
   if (rc == 0) rc = read_log(bd);

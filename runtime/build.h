@@ -19,6 +19,7 @@ typedef struct fdc_build_options {
   int noverrides;
   const char *const *extra_log; /* --log SIGNAL; replaces the diagram's log */
   int nextra_log;
+  fdc_plan_kind plan; /* the fast plan (0) or the reference plan */
 } fdc_build_options;
 
 /* NULL after reporting every error found to diag. The caller still frees

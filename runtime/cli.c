@@ -101,6 +101,12 @@ int fdc_cli_parse_more(fdc_cli *cli, int argc, char **argv) {
         return -1;
       }
       cli->method = next;
+    } else if (strcmp(a, "--plan") == 0) {
+      VALUE();
+      if (fdc_plan_parse(next, &cli->plan) != 0) {
+        fprintf(stderr, "fdcrun: --plan '%s': write fast or reference\n", next);
+        return -1;
+      }
     } else if (strcmp(a, "--start") == 0) {
       VALUE();
       if (fdc_cli_number(a, next, &cli->start) != 0) return -1;
@@ -162,7 +168,7 @@ int fdc_cli_parse_more(fdc_cli *cli, int argc, char **argv) {
 }
 
 fdc_model *fdc_cli_load(fdc_cli *cli, fdc_diag *diag) {
-  fdc_build_options opt = {cli->sets, cli->nsets, cli->logs, cli->nlogs};
+  fdc_build_options opt = {cli->sets, cli->nsets, cli->logs, cli->nlogs, cli->plan};
   fdc_model *m = fdc_model_load(cli->diagram, cli->lib_dirs, cli->nlib_dirs, &opt, diag);
   if (!m) return NULL;
   fdc_experiment *x = &m->exp;

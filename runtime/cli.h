@@ -30,6 +30,7 @@ struct fdc_cli {
   const char **lib_dirs;
   int nlib_dirs;
   int verbose;
+  fdc_plan_kind plan; /* --plan */
   fdc_cli_extra extra;
   void *extra_ctx;
 };

@@ -52,6 +52,8 @@ static const char usage[] =
     "  --set PATH.PARAM=VALUE   change a block or subsystem parameter (repeatable)\n"
     "  --log SIGNAL       log this signal instead of the diagram's log (repeatable)\n"
     "  --init FILE        start from an operating point written by fdcrun trim\n"
+    "  --plan P           fast (default) | reference: every block called, every\n"
+    "                     signal in its own buffer (the same results, slower)\n"
     "  -I DIR             add DIR to the library path (and allow files there)\n"
     "\n"
     "exit codes: 0 success (or a stop condition reached), 2 bad command line,\n"

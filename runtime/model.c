@@ -10,6 +10,21 @@
 #include "suggest.h"
 #include "value.h"
 
+void fdc_model_bind_ports(fdc_model *m) {
+  for (int b = 0; b < m->nblocks; b++) {
+    fdc_model_block *mb = &m->blocks[b];
+    for (int o = 0; o < mb->b.nout; o++)
+      mb->b.y[o] = m->signals[mb->signal0 + o].data;
+    for (int i = 0; i < mb->b.nin; i++)
+      mb->b.u[i] = m->signals[mb->driver[i]].data;
+  }
+}
+
+int fdc_states_are_output(const fdc_model_block *mb) {
+  return (mb->b.type->flags & FDC_STATES_ARE_OUTPUT) && mb->b.nout == 1 &&
+         mb->b.out_width[0] == mb->b.nx;
+}
+
 /* Only blocks with states read x: point them at this call's vectors. */
 static void bind_states(fdc_model *m, const double *x, double *dx) {
   for (int k = 0; k < m->nstateful; k++) {
@@ -27,8 +42,8 @@ static void bind_states(fdc_model *m, const double *x, double *dx) {
  * and went with where the heap put the signals.
  */
 static void copy_states_out(const fdc_model *m, const double *x) {
-  for (int k = 0; k < m->nstate_outs; k++) {
-    const fdc_state_copy *c = &m->state_outs[k];
+  for (int k = 0; k < m->plan.nstate_outs; k++) {
+    const fdc_state_copy *c = &m->plan.state_outs[k];
     const double *from = x + c->x_offset;
     double *to = c->out;
     for (int i = 0; i < c->n; i++)
@@ -39,7 +54,7 @@ static void copy_states_out(const fdc_model *m, const double *x) {
 void fdc_model_outputs(fdc_model *m, double t, const double *x) {
   bind_states(m, x, NULL);
   copy_states_out(m, x);
-  const fdc_call *c = m->out_calls, *end = c + m->nout_calls;
+  const fdc_call *c = m->plan.out_calls, *end = c + m->plan.nout_calls;
   for (; c < end; c++)
     c->fn(c->b, t);
 }
@@ -47,15 +62,15 @@ void fdc_model_outputs(fdc_model *m, double t, const double *x) {
 void fdc_model_derivatives(fdc_model *m, double t, const double *x, double *dx) {
   bind_states(m, x, dx);
   copy_states_out(m, x);
-  for (int k = 0; k < m->nwriters; k++)
-    *m->writers[k].slot = dx + m->writers[k].x_offset;
-  const fdc_call *c = m->rhs_calls, *end = c + m->nrhs_calls;
+  for (int k = 0; k < m->plan.nwriters; k++)
+    *m->plan.writers[k].slot = dx + m->plan.writers[k].x_offset;
+  const fdc_call *c = m->plan.rhs_calls, *end = c + m->plan.nrhs_calls;
   for (; c < end; c++)
     c->fn(c->b, t);
-  for (int k = 0; k < m->nwriters; k++)
-    *m->writers[k].slot = m->writers[k].home;
-  for (int k = 0; k < m->nderivative_ins; k++) {
-    const fdc_derivative_copy *d = &m->derivative_ins[k];
+  for (int k = 0; k < m->plan.nwriters; k++)
+    *m->plan.writers[k].slot = m->plan.writers[k].home;
+  for (int k = 0; k < m->plan.nderivative_ins; k++) {
+    const fdc_derivative_copy *d = &m->plan.derivative_ins[k];
     const double *from = d->in;
     double *to = dx + d->x_offset;
     for (int i = 0; i < d->n; i++)
@@ -254,11 +269,7 @@ void fdc_model_free(fdc_model *m) {
   free(m->aliases);
   free(m->sig);
   free(m->order);
-  free(m->out_calls);
-  free(m->rhs_calls);
-  free(m->state_outs);
-  free(m->derivative_ins);
-  free(m->writers);
+  fdc_plan_free(&m->plan);
   free(m->stateful);
   free(m->evented);
   free(m->x0);

@@ -1,10 +1,11 @@
 /*
  * model.h: a flattened, ordered diagram ready to evaluate.
  *
- * The builder (build.c) turns the loaded XML into this: primitive blocks
- * in evaluation order, every output in one signal buffer, every input a
- * pointer into it, the states in one vector. Evaluating the right-hand
- * side is then two loops over arrays: no names, no XML, no allocation.
+ * The builder (build.c) turns a netlist into this: primitive blocks in
+ * evaluation order, every output in one signal buffer, every input a
+ * pointer into it, the states in one vector; the plan (plan.h) says what
+ * an evaluation calls. Evaluating the right-hand side is then two loops
+ * over arrays: no names, no XML, no allocation.
  */
 #ifndef FDC_MODEL_H
 #define FDC_MODEL_H
@@ -13,6 +14,7 @@
 
 #include "diag.h"
 #include "names.h"
+#include "plan.h"
 #include "fdc/block.h"
 
 typedef struct fdc_signal {
@@ -69,35 +71,6 @@ typedef struct fdc_stop_condition {
   char *text; /* "ac.x.H below 0", for messages */
 } fdc_stop_condition;
 
-/* One step of an evaluation: a block function and its block, packed so
-   that the right-hand side is a single pass over a small array. */
-typedef struct fdc_call {
-  void (*fn)(fdc_block *b, double t);
-  fdc_block *b;
-} fdc_call;
-
-/* The runtime's own copies in place of calling an integrator: its states
-   into its output, and its input into its derivatives. */
-typedef struct fdc_state_copy {
-  double *out; /* the output signal */
-  int x_offset, n;
-} fdc_state_copy;
-
-typedef struct fdc_derivative_copy {
-  const double *in; /* the input signal */
-  int x_offset, n;
-} fdc_derivative_copy;
-
-/* An integrator's input whose only writer is one block's output that
-   nothing else evaluated for the derivatives reads: during
-   fdc_model_derivatives that output points into dx itself (no copy), and
-   back home after. */
-typedef struct fdc_writer {
-  double **slot; /* the writer's output pointer, b->y[o] */
-  double *home;  /* where it points otherwise: its signal */
-  int x_offset;  /* the integrator's derivatives in dx */
-} fdc_writer;
-
 /* Another name for a signal: a subsystem port it passes through. */
 typedef struct fdc_alias {
   char *name;
@@ -107,18 +80,8 @@ typedef struct fdc_alias {
 typedef struct fdc_model {
   fdc_model_block *blocks;
   int nblocks;
-  int *order;          /* evaluation order: indices into blocks */
-  int nrhs;            /* how many blocks the derivatives depend on */
-  fdc_call *out_calls; /* every block's output, in evaluation order */
-  int nout_calls;
-  fdc_call *rhs_calls; /* outputs the derivatives need, then the derivatives */
-  int nrhs_calls;
-  fdc_state_copy *state_outs; /* done before the calls of either list */
-  int nstate_outs;
-  fdc_derivative_copy *derivative_ins; /* done after rhs_calls */
-  int nderivative_ins;
-  fdc_writer *writers; /* pointed into dx around rhs_calls */
-  int nwriters;
+  int *order;    /* evaluation order: indices into blocks */
+  fdc_plan plan; /* what the evaluations call (plan.h) */
   int *stateful; /* blocks with states, in evaluation order */
   int nstateful;
   int *evented; /* blocks with next_event */
@@ -148,6 +111,14 @@ typedef struct fdc_model {
   fdc_name_index signal_ix; /* aliases, then signal names -> signal */
   fdc_name_index state_ix;  /* state names -> state */
 } fdc_model;
+
+/* Every block's port pointers at its signals' values, where they are now. */
+void fdc_model_bind_ports(fdc_model *m);
+
+/* A block whose output 0 is its states (FDC_STATES_ARE_OUTPUT, and the
+   widths agree): its states take that output's element names, and it is
+   logged by that output when a diagram has no log. */
+int fdc_states_are_output(const fdc_model_block *mb);
 
 /* Outputs of every block at (t, x), in evaluation order. */
 void fdc_model_outputs(fdc_model *m, double t, const double *x);

@@ -226,20 +226,20 @@ static void per_block(bench *bn, double total) {
          BATCHES, N);
   fdc_model_derivatives(m, 0.0, bn->x, bn->dx); /* binds states and derivatives */
   double sum = 0;
-  for (int k = 0; k < m->nrhs_calls; k++) {
-    const fdc_call *c = &m->rhs_calls[k];
+  for (int k = 0; k < m->plan.nrhs_calls; k++) {
+    const fdc_call *c = &m->plan.rhs_calls[k];
     double ns = time_calls(c, N);
     sum += ns;
     printf("  %-28s %-10s %7.1f ns%s\n", c->b->path, c->b->type->name, ns,
            c->fn == c->b->type->derivative ? " (derivative)" : "");
   }
-  int skipped =
-      m->nrhs - (m->nrhs_calls - m->nstateful + m->nderivative_ins + m->nwriters);
+  int skipped = m->plan.nrhs - (m->plan.nrhs_calls - m->nstateful +
+                                m->plan.nderivative_ins + m->plan.nwriters);
   printf(
       "  not called: %d of the %d blocks (Constants read in place, Muxes their drivers\n"
       "  write into, pass-throughs, and %d integrator(s), whose states and derivatives\n"
       "  the runtime copies itself)\n",
-      skipped, m->nrhs, m->nstate_outs);
+      skipped, m->plan.nrhs, m->plan.nstate_outs);
   printf("  sum of the calls %.1f ns; whole evaluation %.1f ns; the rest (loop, calls, "
          "copies) %.1f ns\n",
          sum, total, total - sum);
@@ -413,7 +413,7 @@ int main(int argc, char **argv) {
 
   printf("Beaver right-hand side: %s\n", diagram);
   printf("%d blocks in the diagram, %d evaluated for the derivatives in %d calls\n\n",
-         m->nblocks, m->nrhs, m->nrhs_calls);
+         m->nblocks, m->plan.nrhs, m->plan.nrhs_calls);
   printf("runtime and fused functions agree:\n");
   if (!check_agreement(&bn, beaver_fused_xdot, "fused") ||
       !check_agreement(&bn, beaver_fused_xdot_sparse, "sparse")) {

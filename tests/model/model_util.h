@@ -35,7 +35,7 @@ static inline fdc_model *mu_load(const char *rel, const char *const *sets) {
     ov[n].value = sets[2 * n + 1];
     ov[n].used = 0;
   }
-  fdc_build_options opt = {ov, n, NULL, 0};
+  fdc_build_options opt = {ov, n, NULL, 0, FDC_PLAN_FAST};
   return rt_load(path, &opt);
 }
 

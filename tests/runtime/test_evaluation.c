@@ -27,10 +27,10 @@ static const fdc_signal *output_of(const fdc_model *m, const char *block) {
 static int called(const fdc_model *m, const char *block) {
   const fdc_model_block *mb = fdc_model_find_block(m, block);
   assert_non_null(mb);
-  for (int k = 0; k < m->nrhs_calls; k++)
-    if (m->rhs_calls[k].b == &mb->b) return 1;
-  for (int k = 0; k < m->nout_calls; k++)
-    if (m->out_calls[k].b == &mb->b) return 1;
+  for (int k = 0; k < m->plan.nrhs_calls; k++)
+    if (m->plan.rhs_calls[k].b == &mb->b) return 1;
+  for (int k = 0; k < m->plan.nout_calls; k++)
+    if (m->plan.out_calls[k].b == &mb->b) return 1;
   return 0;
 }
 
@@ -142,10 +142,10 @@ static void test_run_ramps(void **state) {
 static void test_sole_writer_writes_into_dx(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "xfix_fixed.xml", NULL);
-  assert_int_equal(m->nwriters, 1);
-  assert_int_equal(m->nderivative_ins, 0);
+  assert_int_equal(m->plan.nwriters, 1);
+  assert_int_equal(m->plan.nderivative_ins, 0);
   fdc_model_block *fix = fdc_model_find_block(m, "fix");
-  assert_true(m->writers[0].slot == &fix->b.y[0]);
+  assert_true(m->plan.writers[0].slot == &fix->b.y[0]);
   const double x[3] = {0, 0, 0}, want[3] = {1, 0, 3};
   double dx[3] = {9, 9, 9};
   fdc_model_derivatives(m, 0.0, x, dx);
@@ -161,9 +161,9 @@ static void test_sole_writer_beside_a_derivative_call(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "sole_writer_statespace.xml", NULL);
   fdc_model_block *g = fdc_model_find_block(m, "g");
-  assert_int_equal(m->nwriters, 1);
-  assert_int_equal(m->nderivative_ins, 0);
-  assert_true(m->writers[0].slot == &g->b.y[0]);
+  assert_int_equal(m->plan.nwriters, 1);
+  assert_int_equal(m->plan.nderivative_ins, 0);
+  assert_true(m->plan.writers[0].slot == &g->b.y[0]);
   int i = fdc_model_find_block(m, "i")->x_offset,
       ss = fdc_model_find_block(m, "ss")->x_offset;
   double x[2], dx[2] = {9, 9};
@@ -184,8 +184,8 @@ static void test_sole_writer_beside_a_derivative_call(void **state) {
 static void test_rates_read_twice_are_copied(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "rate_read_twice.xml", NULL);
-  assert_int_equal(m->nderivative_ins, 3);
-  assert_int_equal(m->nwriters, 0);
+  assert_int_equal(m->plan.nderivative_ins, 3);
+  assert_int_equal(m->plan.nwriters, 0);
   int i = fdc_model_find_block(m, "i")->x_offset,
       j = fdc_model_find_block(m, "j")->x_offset;
   int k = fdc_model_find_block(m, "k")->x_offset;

@@ -112,7 +112,7 @@ static void test_set_overrides(void **state) {
       {"direct.K", "4", 0}, /* a primitive's parameter */
       {"ac.k", "6", 0},     /* a subsystem parameter: reaches ac.mid.inner.g */
   };
-  fdc_build_options opt = {ov, 2, NULL, 0};
+  fdc_build_options opt = {ov, 2, NULL, 0, FDC_PLAN_FAST};
   fdc_model *m = rt_load(HIERARCHY, &opt);
   assert_non_null(m);
   assert_true(ov[0].used && ov[1].used);
@@ -125,7 +125,7 @@ static void test_set_overrides(void **state) {
   /* A parameter in the middle of the hierarchy (ac.mid.k), and a
      subsystem parameter the diagram gives by ref (ac.x0). */
   fdc_override mid[] = {{"ac.mid.k", "-2", 0}, {"ac.x0", "1 1", 0}};
-  fdc_build_options opt2 = {mid, 2, NULL, 0};
+  fdc_build_options opt2 = {mid, 2, NULL, 0, FDC_PLAN_FAST};
   m = rt_load(HIERARCHY, &opt2);
   assert_non_null(m);
   assert_near(param_of(m, "ac.mid.inner.g", "K")->v[0], -2.0, 0.0);
@@ -137,7 +137,7 @@ static void test_set_mistakes(void **state) {
   (void)state;
   fdc_diag d;
   fdc_override unknown[] = {{"ac.gain", "1", 0}};
-  fdc_build_options opt = {unknown, 1, NULL, 0};
+  fdc_build_options opt = {unknown, 1, NULL, 0, FDC_PLAN_FAST};
   fdc_diag_init(&d, NULL);
   assert_null(fdc_model_load(HIERARCHY, NULL, 0, &opt, &d));
   assert_string_equal(
@@ -145,7 +145,7 @@ static void test_set_mistakes(void **state) {
       "fdcrun: error: --set ac.gain: no block or subsystem parameter of that name");
 
   fdc_override bad[] = {{"direct.K", "four", 0}};
-  fdc_build_options opt2 = {bad, 1, NULL, 0};
+  fdc_build_options opt2 = {bad, 1, NULL, 0, FDC_PLAN_FAST};
   fdc_diag_init(&d, NULL);
   assert_null(fdc_model_load(HIERARCHY, NULL, 0, &opt2, &d));
   assert_non_null(strstr(d.first, "hierarchy.xml:"));
@@ -641,7 +641,7 @@ static void test_long_names_nested_deep(void **state) {
   snprintf(key, sizeof key, "%s.%s.x0", path, part);
 
   fdc_override set = {key, "5", 0};
-  fdc_build_options opt = {&set, 1, NULL, 0};
+  fdc_build_options opt = {&set, 1, NULL, 0, FDC_PLAN_FAST};
   fdc_model *m = rt_load(DIAGRAMS "long_names.xml", &opt);
   assert_non_null(m);
   assert_true(set.used);
@@ -751,11 +751,11 @@ static void test_lin_without_outputs(void **state) {
   fdc_diag d;
   fdc_model *m = load_with(DIAGRAMS "damped_oscillator.xml", (const char *[]){NULL}, &d);
   assert_non_null(m);
-  assert_true(m->nout_calls > 0 && m->nout_calls <= 8);
-  nhooked = m->nout_calls;
+  assert_true(m->plan.nout_calls > 0 && m->plan.nout_calls <= 8);
+  nhooked = m->plan.nout_calls;
   for (int k = 0; k < nhooked; k++) {
-    hooked[k] = m->out_calls[k];
-    m->out_calls[k].fn = counted_output;
+    hooked[k] = m->plan.out_calls[k];
+    m->plan.out_calls[k].fn = counted_output;
   }
   output_calls = 0;
   int states[] = {fdc_model_find_state(m, "vel.y"), fdc_model_find_state(m, "pos.y")};
@@ -765,7 +765,7 @@ static void test_lin_without_outputs(void **state) {
   assert_int_equal(fdc_linearise(m, states, 2, NULL, NULL, 0, fdc_lin_default_step(),
                                  &lin, err, sizeof err),
                    0);
-  assert_int_equal(output_calls, m->nout_calls);
+  assert_int_equal(output_calls, m->plan.nout_calls);
   assert_near(lin.A[0 * 2 + 0], -0.4, 1e-8);
   assert_near(lin.A[0 * 2 + 1], -4.0, 1e-8);
   assert_near(lin.A[1 * 2 + 0], 1.0, 1e-8);
