@@ -504,16 +504,31 @@ static int sort_blocks(builder *bd) {
 
 /* ---- allocation and init ------------------------------------------------ */
 
+/* The sampled blocks in evaluation order, and their states moved from z0
+   (where init wrote them) to z. */
+static int list_sampled(fdc_model *m) {
+  m->sampled = calloc((size_t)m->nblocks + 1, sizeof *m->sampled);
+  if (!m->sampled) return -1;
+  if (m->nz > 0) memcpy(m->z, m->z0, (size_t)m->nz * sizeof(double));
+  for (int k = 0; k < m->nblocks; k++) {
+    fdc_model_block *mb = &m->blocks[m->order[k]];
+    mb->b.z = m->z + (mb->b.z - m->z0);
+    if (fdc_is_sampled(&mb->b)) m->sampled[m->nsampled++] = (fdc_sampled){&mb->b, 0, 0.0};
+  }
+  return 0;
+}
+
 static int allocate(builder *bd) {
   fdc_model *m = bd->m;
-  long nsig = 0, nx = 0;
+  long nsig = 0, nx = 0, nz = 0;
   for (int s = 0; s < m->nsignals; s++)
     nsig += m->signals[s].width;
   for (int b = 0; b < m->nblocks; b++) {
     m->blocks[b].x_offset = (int)nx;
     nx += m->blocks[b].b.nx;
+    nz += m->blocks[b].b.nz;
   }
-  if (nsig > 50000000L || nx > 10000000L) {
+  if (nsig > 50000000L || nx > 10000000L || nz > 10000000L) {
     fdc_error_at(bd->diag, m->diagram_path, 0,
                  "the diagram is too large (%ld signal values, %ld states)", nsig, nx);
     return -1;
@@ -525,7 +540,11 @@ static int allocate(builder *bd) {
   m->work_x = calloc((size_t)nx + 1, sizeof(double));
   m->work_dx = calloc((size_t)nx + 1, sizeof(double));
   m->state_names = calloc((size_t)nx + 1, sizeof(char *));
-  if (!m->sig || !m->x0 || !m->work_x || !m->work_dx || !m->state_names)
+  m->nz = (int)nz;
+  m->z0 = calloc((size_t)nz + 1, sizeof(double));
+  m->z = calloc((size_t)nz + 1, sizeof(double));
+  if (!m->sig || !m->x0 || !m->work_x || !m->work_dx || !m->state_names || !m->z0 ||
+      !m->z)
     return out_of_memory(bd);
   /* Every signal in a buffer of its own (the plan may move some). */
   long off = 0;
@@ -534,10 +553,13 @@ static int allocate(builder *bd) {
     off += m->signals[s].width;
   }
   fdc_model_bind_ports(m);
+  long z_offset = 0;
   for (int b = 0; b < m->nblocks; b++) {
     fdc_model_block *mb = &m->blocks[b];
     mb->b.x = m->x0 + mb->x_offset;
     mb->b.dx = m->work_dx + mb->x_offset;
+    mb->b.z = m->z0 + z_offset; /* init writes the initial values here */
+    z_offset += mb->b.nz;
   }
   int rc = 0;
   int nstateful = 0, nevented = 0;
@@ -571,6 +593,7 @@ static int allocate(builder *bd) {
   }
   m->nstateful = nstateful;
   m->nevented = nevented;
+  if (list_sampled(m) != 0) return out_of_memory(bd);
   return rc;
 }
 

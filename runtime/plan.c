@@ -38,8 +38,9 @@ static void place_mux_inputs(fdc_model *m) {
     for (int i = 0; i < mb->b.nin && ok; i++) {
       int s = mb->driver[i];
       const fdc_signal *sg = &m->signals[s];
-      ok = !placed[s] && s != mb->signal0 && sg->data >= m->sig &&
-           sg->data < m->sig + m->nsig && sg->width == mb->b.in_width[i];
+      ok = !placed[s] && s != mb->signal0 && !fdc_is_sampled(&m->blocks[sg->block].b) &&
+           sg->data >= m->sig && sg->data < m->sig + m->nsig &&
+           sg->width == mb->b.in_width[i];
       for (int j = 0; j < i && ok; j++)
         ok = mb->driver[j] != s;
     }
@@ -66,7 +67,8 @@ static void alias_pass_throughs(fdc_model *m) {
   for (int k = 0; k < m->nblocks; k++) {
     fdc_model_block *mb = &m->blocks[m->order[k]];
     if (!mb->b.output_is_input) continue;
-    if (mb->b.nin < 1 || mb->b.nout != 1 || mb->b.in_width[0] != mb->b.out_width[0]) {
+    if (fdc_is_sampled(&mb->b) || mb->b.nin < 1 || mb->b.nout != 1 ||
+        mb->b.in_width[0] != mb->b.out_width[0]) {
       mb->b.output_is_input = 0;
       continue;
     }
@@ -127,8 +129,8 @@ static int output_not_called(const fdc_model *m, const fdc_model_block *mb) {
 static void constants_in_place(fdc_model *m) {
   for (int s = 0; s < m->nsignals; s++) {
     fdc_model_block *owner = &m->blocks[m->signals[s].block];
-    if ((owner->b.type->flags & FDC_OUTPUT_IS_PARAMETER) && m->signals[s].port == 0 &&
-        owner->b.type->nparams > 0 && owner->values[0].v &&
+    if ((owner->b.type->flags & FDC_OUTPUT_IS_PARAMETER) && !fdc_is_sampled(&owner->b) &&
+        m->signals[s].port == 0 && owner->b.type->nparams > 0 && owner->values[0].v &&
         owner->values[0].count == m->signals[s].width)
       m->signals[s].data = (double *)owner->values[0].v;
   }
@@ -162,12 +164,13 @@ static int mark_needed(fdc_model *m, fdc_plan *p, unsigned char *needed) {
 }
 
 /* Every call of the plan; the fast plan leaves out what its hints make
-   unnecessary and copies or redirects in their place. */
+   unnecessary and copies or redirects in their place. A sampled block's
+   output is called in the hit pass only, in either plan. */
 static void make_calls(fdc_model *m, fdc_plan *p, const unsigned char *needed) {
   int fast = p->kind == FDC_PLAN_FAST;
   for (int k = 0; k < m->nblocks; k++) {
     fdc_model_block *mb = &m->blocks[m->order[k]];
-    if (fast && output_not_called(m, mb)) continue;
+    if (fdc_is_sampled(&mb->b) || (fast && output_not_called(m, mb))) continue;
     fdc_call call = {mb->b.type->output, &mb->b};
     p->out_calls[p->nout_calls++] = call;
     if (!fast || needed[m->order[k]]) p->rhs_calls[p->nrhs_calls++] = call;
@@ -203,6 +206,20 @@ static void make_writers(fdc_model *m, fdc_plan *p) {
   p->nderivative_ins = ncopies;
 }
 
+/* The hit pass: every output called, in evaluation order, a sampled
+   block's among them. */
+static void make_hit_calls(fdc_model *m, fdc_plan *p) {
+  int ns = 0;
+  for (int k = 0; k < m->nblocks; k++) {
+    fdc_model_block *mb = &m->blocks[m->order[k]];
+    fdc_call call = {mb->b.type->output, &mb->b};
+    if (fdc_is_sampled(&mb->b))
+      p->hit_calls[p->nhit_calls++] = (fdc_hit_call){call, ns++};
+    else if (p->kind == FDC_PLAN_REFERENCE || !output_not_called(m, mb))
+      p->hit_calls[p->nhit_calls++] = (fdc_hit_call){call, -1};
+  }
+}
+
 int fdc_plan_make(fdc_model *m, fdc_plan_kind kind) {
   fdc_plan *p = &m->plan;
   fdc_plan_free(p);
@@ -225,14 +242,16 @@ int fdc_plan_make(fdc_model *m, fdc_plan_kind kind) {
   p->state_outs = malloc(((size_t)nstateful + 1) * sizeof *p->state_outs);
   p->derivative_ins = malloc(((size_t)nstateful + 1) * sizeof *p->derivative_ins);
   p->writers = malloc(((size_t)nstateful + 1) * sizeof *p->writers);
+  p->hit_calls = calloc((size_t)m->nblocks + 1, sizeof *p->hit_calls);
   if (!p->out_calls || !p->rhs_calls || !p->state_outs || !p->derivative_ins ||
-      !p->writers) {
+      !p->writers || !p->hit_calls) {
     free(needed);
     return -1;
   }
   make_calls(m, p, needed);
   free(needed);
   make_writers(m, p);
+  make_hit_calls(m, p);
   return 0;
 }
 
@@ -242,6 +261,7 @@ void fdc_plan_free(fdc_plan *p) {
   free(p->state_outs);
   free(p->derivative_ins);
   free(p->writers);
+  free(p->hit_calls);
   memset(p, 0, sizeof *p);
 }
 

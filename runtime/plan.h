@@ -18,8 +18,11 @@
  *   - the derivatives evaluate only the blocks upstream of a state.
  * None of those blocks is called. The reference plan ignores every hint:
  * every block's output and derivative is called, every signal stays in
- * its own buffer. Both give the same values, bit for bit (a test runs
- * every diagram both ways); the reference plan is there to show it.
+ * its own buffer. In both, a sampled block (contract 2: sample_period >
+ * 0) is never aliased, placed or copied: its output is its own buffer,
+ * written only in the pass at its sample hits (hit_calls), and held
+ * between them; neither call list calls it. Both give the same values, bit for bit (a
+ * test runs every diagram both ways); the reference plan is there to show it.
  */
 #ifndef FDC_PLAN_H
 #define FDC_PLAN_H
@@ -31,9 +34,17 @@ typedef enum fdc_plan_kind { FDC_PLAN_FAST = 0, FDC_PLAN_REFERENCE = 1 } fdc_pla
 /* One step of an evaluation: a block function and its block, packed so
    that the right-hand side is a single pass over a small array. */
 typedef struct fdc_call {
-  void (*fn)(fdc_block *b, double t);
+  fdc_block_status (*fn)(fdc_block *b, double t);
   fdc_block *b;
 } fdc_call;
+
+/* One output in a sample hit's pass: every output in evaluation order,
+   the sampled blocks' among them (sampled >= 0: its index in
+   model->sampled, called only when that block is hit). */
+typedef struct fdc_hit_call {
+  fdc_call call;
+  int sampled;
+} fdc_hit_call;
 
 /* The runtime's own copies in place of calling an integrator: its states
    into its output, and its input into its derivatives. */
@@ -70,6 +81,8 @@ typedef struct fdc_plan {
   int nderivative_ins;
   fdc_writer *writers; /* pointed into dx around rhs_calls */
   int nwriters;
+  fdc_hit_call *hit_calls; /* the pass at a sample hit */
+  int nhit_calls;
 } fdc_plan;
 
 struct fdc_model;

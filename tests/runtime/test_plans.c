@@ -2,8 +2,8 @@
  * The fast plan against the reference plan (plan.h): every diagram under
  * diagrams/ and tests/ that builds is run both ways, and the CSV each
  * writes must be the same bytes. The reference plan must also be what it
- * says: every block's output called, nothing copied or redirected by the
- * runtime in a block's place.
+ * says: every block's output called (a sampled block's in the pass at its
+ * hits), nothing copied or redirected by the runtime in a block's place.
  */
 #define _XOPEN_SOURCE 700
 #include "harness.h"
@@ -26,8 +26,10 @@ static char *run_csv(const char *path, fdc_plan_kind kind, size_t *len) {
   fdc_model *m = fdc_model_load(path, NULL, 0, &opt, &d);
   if (!m) return NULL;
   if (kind == FDC_PLAN_REFERENCE) {
-    assert_int_equal(m->plan.nout_calls, m->nblocks);
-    assert_int_equal(m->plan.nrhs_calls, m->nblocks + m->nstateful);
+    /* A sampled block's output is called at its hits only, in either plan. */
+    assert_int_equal(m->plan.nout_calls, m->nblocks - m->nsampled);
+    assert_int_equal(m->plan.nrhs_calls, m->nblocks - m->nsampled + m->nstateful);
+    assert_int_equal(m->plan.nhit_calls, m->nblocks);
     assert_int_equal(m->plan.nstate_outs, 0);
     assert_int_equal(m->plan.nderivative_ins, 0);
     assert_int_equal(m->plan.nwriters, 0);
