@@ -467,18 +467,18 @@ int fdc_cmd_trim(int argc, char **argv) {
     fprintf(stderr, "fdcrun: trim: %s\n", res.message);
     goto out;
   }
-  if (cli.output) {
+  if (cli.run.output) {
     char resid[64], kind[64];
     snprintf(resid, sizeof resid, "%.3g", res.max_residual);
     snprintf(kind, sizeof kind, "%s", res.flight ? "flight" : "steady");
     const char *notes[] = {"made_by",      "fdcrun trim", "kind", kind,
                            "max_residual", resid,         NULL};
-    if (fdc_trim_write(m, cli.output, cli.diagram, &shown, notes) != 0) {
-      fprintf(stderr, "fdcrun: %s: cannot write: %s\n", cli.output, strerror(errno));
+    if (fdc_trim_write(m, cli.run.output, cli.diagram, &shown, notes) != 0) {
+      fprintf(stderr, "fdcrun: %s: cannot write: %s\n", cli.run.output, strerror(errno));
       status = FDC_ERR_IO;
       goto out;
     }
-    printf("operating point written to %s\n", cli.output);
+    printf("operating point written to %s\n", cli.run.output);
   }
 out:
   fdc_trim_result_free(&res);
@@ -676,9 +676,9 @@ int fdc_cmd_lin(int argc, char **argv) {
             o.preset == 1 ? "long" : "lat");
     goto out;
   }
-  if (cli.output) {
-    size_t n = strlen(cli.output);
-    if (n < 3 || strcmp(cli.output + n - 2, ".m") != 0) {
+  if (cli.run.output) {
+    size_t n = strlen(cli.run.output);
+    if (n < 3 || strcmp(cli.run.output + n - 2, ".m") != 0) {
       fprintf(
           stderr,
           "fdcrun: lin: -o writes an Octave/MATLAB script and needs a name ending in .m "
@@ -806,13 +806,13 @@ int fdc_cmd_lin(int argc, char **argv) {
   }
   if (nm > 0) print_modes(md, nm);
   status = FDC_OK;
-  if (cli.output) {
-    if (fdc_lin_write_octave(&lin, cli.output, what) != 0) {
-      fprintf(stderr, "fdcrun: %s: cannot write: %s\n", cli.output, strerror(errno));
+  if (cli.run.output) {
+    if (fdc_lin_write_octave(&lin, cli.run.output, what) != 0) {
+      fprintf(stderr, "fdcrun: %s: cannot write: %s\n", cli.run.output, strerror(errno));
       status = FDC_ERR_IO;
       goto out;
     }
-    printf("written to %s\n", cli.output);
+    printf("written to %s\n", cli.run.output);
   }
   if (o.txt) {
     char failed[600];
@@ -823,7 +823,7 @@ int fdc_cmd_lin(int argc, char **argv) {
     }
     printf("written to %s_A.txt, _B.txt, _C.txt, _D.txt\n", o.txt);
   }
-  if (!cli.output && !o.txt) {
+  if (!cli.run.output && !o.txt) {
     printf("states:");
     for (int i = 0; i < lin.nx; i++)
       printf(" %s", lin.xname[i]);

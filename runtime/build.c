@@ -599,98 +599,6 @@ static int allocate(builder *bd) {
 
 /* ---- experiment, log, stop conditions ------------------------------------ */
 
-static int number_attr(builder *bd, const fdc_net_setting *el, const char *name,
-                       double *out) {
-  const char *v = fdc_net_setting_get(el, name);
-  if (!v) return 0;
-  char *end;
-  double d = strtod(v, &end);
-  int rc = 0;
-  while (*end == ' ')
-    end++;
-  if (end == v || *end || !isfinite(d)) {
-    ERR(&el->at, "%s='%s' is not a finite number", name, v);
-    rc = -1;
-  } else {
-    *out = d;
-  }
-  return rc;
-}
-
-int fdc_experiment_check(fdc_experiment *x, fdc_diag *diag, const char *file, long line) {
-  double span = x->stop - x->start;
-  if (!(x->stop > x->start)) {
-    fdc_error_at(diag, file, line, "stop (%g) must be after start (%g)", x->stop,
-                 x->start);
-    return -1;
-  }
-  if (!isfinite(span)) {
-    fdc_error_at(diag, file, line,
-                 "the time span from start (%g) to stop (%g) is not a finite number",
-                 x->start, x->stop);
-    return -1;
-  }
-  if (!x->dt_out_given) x->dt_out = span / 100.0;
-  if (span / x->dt_out > 1e8) {
-    /* A run that could never finish writing is refused up front. */
-    fdc_error_at(diag, file, line, "dt-out='%g' asks for %.3g output rows; at most 1e8",
-                 x->dt_out, span / x->dt_out);
-    return -1;
-  }
-  return 0;
-}
-
-static int read_experiment(builder *bd) {
-  fdc_experiment *x = &bd->m->exp;
-  x->start = 0;
-  x->stop = 10;
-  x->method = FDC_METHOD_ERK;
-  x->rtol = 1e-6;
-  x->atol = 1e-8;
-  x->max_steps = 100000;
-  x->dt_out = 0;
-  int rc = 0;
-  /* The last <experiment>: where its times are checked. */
-  const fdc_net_setting *at = NULL;
-  for (int k = 0; k < bd->nl->nexperiments; k++) {
-    const fdc_net_setting *el = &bd->nl->experiments[k];
-    at = el;
-    double order = 0, max_steps = (double)x->max_steps;
-    rc |= number_attr(bd, el, "start", &x->start);
-    rc |= number_attr(bd, el, "stop", &x->stop);
-    rc |= number_attr(bd, el, "rtol", &x->rtol);
-    rc |= number_attr(bd, el, "atol", &x->atol);
-    rc |= number_attr(bd, el, "step", &x->step);
-    rc |= number_attr(bd, el, "max-step", &x->max_step);
-    rc |= number_attr(bd, el, "dt-out", &x->dt_out);
-    rc |= number_attr(bd, el, "order", &order);
-    rc |= number_attr(bd, el, "max-steps", &max_steps);
-    /* Converting an out-of-range double to an integer is undefined. */
-    if (order > 100) {
-      ERR(&el->at, "order='%g': ARKODE's methods go up to order 8 or so", order);
-      rc = -1;
-    } else if (max_steps > 1e15) {
-      ERR(&el->at, "max-steps='%g' is above 1e15", max_steps);
-      rc = -1;
-    } else {
-      x->order = (int)order;
-      x->max_steps = (long)max_steps;
-    }
-    const char *method = fdc_net_setting_get(el, "method");
-    if (method) {
-      char err[300];
-      if (fdc_method_parse(method, x, err, sizeof err) != 0) {
-        ERR(&el->at, "method='%s': %s", method, err);
-        rc = -1;
-      }
-    }
-  }
-  if (rc != 0) return -1;
-  x->dt_out_given = x->dt_out > 0;
-  return fdc_experiment_check(x, bd->diag, at ? at->at.file : bd->m->diagram_path,
-                              at ? at->at.line : 0);
-}
-
 static int add_log(builder *bd, const char *ref, const fdc_net_place *where) {
   fdc_model *m = bd->m;
   int s, e;
@@ -764,8 +672,9 @@ static int read_stops(builder *bd) {
     char err[600];
     int s, e;
     double below = NAN, above = NAN, code = 0;
-    int bad = number_attr(bd, el, "below", &below) |
-              number_attr(bd, el, "above", &above) | number_attr(bd, el, "exit", &code);
+    int bad = fdc_net_setting_number(el, "below", &below, bd->diag) |
+              fdc_net_setting_number(el, "above", &above, bd->diag) |
+              fdc_net_setting_number(el, "exit", &code, bd->diag);
     if (bad) {
       rc = -1;
     } else if (fdc_model_find_signal(m, ref, &s, &e, err, sizeof err) != 0) {
@@ -827,7 +736,7 @@ fdc_model *fdc_build(fdc_netlist *nl, const fdc_build_options *opt, fdc_diag *di
   if (rc == 0) rc = allocate(bd);
   if (rc == 0 && fdc_plan_make(m, bd->opt->plan) != 0) rc = out_of_memory(bd);
   if (rc == 0 && fdc_model_index_names(m) != 0) rc = out_of_memory(bd);
-  if (rc == 0) rc = read_experiment(bd);
+  if (rc == 0) rc = fdc_run_config_make(&m->run, nl, bd->opt->run, diag);
   if (rc == 0) rc = read_log(bd);
   if (rc == 0) rc = read_stops(bd);
   if (rc != 0 || diag->errors) {

@@ -19,20 +19,13 @@ typedef struct fdc_build_options {
   int noverrides;
   const char *const *extra_log; /* --log SIGNAL; replaces the diagram's log */
   int nextra_log;
-  fdc_plan_kind plan; /* the fast plan (0) or the reference plan */
+  fdc_plan_kind plan;           /* the fast plan (0) or the reference plan */
+  const fdc_run_overrides *run; /* the command line's run settings, or NULL */
 } fdc_build_options;
 
 /* NULL after reporting every error found to diag. The caller still frees
    nl (fdc_netlist_free). opt's overrides are the netlist reader's. */
 fdc_model *fdc_build(fdc_netlist *nl, const fdc_build_options *opt, fdc_diag *diag);
-
-/*
- * Checks an experiment's times once they are final (after the diagram is
- * read, and again after the command line's --start, --stop, --dt-out) and
- * sets dt_out to its default unless dt_out_given. 0, or -1 after an error
- * located at file:line (file NULL: the command line).
- */
-int fdc_experiment_check(fdc_experiment *x, fdc_diag *diag, const char *file, long line);
 
 /* Loads, reads the netlist and builds in one call (extra library dirs as
    for the loader). */

@@ -86,7 +86,7 @@ int fdc_cli_parse_more(fdc_cli *cli, int argc, char **argv) {
       return 1;
     } else if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) {
       VALUE();
-      cli->output = next;
+      cli->run.output = next;
     } else if (strcmp(a, "--init") == 0) {
       VALUE();
       cli->init_file = next;
@@ -94,13 +94,13 @@ int fdc_cli_parse_more(fdc_cli *cli, int argc, char **argv) {
       VALUE();
       /* A method fdc does not know is the command line's fault (exit 2),
          found before the diagram is read. */
-      fdc_experiment probe;
+      fdc_run_config probe;
       char err[300];
       if (fdc_method_parse(next, &probe, err, sizeof err) != 0) {
         fprintf(stderr, "fdcrun: --method '%s': %s\n", next, err);
         return -1;
       }
-      cli->method = next;
+      cli->run.method = next;
     } else if (strcmp(a, "--plan") == 0) {
       VALUE();
       if (fdc_plan_parse(next, &cli->plan) != 0) {
@@ -109,28 +109,28 @@ int fdc_cli_parse_more(fdc_cli *cli, int argc, char **argv) {
       }
     } else if (strcmp(a, "--start") == 0) {
       VALUE();
-      if (fdc_cli_number(a, next, &cli->start) != 0) return -1;
-      cli->has_start = 1;
+      if (fdc_cli_number(a, next, &cli->run.start) != 0) return -1;
+      cli->run.has_start = 1;
     } else if (strcmp(a, "--stop") == 0) {
       VALUE();
-      if (fdc_cli_number(a, next, &cli->stop) != 0) return -1;
-      cli->has_stop = 1;
+      if (fdc_cli_number(a, next, &cli->run.stop) != 0) return -1;
+      cli->run.has_stop = 1;
     } else if (strcmp(a, "--dt-out") == 0) {
       VALUE();
-      if (positive(a, next, &cli->dt_out) != 0) return -1;
-      cli->has_dt_out = 1;
+      if (positive(a, next, &cli->run.dt_out) != 0) return -1;
+      cli->run.has_dt_out = 1;
     } else if (strcmp(a, "--rtol") == 0) {
       VALUE();
-      if (positive(a, next, &cli->rtol) != 0) return -1;
-      cli->has_rtol = 1;
+      if (positive(a, next, &cli->run.rtol) != 0) return -1;
+      cli->run.has_rtol = 1;
     } else if (strcmp(a, "--atol") == 0) {
       VALUE();
-      if (positive(a, next, &cli->atol) != 0) return -1;
-      cli->has_atol = 1;
+      if (positive(a, next, &cli->run.atol) != 0) return -1;
+      cli->run.has_atol = 1;
     } else if (strcmp(a, "--step") == 0) {
       VALUE();
-      if (positive(a, next, &cli->step) != 0) return -1;
-      cli->has_step = 1;
+      if (positive(a, next, &cli->run.step) != 0) return -1;
+      cli->run.has_step = 1;
     } else if (strcmp(a, "--set") == 0) {
       VALUE();
       if (add_set(cli, next) != 0) return -1;
@@ -168,32 +168,10 @@ int fdc_cli_parse_more(fdc_cli *cli, int argc, char **argv) {
 }
 
 fdc_model *fdc_cli_load(fdc_cli *cli, fdc_diag *diag) {
-  fdc_build_options opt = {cli->sets, cli->nsets, cli->logs, cli->nlogs, cli->plan};
+  fdc_build_options opt = {cli->sets,  cli->nsets, cli->logs,
+                           cli->nlogs, cli->plan,  &cli->run};
   fdc_model *m = fdc_model_load(cli->diagram, cli->lib_dirs, cli->nlib_dirs, &opt, diag);
-  if (!m) return NULL;
-  fdc_experiment *x = &m->exp;
-  if (cli->has_start) x->start = cli->start;
-  if (cli->has_stop) x->stop = cli->stop;
-  if (cli->has_rtol) x->rtol = cli->rtol;
-  if (cli->has_atol) x->atol = cli->atol;
-  if (cli->has_step) x->step = cli->step;
-  if (cli->has_dt_out) {
-    x->dt_out = cli->dt_out;
-    x->dt_out_given = 1;
-  }
-  char err[300];
-  if (cli->method && fdc_method_parse(cli->method, x, err, sizeof err) != 0) {
-    fdc_error_at(diag, NULL, 0, "--method '%s': %s", cli->method, err);
-    fdc_model_free(m);
-    return NULL;
-  }
-  /* The diagram's times were checked as it was built; with the command
-     line's in place they are checked again, the same way. */
-  if (fdc_experiment_check(x, diag, NULL, 0) != 0) {
-    fdc_model_free(m);
-    return NULL;
-  }
-  if (cli->init_file && fdc_oppoint_apply(m, cli->init_file, diag) != 0) {
+  if (m && cli->init_file && fdc_oppoint_apply(m, cli->init_file, diag) != 0) {
     fdc_model_free(m);
     return NULL;
   }

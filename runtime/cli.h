@@ -18,11 +18,8 @@ typedef int (*fdc_cli_extra)(void *ctx, const char *opt, const char *arg);
 
 struct fdc_cli {
   const char *diagram;
-  const char *output;
   const char *init_file;
-  const char *method;
-  double start, stop, dt_out, rtol, atol, step;
-  int has_start, has_stop, has_dt_out, has_rtol, has_atol, has_step;
+  fdc_run_overrides run; /* -o, --start, --stop, --dt-out, --method, ... */
   fdc_override *sets;
   int nsets;
   const char **logs;
@@ -41,8 +38,9 @@ struct fdc_cli {
 int fdc_cli_parse(fdc_cli *cli, int argc, char **argv);
 int fdc_cli_parse_more(fdc_cli *cli, int argc, char **argv);
 
-/* Loads and builds cli->diagram with the options applied; NULL after
-   reporting. */
+/* Loads and builds cli->diagram with the options applied (the run
+   settings merged into the model's configuration as it is built, the
+   operating point of --init applied); NULL after reporting. */
 fdc_model *fdc_cli_load(fdc_cli *cli, fdc_diag *diag);
 
 void fdc_cli_free(fdc_cli *cli);

@@ -66,7 +66,7 @@ void fdc_linear_free(fdc_linear *lin) {
 /* Rates of the chosen states and the outputs at x (inputs as they are). */
 static void evaluate(fdc_model *m, const fdc_linear *lin, const fdc_lin_output *out,
                      double *x, double *dx, double *f, double *y) {
-  double t = m->exp.start;
+  double t = m->run.start;
   m->t_segment = t;
   /* Outputs asked for are read after the outputs' pass and before the
      derivatives' pass, which may point a signal straight into dx. Without
@@ -167,7 +167,7 @@ int fdc_linearise(fdc_model *m, const int *states, int nx, const fdc_input_list 
   }
   /* Leave every signal at the operating point (the outputs' pass: evaluate
      leaves it out when no outputs are asked for). */
-  fdc_model_outputs(m, m->exp.start, x);
+  fdc_model_outputs(m, m->run.start, x);
   rc = 0;
   for (size_t k = 0; k < X * X + X * U + Y * X + Y * U && rc == 0; k++) {
     double a = k < X * X                   ? lin->A[k]

@@ -42,7 +42,7 @@ typedef struct fdc_linear {
 /* The default relative step: cbrt(DBL_EPSILON). */
 double fdc_lin_default_step(void);
 
-/* Linearises m at (m->exp.start, m->x0, its inputs). 0, or -1 with err. */
+/* Linearises m at (m->run.start, m->x0, its inputs). 0, or -1 with err. */
 int fdc_linearise(fdc_model *m, const int *states, int nx, const fdc_input_list *inputs,
                   const fdc_lin_output *outputs, int ny, double rel_step, fdc_linear *lin,
                   char *err, size_t len);

@@ -122,13 +122,14 @@ static int cmd_run(fdc_cli *cli) {
   fdc_diag_init(&diag, stderr);
   fdc_model *m = fdc_cli_load(cli, &diag);
   if (!m) return FDC_ERR_DIAGRAM;
+  const char *path = m->run.output; /* -o, in the run's configuration */
   /* The output file is opened only once the diagram is known to be good, so
      a bad diagram never leaves a misleading file behind. */
   FILE *out = stdout;
-  if (cli->output && strcmp(cli->output, "-") != 0) {
-    out = fopen(cli->output, "w");
+  if (path && strcmp(path, "-") != 0) {
+    out = fopen(path, "w");
     if (!out) {
-      fprintf(stderr, "fdcrun: %s: cannot write: %s\n", cli->output, strerror(errno));
+      fprintf(stderr, "fdcrun: %s: cannot write: %s\n", path, strerror(errno));
       fdc_model_free(m);
       return FDC_ERR_IO;
     }
@@ -155,10 +156,10 @@ static int cmd_run(fdc_cli *cli) {
   if (failed) {
     /* Never a silent success. A file is cut back to its last whole row,
        so that what is there can be read. */
-    const char *name = out == stdout ? "standard output" : cli->output;
+    const char *name = out == stdout ? "standard output" : path;
     struct stat st;
-    int cut_short = out != stdout && stat(cli->output, &st) == 0 && S_ISREG(st.st_mode) &&
-                    (csv.complete < 0 || truncate(cli->output, (off_t)csv.complete) != 0);
+    int cut_short = out != stdout && stat(path, &st) == 0 && S_ISREG(st.st_mode) &&
+                    (csv.complete < 0 || truncate(path, (off_t)csv.complete) != 0);
     fprintf(stderr, "fdcrun: %s: write failed: %s; %ld complete row%s written%s\n", name,
             strerror(csv.err ? csv.err : EIO), csv.rows, csv.rows == 1 ? "" : "s",
             cut_short ? " (the last may be cut short)" : "");

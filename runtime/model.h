@@ -15,6 +15,7 @@
 #include "diag.h"
 #include "names.h"
 #include "plan.h"
+#include "runconfig.h"
 #include "fdc/block.h"
 
 typedef struct fdc_signal {
@@ -36,24 +37,6 @@ typedef struct fdc_model_block {
   int signal0;               /* index of its first output signal */
   int driver[FDC_MAX_PORTS]; /* signal index of each input */
 } fdc_model_block;
-
-typedef enum fdc_method { FDC_METHOD_ERK = 0, FDC_METHOD_IMPLICIT = 1 } fdc_method;
-
-typedef struct fdc_experiment {
-  double start, stop;
-  fdc_method method;
-  char table[64]; /* an ARKODE Butcher table name, or "" for the default */
-  int order;      /* 0: ARKODE's default */
-  double rtol, atol;
-  double step;     /* > 0: fixed step */
-  double max_step; /* 0: unlimited */
-  long max_steps;
-  /* The output interval. Given (dt-out=, --dt-out), it stays when the
-     span changes; not given, fdc_experiment_check makes it a 100th of the
-     span, again for each new span. */
-  double dt_out;
-  int dt_out_given;
-} fdc_experiment;
 
 /* One logged quantity: a signal, or one element of it. */
 typedef struct fdc_log_item {
@@ -118,7 +101,7 @@ typedef struct fdc_model {
   double *work_dx;
 
   double t_segment;
-  fdc_experiment exp;
+  fdc_run_config run; /* the run's settings (runconfig.h), final once built */
   fdc_log_item *log;
   int nlog;
   fdc_stop_condition *stops;

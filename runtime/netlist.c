@@ -2,6 +2,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "netlist.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -119,6 +120,23 @@ const char *fdc_net_setting_get(const fdc_net_setting *s, const char *name) {
   for (int i = s->nattrs - 1; i >= 0; i--)
     if (strcmp(s->attrs[i].name, name) == 0) return s->attrs[i].text;
   return NULL;
+}
+
+int fdc_net_setting_number(const fdc_net_setting *el, const char *name, double *out,
+                           fdc_diag *diag) {
+  const char *v = fdc_net_setting_get(el, name);
+  if (!v) return 0;
+  char *end;
+  double d = strtod(v, &end);
+  while (*end == ' ')
+    end++;
+  if (end == v || *end || !isfinite(d)) {
+    fdc_error_at(diag, el->at.file, el->at.line, "%s='%s' is not a finite number", name,
+                 v);
+    return -1;
+  }
+  *out = d;
+  return 0;
 }
 
 int fdc_netlist_add_log(fdc_netlist *nl, const char *ref, const char *file, long line) {

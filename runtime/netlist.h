@@ -139,6 +139,11 @@ int fdc_net_setting_add(fdc_net_setting *s, const char *name, const char *text);
 /* The text of attribute name (the last given), or NULL. */
 const char *fdc_net_setting_get(const fdc_net_setting *s, const char *name);
 
+/* Attribute name as a finite number into *out (kept when absent); 0, or -1
+   after a message located at s. */
+int fdc_net_setting_number(const fdc_net_setting *s, const char *name, double *out,
+                           fdc_diag *diag);
+
 int fdc_netlist_add_log(fdc_netlist *nl, const char *ref, const char *file, long line);
 
 /* The notes that say which subsystem instance scope is, out to the top. */

@@ -114,7 +114,7 @@ static int init_roots(run *r) {
   return rc == 0 ? 0 : -1;
 }
 
-static int create(run *r, double t0, const fdc_experiment *x) {
+static int create(run *r, double t0, const fdc_run_config *x) {
   fdc_model *m = r->m;
   if (SUNContext_Create(NULL, &r->ctx) != 0) return -1;
   r->y = N_VNew_Serial(m->nx, r->ctx);
@@ -270,7 +270,7 @@ static int simulate_algebraic(fdc_model *m, const fdc_sink *sink,
                               volatile sig_atomic_t *interrupt, fdc_run_result *res) {
   /* No states: evaluate at each output time after the start (whose row
      the caller wrote); events still split time. */
-  const fdc_experiment *x = &m->exp;
+  const fdc_run_config *x = &m->run;
   for (long k = 1;; k++) {
     double t = x->start + (double)k * x->dt_out;
     if (t > x->stop || x->stop - t < 1e-12 * fabs(x->stop)) t = x->stop;
@@ -302,7 +302,7 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
                  volatile sig_atomic_t *interrupt, fdc_run_result *res) {
   memset(res, 0, sizeof *res);
   res->stop_fired = -1;
-  const fdc_experiment *x = &m->exp;
+  const fdc_run_config *x = &m->run;
   memcpy(m->work_x, x0 ? x0 : m->x0, (size_t)m->nx * sizeof(double));
   m->t_segment = x->start;
   if (sink && sink->begin && sink->begin(sink->ctx, m) != 0) {
@@ -486,7 +486,7 @@ static const struct {
 };
 #undef TABLE
 
-int fdc_method_parse(const char *text, fdc_experiment *x, char *err, size_t len) {
+int fdc_method_parse(const char *text, fdc_run_config *x, char *err, size_t len) {
   if (strcmp(text, "erk") == 0 || strcmp(text, "explicit") == 0) {
     x->method = FDC_METHOD_ERK;
     x->table[0] = '\0';

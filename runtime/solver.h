@@ -39,7 +39,7 @@ typedef struct fdc_run_result {
 } fdc_run_result;
 
 /*
- * Runs m from m->exp.start with initial state x0 (m->x0 when NULL).
+ * Runs m from m->run.start with initial state x0 (m->x0 when NULL).
  * interrupt, when non-NULL, is polled: a nonzero value ends the run with
  * the rows so far. Returns res->status.
  */
@@ -51,6 +51,6 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
  * default), implicit, or one of ARKODE's Butcher table names. -1 with a
  * message for a name fdc does not know.
  */
-int fdc_method_parse(const char *text, fdc_experiment *x, char *err, size_t len);
+int fdc_method_parse(const char *text, fdc_run_config *x, char *err, size_t len);
 
 #endif

@@ -439,7 +439,7 @@ static int setup(problem *P, fdc_model *m, const fdc_trim_spec *s, fdc_trim_resu
   char err[700];
   P->m = m;
   P->spec = s;
-  P->t = m->exp.start;
+  P->t = m->run.start;
   if (fdc_flight_find(m, s->states_prefix, &P->fl, err, sizeof err) != 0)
     return fail(res, FDC_ERR_USAGE, "%s", err);
   P->kind = s->kind == FDC_TRIM_DEFAULT ? (P->fl.found ? FDC_TRIM_LEVEL : FDC_TRIM_STEADY)
@@ -953,7 +953,7 @@ int fdc_trim_write(fdc_model *m, const char *path, const char *diagram,
     put_escaped(f, diagram);
     fputc('"', f);
   }
-  fprintf(f, " time=\"%.17g\">\n", m->exp.start);
+  fprintf(f, " time=\"%.17g\">\n", m->run.start);
   for (int i = 0; notes && notes[i] && notes[i + 1]; i += 2) {
     fprintf(f, "  <note name=\"%s\">", notes[i]);
     put_escaped(f, notes[i + 1]);

@@ -278,9 +278,9 @@ static double ode_flight(bench *bn, fused_fn fused, double seconds, long *nrhs) 
     void *mem = ERKStepCreate(ode_rhs, 0.0, y, ctx);
     int rc = mem ? 0 : -1;
     rc |= ERKStepSetUserData(mem, &oc);
-    rc |= ERKStepSStolerances(mem, m->exp.rtol, m->exp.atol);
-    rc |= ERKStepSetMaxNumSteps(mem, m->exp.max_steps);
-    double dt = m->exp.dt_out > 0 ? m->exp.dt_out : 0.1, tret = 0;
+    rc |= ERKStepSStolerances(mem, m->run.rtol, m->run.atol);
+    rc |= ERKStepSetMaxNumSteps(mem, m->run.max_steps);
+    double dt = m->run.dt_out > 0 ? m->run.dt_out : 0.1, tret = 0;
     /* Landing on each output time, as fdc_simulate does. */
     for (long i = 1; rc == 0 && tret < seconds; i++) {
       double tout = fmin((double)i * dt, seconds);
@@ -309,7 +309,7 @@ static void flight(const char *path, double seconds, int csv) {
   long bytes = 0;
   for (int k = 0; k < 5; k++) {
     fdc_model *m = load(path);
-    m->exp.stop = seconds;
+    m->run.stop = seconds;
     FILE *out = csv ? tmpfile() : NULL;
     if (csv && !out) {
       fprintf(stderr, "bench_beaver: no temporary file\n");
@@ -454,7 +454,7 @@ int main(int argc, char **argv) {
   set_case(&bn, &trimmed);
   printf("\nthe diagram's 600 s flight through ARKODE ERKStep alone (rtol %g, atol %g, "
          "CPU time,\nmedians of 5): the solver's work and the right-hand side's:\n",
-         m->exp.rtol, m->exp.atol);
+         m->run.rtol, m->run.atol);
   long n_rt = 0, n_fu = 0;
   double f_rt = ode_flight(&bn, NULL, 600, &n_rt);
   double f_fu = ode_flight(&bn, beaver_fused_xdot, 600, &n_fu);

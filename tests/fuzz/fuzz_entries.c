@@ -132,12 +132,12 @@ int fdc_fuzz_diagram(const uint8_t *data, size_t size) {
     fprintf(stderr, "fdc fuzz: a model was built despite an error: %s\n", diag.first);
     abort();
   }
-  fdc_model_derivatives(m, m->exp.start, m->x0, m->work_dx);
-  fdc_model_outputs(m, m->exp.start, m->x0);
+  fdc_model_derivatives(m, m->run.start, m->x0, m->work_dx);
+  fdc_model_outputs(m, m->run.start, m->x0);
   /* A short stretch of the run itself (events, stop conditions, the
      solver's failure paths), kept small so that the fuzzer stays fast. */
   if (m->nx <= 64 && m->nblocks <= 2000) {
-    fdc_experiment *x = &m->exp;
+    fdc_run_config *x = &m->run;
     double span = x->stop - x->start;
     if (span > 1.0) x->stop = x->start + 1.0;
     x->dt_out = (x->stop - x->start) / 4;

@@ -35,7 +35,7 @@ static inline fdc_model *mu_load(const char *rel, const char *const *sets) {
     ov[n].value = sets[2 * n + 1];
     ov[n].used = 0;
   }
-  fdc_build_options opt = {ov, n, NULL, 0, FDC_PLAN_FAST};
+  fdc_build_options opt = {.overrides = ov, .noverrides = n};
   return rt_load(path, &opt);
 }
 
@@ -61,7 +61,7 @@ static inline void mu_run(fdc_model *m, rt_record *r) {
   fdc_run_result res;
   int rc = fdc_simulate(m, NULL, &sink, NULL, &res);
   if (rc != 0) fail_msg("run failed (status %d): %s", rc, res.message);
-  assert_near(res.t_end, m->exp.stop, 1e-9);
+  assert_near(res.t_end, m->run.stop, 1e-9);
 }
 
 #endif

@@ -163,7 +163,7 @@ static void test_fdc14_trim_is_steady(void **state) {
 static void test_trim_holds_for_60_s(void **state) {
   (void)state;
   fdc_model *m = mu_load("diagrams/beaver.xml", NULL);
-  assert_near(m->exp.stop, 60.0, 0.0);
+  assert_near(m->run.stop, 60.0, 0.0);
   rt_record r;
   rt_record_signals(&r, m, (const char *const[]){"beaver.x.V", "beaver.x.H", NULL});
   mu_run(m, &r);
@@ -190,7 +190,7 @@ static void test_xfix_holds_V_through_an_elevator_step(void **state) {
   fdc_model *m =
       mu_load("diagrams/examples/elevator_step.xml",
               (const char *const[]){"beaver.xfix", "0 1 1 1 1 1 1 1 1 1 1 1", NULL});
-  m->exp.stop = 10;
+  m->run.stop = 10;
   rt_record r;
   rt_record_signals(&r, m, refs);
   mu_run(m, &r);
@@ -206,7 +206,7 @@ static void test_xfix_holds_V_through_an_elevator_step(void **state) {
 
   /* The same run with every state free loses speed. */
   m = mu_load("diagrams/examples/elevator_step.xml", NULL);
-  m->exp.stop = 10;
+  m->run.stop = 10;
   rt_record_signals(&r, m, refs);
   mu_run(m, &r);
   assert_true(35.0 - rt_at_time(&r, 5.0, 0) > 0.5);

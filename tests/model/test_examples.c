@@ -35,7 +35,7 @@ static void test_every_example_flies(void **state) {
     mu_run(m, &r);
     /* Every output time from start to stop, every logged value finite. */
     assert_int_equal(r.rows,
-                     (int)floor((m->exp.stop - m->exp.start) / m->exp.dt_out + 0.5) + 1);
+                     (int)floor((m->run.stop - m->run.start) / m->run.dt_out + 0.5) + 1);
     for (int k = 0; k < m->nsig; k++)
       if (!isfinite(m->sig[k])) fail_msg("%s: a signal is %g at the end", rel, m->sig[k]);
     rt_record_free(&r);

@@ -112,7 +112,7 @@ static void test_set_overrides(void **state) {
       {"direct.K", "4", 0}, /* a primitive's parameter */
       {"ac.k", "6", 0},     /* a subsystem parameter: reaches ac.mid.inner.g */
   };
-  fdc_build_options opt = {ov, 2, NULL, 0, FDC_PLAN_FAST};
+  fdc_build_options opt = {.overrides = ov, .noverrides = 2};
   fdc_model *m = rt_load(HIERARCHY, &opt);
   assert_non_null(m);
   assert_true(ov[0].used && ov[1].used);
@@ -125,7 +125,7 @@ static void test_set_overrides(void **state) {
   /* A parameter in the middle of the hierarchy (ac.mid.k), and a
      subsystem parameter the diagram gives by ref (ac.x0). */
   fdc_override mid[] = {{"ac.mid.k", "-2", 0}, {"ac.x0", "1 1", 0}};
-  fdc_build_options opt2 = {mid, 2, NULL, 0, FDC_PLAN_FAST};
+  fdc_build_options opt2 = {.overrides = mid, .noverrides = 2};
   m = rt_load(HIERARCHY, &opt2);
   assert_non_null(m);
   assert_near(param_of(m, "ac.mid.inner.g", "K")->v[0], -2.0, 0.0);
@@ -137,7 +137,7 @@ static void test_set_mistakes(void **state) {
   (void)state;
   fdc_diag d;
   fdc_override unknown[] = {{"ac.gain", "1", 0}};
-  fdc_build_options opt = {unknown, 1, NULL, 0, FDC_PLAN_FAST};
+  fdc_build_options opt = {.overrides = unknown, .noverrides = 1};
   fdc_diag_init(&d, NULL);
   assert_null(fdc_model_load(HIERARCHY, NULL, 0, &opt, &d));
   assert_string_equal(
@@ -145,7 +145,7 @@ static void test_set_mistakes(void **state) {
       "fdcrun: error: --set ac.gain: no block or subsystem parameter of that name");
 
   fdc_override bad[] = {{"direct.K", "four", 0}};
-  fdc_build_options opt2 = {bad, 1, NULL, 0, FDC_PLAN_FAST};
+  fdc_build_options opt2 = {.overrides = bad, .noverrides = 1};
   fdc_diag_init(&d, NULL);
   assert_null(fdc_model_load(HIERARCHY, NULL, 0, &opt2, &d));
   assert_non_null(strstr(d.first, "hierarchy.xml:"));
@@ -526,28 +526,28 @@ static void test_cli_times_and_dt_out(void **state) {
   fdc_model *m =
       load_with(DIAGRAMS "dt_out_given.xml", (const char *[]){"--stop", "20", NULL}, &d);
   assert_non_null(m);
-  assert_true(m->exp.stop == 20.0);
-  assert_true(m->exp.dt_out == 0.1);
+  assert_true(m->run.stop == 20.0);
+  assert_true(m->run.dt_out == 0.1);
   fdc_model_free(m);
 
   m = load_with(DIAGRAMS "dt_out_default.xml", (const char *[]){NULL}, &d);
   assert_non_null(m);
-  assert_true(m->exp.dt_out == 10.0 / 100);
+  assert_true(m->run.dt_out == 10.0 / 100);
   fdc_model_free(m);
   m = load_with(DIAGRAMS "dt_out_default.xml", (const char *[]){"--stop", "20", NULL},
                 &d);
   assert_non_null(m);
-  assert_true(m->exp.dt_out == 20.0 / 100);
+  assert_true(m->run.dt_out == 20.0 / 100);
   fdc_model_free(m);
   m = load_with(DIAGRAMS "dt_out_default.xml", (const char *[]){"--start", "5", NULL},
                 &d);
   assert_non_null(m);
-  assert_true(m->exp.dt_out == (10.0 - 5.0) / 100);
+  assert_true(m->run.dt_out == (10.0 - 5.0) / 100);
   fdc_model_free(m);
   m = load_with(DIAGRAMS "dt_out_default.xml",
                 (const char *[]){"--stop", "20", "--dt-out", "0.5", NULL}, &d);
   assert_non_null(m);
-  assert_true(m->exp.dt_out == 0.5);
+  assert_true(m->run.dt_out == 0.5);
   fdc_model_free(m);
 
   /* Through fdcrun: t = 0, 0.1, ..., 20 is 201 rows after the header. */
@@ -595,7 +595,7 @@ static void test_cli_times_checked(void **state) {
     fdc_model *m = load_with(DIAGRAMS "dt_out_default.xml", cases[i].args, &d);
     if (!cases[i].first) {
       assert_non_null(m);
-      assert_true(m->exp.dt_out == 1e300 / 100);
+      assert_true(m->run.dt_out == 1e300 / 100);
       fdc_model_free(m);
       continue;
     }
@@ -646,7 +646,7 @@ static void test_long_names_nested_deep(void **state) {
   snprintf(key, sizeof key, "%s.%s.x0", path, part);
 
   fdc_override set = {key, "5", 0};
-  fdc_build_options opt = {&set, 1, NULL, 0, FDC_PLAN_FAST};
+  fdc_build_options opt = {.overrides = &set, .noverrides = 1};
   fdc_model *m = rt_load(DIAGRAMS "long_names.xml", &opt);
   assert_non_null(m);
   assert_true(set.used);

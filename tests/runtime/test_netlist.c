@@ -50,7 +50,7 @@ static void test_netlist_by_calls_runs(void **state) {
   assert_non_null(m);
   assert_int_equal(m->nx, 1);
   assert_int_equal(m->nlog, 1);
-  assert_true(m->exp.stop == 4.0 && m->exp.dt_out == 0.5);
+  assert_true(m->run.stop == 4.0 && m->run.dt_out == 0.5);
   rt_record r;
   rt_record_log(&r, m);
   fdc_sink sink = {NULL, rt_record_row, &r};

@@ -71,8 +71,8 @@ static void test_oscillator_closed_form(void **state) {
 static void test_oscillator_adaptive(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "damped_oscillator.xml", NULL);
-  assert_int_equal(m->exp.method, FDC_METHOD_ERK);
-  assert_near(m->exp.rtol, 1e-11, 0.0);
+  assert_int_equal(m->run.method, FDC_METHOD_ERK);
+  assert_near(m->run.rtol, 1e-11, 0.0);
   fdc_run_result res;
   check_oscillator(m, 1e-8, &res);
   fdc_model_free(m);
@@ -85,9 +85,9 @@ static void test_oscillator_implicit(void **state) {
      is about 1e-9; 1e-6 is the looser bound the implicit method is held
      to (with the Newton matrix reused over 20 steps, as ARKODE does by
      default, it was 5e-4). */
-  m->exp.method = FDC_METHOD_IMPLICIT;
-  m->exp.rtol = 1e-8;
-  m->exp.atol = 1e-10;
+  m->run.method = FDC_METHOD_IMPLICIT;
+  m->run.rtol = 1e-8;
+  m->run.atol = 1e-10;
   fdc_run_result res;
   check_oscillator(m, 1e-6, &res);
   fdc_model_free(m);
@@ -104,7 +104,7 @@ static void test_oscillator_implicit(void **state) {
 static void test_oscillator_fixed_step(void **state) {
   (void)state;
   fdc_model *m = rt_load(DIAGRAMS "damped_oscillator.xml", NULL);
-  m->exp.step = 0.01;
+  m->run.step = 0.01;
   fdc_run_result res;
   check_oscillator(m, 1e-6, &res);
   assert_true(res.steps >= 2000 && res.steps <= 2002);
@@ -143,7 +143,7 @@ static void check_step(fdc_model *m, const char *what) {
   rt_record_free(&r);
   /* The row at the step time, when it is an output time, shows the step
      already taken (the block switches at t >= time). */
-  if (m->exp.dt_out == 0.1234567) {
+  if (m->run.dt_out == 0.1234567) {
     assert_true(at_step == 10);
   }
 }
@@ -156,9 +156,9 @@ static void test_step_exact(void **state) {
   for (int k = 0; k < 2; k++) {
     for (int mode = 0; mode < 3; mode++) {
       fdc_model *m = rt_load(DIAGRAMS "step_ramp.xml", NULL);
-      m->exp.dt_out = dts[k];
-      if (mode == 1) m->exp.method = FDC_METHOD_IMPLICIT;
-      if (mode == 2) m->exp.step = 0.05;
+      m->run.dt_out = dts[k];
+      if (mode == 1) m->run.method = FDC_METHOD_IMPLICIT;
+      if (mode == 2) m->run.step = 0.05;
       check_step(m, mode == 0 ? "erk" : mode == 1 ? "implicit" : "fixed step");
       fdc_model_free(m);
     }
@@ -404,7 +404,7 @@ static void test_last_of_many_stops(void **state) {
   for (int implicit = 0; implicit < 2; implicit++) {
     fdc_model *m = rt_load(DIAGRAMS "many_stops.xml", NULL);
     assert_int_equal(m->nstops, 65);
-    if (implicit) m->exp.method = FDC_METHOD_IMPLICIT;
+    if (implicit) m->run.method = FDC_METHOD_IMPLICIT;
     rt_record r;
     fdc_run_result res;
     assert_int_equal(run(m, &r, &res), FDC_OK);

@@ -22,7 +22,7 @@
 static char *run_csv(const char *path, fdc_plan_kind kind, size_t *len) {
   fdc_diag d;
   fdc_diag_init(&d, NULL);
-  fdc_build_options opt = {NULL, 0, NULL, 0, kind};
+  fdc_build_options opt = {.plan = kind};
   fdc_model *m = fdc_model_load(path, NULL, 0, &opt, &d);
   if (!m) return NULL;
   if (kind == FDC_PLAN_REFERENCE) {

@@ -174,7 +174,7 @@ static int track_row(void *ctx, const fdc_model *m, double t) {
 }
 
 static void fly(fdc_model *m, track *k) {
-  m->exp.stop = 60;
+  m->run.stop = 60;
   fdc_sink sink = {track_begin, track_row, k};
   fdc_run_result res;
   assert_int_equal(fdc_simulate(m, NULL, &sink, NULL, &res), FDC_OK);
