@@ -53,13 +53,20 @@ add_custom_command(
   DEPENDS ${PROJECT_SOURCE_DIR}/docs/fdc.xsd ${PROJECT_SOURCE_DIR}/tools/embed_text.cmake
   COMMENT "Embedding the diagram schema" VERBATIM)
 
-file(GLOB FDC_RUNTIME_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/*.c)
-list(REMOVE_ITEM FDC_RUNTIME_SOURCES ${PROJECT_SOURCE_DIR}/runtime/main.c)
+# The runtime, one folder per stage (docs/architecture.md): load (files,
+# values, the netlist from XML), build (netlist -> model -> plan), solve,
+# analyse (trim, lin), output (CSV), cli (fdcrun); shared pieces at the top.
+set(FDC_RUNTIME_INCLUDES ${PROJECT_SOURCE_DIR}/runtime)
+foreach(stage load build solve analyse output cli)
+  list(APPEND FDC_RUNTIME_INCLUDES ${PROJECT_SOURCE_DIR}/runtime/${stage})
+endforeach()
+file(GLOB_RECURSE FDC_RUNTIME_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/*.c)
+list(REMOVE_ITEM FDC_RUNTIME_SOURCES ${PROJECT_SOURCE_DIR}/runtime/cli/main.c)
 
 add_library(fdc ${FDC_RUNTIME_SOURCES} ${FDC_BLOCK_SOURCES} ${FDC_REGISTRY_C} ${FDC_SCHEMA_C})
 target_include_directories(fdc
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${PROJECT_SOURCE_DIR}/blocks/core
+  PRIVATE ${FDC_RUNTIME_INCLUDES} ${PROJECT_SOURCE_DIR}/blocks/core
           ${PROJECT_SOURCE_DIR}/blocks/fdc)
 target_compile_options(fdc PRIVATE ${FDC_WARNINGS})
 target_compile_definitions(fdc PRIVATE FDC_VERSION="${PROJECT_VERSION}"
@@ -70,8 +77,8 @@ target_link_libraries(fdc PUBLIC PkgConfig::LIBXML2 SUNDIALS::arkode SUNDIALS::k
   PkgConfig::LAPACKE m)
 set_target_properties(fdc PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
-add_executable(fdcrun runtime/main.c)
-target_include_directories(fdcrun PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
+add_executable(fdcrun runtime/cli/main.c)
+target_include_directories(fdcrun PRIVATE ${FDC_RUNTIME_INCLUDES})
 target_compile_options(fdcrun PRIVATE ${FDC_WARNINGS})
 target_compile_definitions(fdcrun PRIVATE FDC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(fdcrun PRIVATE fdc)

@@ -1,7 +1,7 @@
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
 add_library(fdc_test_support STATIC support/harness.c)
-target_include_directories(fdc_test_support PUBLIC support ${PROJECT_SOURCE_DIR}/runtime)
+target_include_directories(fdc_test_support PUBLIC support ${FDC_RUNTIME_INCLUDES})
 target_link_libraries(fdc_test_support PUBLIC fdc PkgConfig::CMOCKA)
 target_compile_options(fdc_test_support PRIVATE ${FDC_WARNINGS})
 

@@ -2,12 +2,12 @@
 # registered with ctest). Build type RelWithDebInfo (the default) or
 # Release gives the figures that matter.
 add_executable(bench_beaver bench_beaver.c beaver_fused.c)
-target_include_directories(bench_beaver PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
+target_include_directories(bench_beaver PRIVATE ${FDC_RUNTIME_INCLUDES})
 target_link_libraries(bench_beaver PRIVATE fdc m)
 target_compile_options(bench_beaver PRIVATE ${FDC_WARNINGS})
 target_compile_definitions(bench_beaver PRIVATE FDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_build bench_build.c)
-target_include_directories(bench_build PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
+target_include_directories(bench_build PRIVATE ${FDC_RUNTIME_INCLUDES})
 target_link_libraries(bench_build PRIVATE fdc)
 target_compile_options(bench_build PRIVATE ${FDC_WARNINGS})

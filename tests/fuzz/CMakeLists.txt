@@ -12,7 +12,7 @@ target_link_options(fdc INTERFACE -fsanitize=address,undefined)
 
 foreach(target diagram value oppoint)
   add_executable(fuzz_${target} fuzz_target.c fuzz_entries.c)
-  target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
+  target_include_directories(fuzz_${target} PRIVATE ${FDC_RUNTIME_INCLUDES})
   target_compile_definitions(fuzz_${target} PRIVATE FDC_FUZZ_ENTRY=fdc_fuzz_${target})
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer ${FDC_FUZZ_SANITIZERS}
                                                 ${FDC_WARNINGS})

@@ -5,7 +5,7 @@
 # functions (tests/fuzz/regressions/<target>/*), with gcc and no libFuzzer.
 add_executable(fdc_fuzz_replay ${CMAKE_CURRENT_LIST_DIR}/replay.c
                                ${CMAKE_CURRENT_LIST_DIR}/fuzz_entries.c)
-target_include_directories(fdc_fuzz_replay PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
+target_include_directories(fdc_fuzz_replay PRIVATE ${FDC_RUNTIME_INCLUDES})
 target_compile_options(fdc_fuzz_replay PRIVATE ${FDC_WARNINGS})
 target_link_libraries(fdc_fuzz_replay PRIVATE fdc)
 add_test(NAME fuzz/regressions
