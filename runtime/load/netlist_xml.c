@@ -26,77 +26,9 @@
 #include "names.h"
 #include "suggest.h"
 #include "value.h"
+#include "xml_builder.h"
 
-#define MAX_DEPTH  64
-#define MAX_BLOCKS 100000
-/* Block and subsystem instances together: nesting multiplies them. */
-#define MAX_INSTANCES MAX_BLOCKS
-/* Parameter text taken in by all instances together (nesting multiplies
-   it too), and the errors after which building stops. */
-#define MAX_PARAM_TEXT (64L * 1024 * 1024)
-#define MAX_ERRORS     50
-
-enum { EP_PRIM_IN, EP_PRIM_OUT, EP_SUB_IN, EP_SUB_OUT };
-
-typedef struct endpoint {
-  int kind;
-  int owner; /* block index (PRIM_*) or scope index (SUB_*) */
-  int port;
-  int src;             /* endpoint that drives this one, or -1 */
-  const xmlNode *via;  /* the <connect> that set src */
-  const xmlNode *decl; /* SUB_*: the <inport>/<outport> element */
-  int width;           /* SUB_*: declared width, or 0 */
-} endpoint;
-
-typedef struct child {
-  char *name;
-  int is_sub;
-  int index; /* block index or scope index */
-  const xmlNode *el;
-} child;
-
-typedef struct sparam {
-  char *name;
-  char *text;           /* NULL when not set */
-  const xmlNode *where; /* element the text came from */
-} sparam;
-
-typedef struct scope {
-  int parent;
-  const xmlNode *def; /* <subsystem> or the top <diagram> */
-  const xmlNode *use; /* the <block> that instances it (NULL at the top) */
-  char *path;         /* "" at the top */
-  sparam *params;
-  int nparams;
-  char **in_names, **out_names;
-  int nin, nout;
-  int in_base, out_base; /* endpoint indices */
-  child *children;
-  int nchildren;
-  fdc_name_index child_ix, in_ix, out_ix, param_ix; /* names -> indices */
-} scope;
-
-typedef struct builder {
-  const fdc_loader *l;
-  fdc_override *overrides;
-  int noverrides;
-  fdc_diag *diag;
-  fdc_netlist *nl;
-  int cap_blocks;
-  scope *scopes;
-  int nscopes, cap_scopes;
-  endpoint *eps;
-  int neps, cap_eps;
-  int *in_base, *out_base; /* per block: endpoint indices */
-  int *block_scope;        /* per block: the scope it was made in */
-  int *net_scope;          /* per scope: its index in nl->scopes, or -1 */
-  int *drv_memo;           /* per endpoint: its primitive driver, once traced */
-  int full;                /* an instance or text limit was hit: stop instancing */
-  int oom;                 /* memory ran out (said once) */
-  long param_text;         /* bytes of parameter text taken in so far */
-} builder;
-
-static char *join_path(const char *a, const char *b) {
+char *nx_join_path(const char *a, const char *b) {
   size_t n = strlen(a) + strlen(b) + 2;
   char *p = malloc(n);
   if (!p) return NULL;
@@ -107,12 +39,9 @@ static char *join_path(const char *a, const char *b) {
   return p;
 }
 
-static int is_el(const xmlNode *n, const char *name) {
+int nx_is_el(const xmlNode *n, const char *name) {
   return n->type == XML_ELEMENT_NODE && xmlStrcmp(n->name, (const xmlChar *)name) == 0;
 }
-
-#define ERR(node, ...)                                                                   \
-  fdc_error_at(bd->diag, fdc_node_file(node), fdc_node_line(node), __VA_ARGS__)
 
 /* Building stops at a limit or after many errors: a hostile file could
    otherwise keep it busy (and suggesting names) for hours. */
@@ -121,7 +50,7 @@ static int stop_building(const builder *bd) {
 }
 
 /* Memory ran out: said once, and building stops as at a limit. -1. */
-static int out_of_memory(builder *bd) {
+int nx_out_of_memory(builder *bd) {
   if (!bd->oom) fdc_error_at(bd->diag, bd->nl->path, 0, "out of memory");
   bd->oom = bd->full = 1;
   return -1;
@@ -156,7 +85,7 @@ static int new_endpoint(builder *bd, int kind, int owner, int port) {
   if (bd->neps == bd->cap_eps) {
     int cap = bd->cap_eps ? 2 * bd->cap_eps : 256;
     endpoint *e = realloc(bd->eps, (size_t)cap * sizeof *e);
-    if (!e) return out_of_memory(bd);
+    if (!e) return nx_out_of_memory(bd);
     bd->eps = e;
     bd->cap_eps = cap;
   }
@@ -180,11 +109,11 @@ static int new_block(builder *bd) {
     if (ob) bd->out_base = ob;
     int *bs = realloc(bd->block_scope, (size_t)cap * sizeof *bs);
     if (bs) bd->block_scope = bs;
-    if (!ib || !ob || !bs) return out_of_memory(bd);
+    if (!ib || !ob || !bs) return nx_out_of_memory(bd);
     bd->cap_blocks = cap;
   }
   int b = fdc_netlist_new_block(nl);
-  return b >= 0 ? b : out_of_memory(bd);
+  return b >= 0 ? b : nx_out_of_memory(bd);
 }
 
 /*
@@ -196,7 +125,7 @@ static void note_instances(builder *bd, int s) {
   fdc_netlist_note_scope(bd->nl, bd->diag, bd->net_scope[s]);
 }
 
-static void note_block_instances(builder *bd, int b) {
+void nx_note_block_instances(builder *bd, int b) {
   note_instances(bd, bd->block_scope[b]);
 }
 
@@ -207,7 +136,7 @@ static int new_scope(builder *bd) {
     if (s) bd->scopes = s;
     int *ns = realloc(bd->net_scope, (size_t)cap * sizeof *ns);
     if (ns) bd->net_scope = ns;
-    if (!s || !ns) return out_of_memory(bd);
+    if (!s || !ns) return nx_out_of_memory(bd);
     bd->cap_scopes = cap;
   }
   bd->net_scope[bd->nscopes] = -1;
@@ -215,156 +144,12 @@ static int new_scope(builder *bd) {
   return bd->nscopes++;
 }
 
-/* ---- parameters -------------------------------------------------------- */
-
-/* The element's text on the heap; NULL after reporting (out of memory). */
-static char *node_text(builder *bd, const xmlNode *n) {
-  xmlChar *c = xmlNodeGetContent((xmlNode *)n);
-  char *s = strdup(c ? (const char *)c : "");
-  xmlFree(c);
-  if (!s) out_of_memory(bd);
-  return s;
-}
-
-static fdc_override *find_override(builder *bd, const char *path, const char *name) {
-  size_t n = strlen(path);
-  for (int i = 0; i < bd->noverrides; i++) {
-    /* key is path.name: compared in place, whatever the lengths. */
-    const char *key = bd->overrides[i].key;
-    if (strncmp(key, path, n) == 0 && key[n] == '.' && strcmp(key + n + 1, name) == 0)
-      return &bd->overrides[i];
-  }
-  return NULL;
-}
-
-/*
- * The text of a ref= as seen from scope s: a parameter of s or an
- * enclosing instance, else a data file entry. *where gets the element the
- * text came from. NULL if nothing of that name is in scope (or, with
- * bd->oom set, out of memory).
- */
-static char *resolve_ref(builder *bd, int s, const char *ref, const xmlNode **where) {
-  if (!strchr(ref, '.')) {
-    for (int k = s; k >= 0; k = bd->scopes[k].parent) {
-      scope *sc = &bd->scopes[k];
-      int i = fdc_name_find(&sc->param_ix, ref);
-      if (i >= 0 && sc->params[i].text) {
-        *where = sc->params[i].where;
-        char *text = strdup(sc->params[i].text);
-        if (!text) out_of_memory(bd);
-        return text;
-      }
-    }
-  }
-  xmlNode *d = fdc_loader_find_data(bd->l, ref);
-  if (!d) return NULL;
-  *where = d;
-  return node_text(bd, d);
-}
-
-typedef struct ref_names {
-  const char **names;
-  int n;
-} ref_names;
-
-static const char *ref_name_at(int i, const void *ctx) {
-  const ref_names *r = ctx;
-  return r->names[i];
-}
-
-/* The name in scope nearest to a ref= that names nothing. */
-static const char *nearest_ref(builder *bd, int s, const char *ref) {
-  int cap = bd->l->ndata;
-  for (int k = s; k >= 0; k = bd->scopes[k].parent)
-    cap += bd->scopes[k].nparams;
-  ref_names r = {malloc(((size_t)cap + 1) * sizeof(char *)), 0};
-  if (!r.names) return NULL;
-  for (int k = s; k >= 0; k = bd->scopes[k].parent)
-    for (int i = 0; i < bd->scopes[k].nparams; i++)
-      r.names[r.n++] = bd->scopes[k].params[i].name;
-  for (int i = 0; i < bd->l->ndata; i++)
-    r.names[r.n++] = bd->l->data[i].name;
-  const char *best = fdc_nearest_name(ref, r.n, ref_name_at, &r);
-  free(r.names);
-  return best;
-}
-
-/* The text a <param> element stands for, in scope s (caller frees); NULL
-   after reporting. */
-static char *param_text(builder *bd, int s, const xmlNode *p, const xmlNode **where) {
-  char *ref = fdc_attr(p, "ref");
-  *where = p;
-  if (!ref) return node_text(bd, p);
-  char *own = node_text(bd, p);
-  if (!own) {
-    xmlFree(ref);
-    return NULL;
-  }
-  int has_text = 0;
-  for (const char *c = own; *c; c++)
-    if (*c != ' ' && *c != '\t' && *c != '\n' && *c != '\r') has_text = 1;
-  free(own);
-  char *name = fdc_attr(p, "name");
-  char *out = NULL;
-  /* Who the parameter belongs to, for the message. */
-  char owner[400] = "";
-  char *bname = p->parent ? fdc_attr(p->parent, "name") : NULL;
-  char *btype = p->parent ? fdc_attr(p->parent, "type") : NULL;
-  if (bname) {
-    char *path = join_path(bd->scopes[s].path, bname);
-    snprintf(owner, sizeof owner, "block '%s': ", path ? path : bname);
-    free(path);
-  } else if (btype) {
-    snprintf(owner, sizeof owner, "subsystem %s: ", btype);
-  }
-  xmlFree(bname);
-  xmlFree(btype);
-  if (has_text) {
-    ERR(p, "%sparameter '%s' has both ref='%s' and a value; give one", owner, name, ref);
-  } else {
-    out = resolve_ref(bd, s, ref, where);
-    if (!out && !bd->oom) {
-      char near[200] = "";
-      const char *best = nearest_ref(bd, s, ref);
-      if (best) snprintf(near, sizeof near, " (did you mean '%s'?)", best);
-      if (bd->scopes[s].use)
-        ERR(p,
-            "%sparameter '%s': ref '%s' names no parameter of subsystem '%s' (or above) "
-            "and "
-            "no data entry%s",
-            owner, name, ref, bd->scopes[s].path, near);
-      else
-        ERR(p, "%sparameter '%s': ref '%s' names no data entry%s", owner, name, ref,
-            near[0] ? near : " (is the <data> file included?)");
-    }
-  }
-  xmlFree(ref);
-  xmlFree(name);
-  return out;
-}
+/* ---- instancing -------------------------------------------------------- */
 
 static const char *spec_name_at(int i, const void *ctx) {
   const fdc_block_type *t = ctx;
   return t->params[i].name;
 }
-
-/* A file parameter (FDC_FILE): the block gets the checked real path.
-   base_file: the file the text was written in; NULL for --set. */
-static int resolve_file(builder *bd, const xmlNode *at, const char *block,
-                        const char *pname, const char *base_file, fdc_value *v) {
-  if (!v->text || !v->text[0]) return 0;
-  char err[1400];
-  char *real = fdc_loader_file_path(bd->l, base_file, v->text, err, sizeof err);
-  if (!real) {
-    ERR(at, "block '%s': parameter '%s': %s", block, pname, err);
-    return -1;
-  }
-  free((void *)v->text);
-  v->text = real;
-  return 0;
-}
-
-/* ---- instancing -------------------------------------------------------- */
 
 static int instantiate(builder *bd, int s, int depth);
 
@@ -390,7 +175,7 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
   fdc_net_block *mb = &bd->nl->blocks[bi];
   bd->block_scope[bi] = s;
   mb->scope = bd->net_scope[s];
-  mb->path = join_path(sc->path, name);
+  mb->path = nx_join_path(sc->path, name);
   mb->file = strdup(fdc_node_file(el));
   mb->line = fdc_node_line(el);
   mb->values = calloc((size_t)type->nparams + 1, sizeof *mb->values);
@@ -400,11 +185,11 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
     free(mb->values);
     mb->values = NULL;
     free(given);
-    return out_of_memory(bd);
+    return nx_out_of_memory(bd);
   }
   int rc = 0;
   for (const xmlNode *p = el->children; p; p = p->next) {
-    if (!is_el(p, "param")) continue;
+    if (!nx_is_el(p, "param")) continue;
     char *pname = fdc_attr(p, "name");
     int k = fdc_param_index(type, pname);
     if (k < 0) {
@@ -420,12 +205,12 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
       rc = -1;
     } else {
       const xmlNode *where;
-      char *text = param_text(bd, s, p, &where);
-      fdc_override *ov = find_override(bd, mb->path, pname);
+      char *text = nx_param_text(bd, s, p, &where);
+      fdc_override *ov = nx_find_override(bd, mb->path, pname);
       if (ov) {
         free(text);
         text = strdup(ov->value);
-        if (!text) out_of_memory(bd);
+        if (!text) nx_out_of_memory(bd);
         ov->used = 1;
         where = p;
       }
@@ -443,8 +228,8 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
           ERR(p, "block '%s': parameter '%s': %s", mb->path, pname, err);
         rc = -1;
       } else if (type->params[k].kind == FDC_FILE &&
-                 resolve_file(bd, p, mb->path, pname, ov ? NULL : fdc_node_file(where),
-                              &mb->values[k]) != 0) {
+                 nx_resolve_file(bd, p, mb->path, pname, ov ? NULL : fdc_node_file(where),
+                                 &mb->values[k]) != 0) {
         rc = -1;
       } else {
         given[k] = 1;
@@ -456,7 +241,7 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
   /* --set may also give a parameter the diagram leaves at its default. */
   for (int k = 0; k < type->nparams && rc == 0; k++) {
     if (given[k]) continue;
-    fdc_override *ov = find_override(bd, mb->path, type->params[k].name);
+    fdc_override *ov = nx_find_override(bd, mb->path, type->params[k].name);
     if (!ov) continue;
     char err[300];
     ov->used = 1;
@@ -465,8 +250,8 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
       ERR(el, "block '%s': --set %s: %s", mb->path, ov->key, err);
       rc = -1;
     } else if (type->params[k].kind == FDC_FILE &&
-               resolve_file(bd, el, mb->path, type->params[k].name, NULL,
-                            &mb->values[k]) != 0) {
+               nx_resolve_file(bd, el, mb->path, type->params[k].name, NULL,
+                               &mb->values[k]) != 0) {
       rc = -1;
     } else {
       given[k] = 1;
@@ -482,8 +267,8 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
     /* A file named by a default is taken relative to the block's file. */
     for (int k = 0; k < type->nparams && rc == 0; k++)
       if (!given[k] && type->params[k].kind == FDC_FILE &&
-          resolve_file(bd, el, mb->path, type->params[k].name, fdc_node_file(el),
-                       &mb->values[k]) != 0)
+          nx_resolve_file(bd, el, mb->path, type->params[k].name, fdc_node_file(el),
+                          &mb->values[k]) != 0)
         rc = -1;
   }
   /* Missing values stay zeroed so that freeing is uniform. */
@@ -513,7 +298,7 @@ static int add_side(builder *bd, int s, const xmlNode *def, int out) {
   const char *element = out ? "outport" : "inport";
   int rc = 0;
   for (const xmlNode *n = def->children; n; n = n->next) {
-    if (!is_el(n, element)) continue;
+    if (!nx_is_el(n, element)) continue;
     char *name = fdc_attr(n, "name");
     scope *sc = &bd->scopes[s];
     char ***names = out ? &sc->out_names : &sc->in_names;
@@ -525,12 +310,12 @@ static int add_side(builder *bd, int s, const xmlNode *def, int out) {
     if (ep < 0) {
       free(copy);
       xmlFree(name);
-      return out_of_memory(bd);
+      return nx_out_of_memory(bd);
     }
     (*names)[*count] = copy;
     int dup = fdc_name_add(out ? &sc->out_ix : &sc->in_ix, copy, *count);
     if (dup == -2) {
-      rc = out_of_memory(bd);
+      rc = nx_out_of_memory(bd);
     } else if (dup >= 0) {
       ERR(n, "%s '%s' is declared twice", element, name);
       rc = -1;
@@ -619,30 +404,30 @@ static int make_subsystem(builder *bd, int s, const xmlNode *el, const xmlNode *
   cs->parent = s;
   cs->def = def;
   cs->use = el;
-  cs->path = join_path(bd->scopes[s].path, name);
+  cs->path = nx_join_path(bd->scopes[s].path, name);
   if (!cs->path || net_scope(bd, c, type) != 0) {
     xmlFree(type);
-    return out_of_memory(bd);
+    return nx_out_of_memory(bd);
   }
   int rc = 0;
   /* Declared parameters with their defaults. */
   for (const xmlNode *p = def->children; p; p = p->next) {
-    if (!is_el(p, "parameter")) continue;
+    if (!nx_is_el(p, "parameter")) continue;
     cs = &bd->scopes[c];
     sparam *params = room_for(cs->params, cs->nparams, sizeof *cs->params);
     if (!params) {
       xmlFree(type);
-      return out_of_memory(bd);
+      return nx_out_of_memory(bd);
     }
     cs->params = params;
     sparam *sp = &cs->params[cs->nparams++];
     sp->name = fdc_attr(p, "name");
     sp->text = NULL;
     int dup = fdc_name_add(&cs->param_ix, sp->name, cs->nparams - 1);
-    char *text = dup == -2 ? NULL : node_text(bd, p);
+    char *text = dup == -2 ? NULL : nx_node_text(bd, p);
     if (!text) {
       xmlFree(type);
-      return out_of_memory(bd);
+      return nx_out_of_memory(bd);
     }
     if (dup >= 0) {
       ERR(p, "subsystem %s declares parameter '%s' twice", type, sp->name);
@@ -656,7 +441,7 @@ static int make_subsystem(builder *bd, int s, const xmlNode *el, const xmlNode *
     if (ref) {
       /* A default by reference is looked up where the subsystem is used. */
       const xmlNode *where;
-      sp->text = param_text(bd, s, p, &where);
+      sp->text = nx_param_text(bd, s, p, &where);
       sp->where = where;
       free(text);
       if (!sp->text) rc = -1;
@@ -668,7 +453,7 @@ static int make_subsystem(builder *bd, int s, const xmlNode *el, const xmlNode *
   }
   /* Values given where it is used. */
   for (const xmlNode *p = el->children; p; p = p->next) {
-    if (!is_el(p, "param")) continue;
+    if (!nx_is_el(p, "param")) continue;
     char *pname = fdc_attr(p, "name");
     cs = &bd->scopes[c];
     int k = fdc_name_find(&cs->param_ix, pname);
@@ -682,7 +467,7 @@ static int make_subsystem(builder *bd, int s, const xmlNode *el, const xmlNode *
       rc = -1;
     } else {
       const xmlNode *where;
-      char *text = param_text(bd, s, p, &where);
+      char *text = nx_param_text(bd, s, p, &where);
       if (!text) rc = -1;
       free(cs->params[k].text);
       cs->params[k].text = text;
@@ -692,13 +477,13 @@ static int make_subsystem(builder *bd, int s, const xmlNode *el, const xmlNode *
   }
   cs = &bd->scopes[c];
   for (int i = 0; i < cs->nparams; i++) {
-    fdc_override *ov = find_override(bd, cs->path, cs->params[i].name);
+    fdc_override *ov = nx_find_override(bd, cs->path, cs->params[i].name);
     if (ov) {
       free(cs->params[i].text);
       cs->params[i].text = strdup(ov->value);
       cs->params[i].where = el;
       ov->used = 1;
-      if (!cs->params[i].text) rc = out_of_memory(bd);
+      if (!cs->params[i].text) rc = nx_out_of_memory(bd);
     }
     if (!cs->params[i].text && rc == 0) {
       ERR(el, "block '%s': subsystem %s needs parameter '%s'", cs->path, type,
@@ -826,33 +611,11 @@ static int endpoint_of(builder *bd, int s, const xmlNode *conn, const char *ref,
 
 /* The dotted name of endpoint e ("ac.eom.x") on the heap, whatever its
    length: it names a signal (an alias), so it must not be cut short. */
-static char *endpoint_name(builder *bd, int e) {
-  endpoint *ep = &bd->eps[e];
-  char pb[64];
-  if (ep->kind == EP_PRIM_IN || ep->kind == EP_PRIM_OUT) {
-    fdc_net_block *mb = &bd->nl->blocks[ep->owner];
-    const char *pn = ep->kind == EP_PRIM_IN
-                         ? fdc_input_name(&mb->b, ep->port, pb, sizeof pb)
-                         : fdc_output_name(&mb->b, ep->port, pb, sizeof pb);
-    return join_path(mb->path, pn);
-  }
-  scope *sc = &bd->scopes[ep->owner];
-  return join_path(sc->path, ep->kind == EP_SUB_IN ? sc->in_names[ep->port]
-                                                   : sc->out_names[ep->port]);
-}
-
-/* The same for a message, cut to fit buf. */
-static void describe_endpoint(builder *bd, int e, char *buf, size_t len) {
-  char *name = endpoint_name(bd, e);
-  snprintf(buf, len, "%s", name ? name : "?");
-  free(name);
-}
-
 static int instantiate(builder *bd, int s, int depth) {
   int rc = 0;
   const xmlNode *def = bd->scopes[s].def;
   for (const xmlNode *el = def->children; el; el = el->next) {
-    if (!is_el(el, "block")) continue;
+    if (!nx_is_el(el, "block")) continue;
     if (stop_building(bd)) return -1;
     char *name = fdc_attr(el, "name");
     char *type = fdc_attr(el, "type");
@@ -895,12 +658,12 @@ static int instantiate(builder *bd, int s, int depth) {
       ch->el = el;
     }
     if (!copy || fdc_name_add(&sc->child_ix, copy, sc->nchildren - 1) == -2)
-      rc = out_of_memory(bd);
+      rc = nx_out_of_memory(bd);
     xmlFree(name);
     xmlFree(type);
   }
   for (const xmlNode *el = def->children; el; el = el->next) {
-    if (!is_el(el, "connect")) continue;
+    if (!nx_is_el(el, "connect")) continue;
     if (stop_building(bd)) return -1;
     char *from = fdc_attr(el, "from");
     char *to = fdc_attr(el, "to");
@@ -910,8 +673,8 @@ static int instantiate(builder *bd, int s, int depth) {
       endpoint *d = &bd->eps[dst];
       if (d->src >= 0) {
         char was[300], name[300];
-        describe_endpoint(bd, d->src, was, sizeof was);
-        describe_endpoint(bd, dst, name, sizeof name);
+        nx_describe_endpoint(bd, d->src, was, sizeof was);
+        nx_describe_endpoint(bd, dst, name, sizeof name);
         ERR(el, "'%s' has two drivers: '%s' (line %ld) and '%s'", name, was,
             fdc_node_line(d->via), from);
         rc = -1;
@@ -926,177 +689,6 @@ static int instantiate(builder *bd, int s, int depth) {
     xmlFree(to);
   }
   return rc;
-}
-
-/* ---- wiring, widths, aliases ------------------------------------------ */
-
-/*
- * The primitive output at the end of the chain from endpoint e; -1 when
- * the chain ends at an unconnected port, -2 when subsystem ports are wired
- * in a ring. *last receives the last endpoint reached.
- */
-static int trace_driver(builder *bd, int e, int *last) {
-  int steps = 0, result;
-  int *memo = bd->drv_memo; /* per endpoint: result and last, -3 when not yet traced */
-  int first = bd->eps[e].kind == EP_PRIM_OUT ? e : bd->eps[e].src;
-  int cur = first;
-  *last = e;
-  for (;;) {
-    if (cur < 0 || bd->eps[cur].kind == EP_PRIM_OUT) {
-      result = cur < 0 ? -1 : cur;
-      break;
-    }
-    if (memo && memo[2 * cur] != -3) {
-      result = memo[2 * cur];
-      if (result < 0) *last = memo[2 * cur + 1];
-      break;
-    }
-    *last = cur;
-    if (++steps > bd->neps) {
-      result = -2;
-      break;
-    }
-    cur = bd->eps[cur].src;
-  }
-  /* Every port on the way shares the outcome: remember it, so that a long
-     chain of subsystem ports is followed once, not once per reader. */
-  for (int k = first, n = 0; memo && k >= 0 && n < steps && memo[2 * k] == -3;
-       k = bd->eps[k].src, n++) {
-    memo[2 * k] = result;
-    memo[2 * k + 1] = *last;
-  }
-  return result;
-}
-
-/* Sets a place from a node (NULL: none); 0, or -1 when out of memory. */
-static int place_of(builder *bd, const xmlNode *n, fdc_net_place *p) {
-  p->file = NULL;
-  p->line = 0;
-  if (!n) return 0;
-  p->file = strdup(fdc_node_file(n));
-  p->line = fdc_node_line(n);
-  return p->file ? 0 : out_of_memory(bd);
-}
-
-/* Each primitive input's driver, followed through the subsystem ports. */
-static int wire(builder *bd) {
-  fdc_netlist *m = bd->nl;
-  int rc = 0;
-  bd->drv_memo = malloc(((size_t)bd->neps + 1) * 2 * sizeof(int));
-  for (int e = 0; bd->drv_memo && e < 2 * bd->neps; e++)
-    bd->drv_memo[e] = -3;
-  /* Drivers of every primitive input. */
-  for (int b = 0; b < m->nblocks; b++) {
-    fdc_net_block *mb = &m->blocks[b];
-    for (int i = 0; i < mb->b.nin; i++) {
-      int e = bd->in_base[b] + i, last;
-      int drv = trace_driver(bd, e, &last);
-      char name[300];
-      describe_endpoint(bd, e, name, sizeof name);
-      if (drv < 0) {
-        if (last == e) {
-          fdc_error_at(bd->diag, mb->file, mb->line, "input '%s' has no driver", name);
-          note_block_instances(bd, b);
-        } else if (drv == -2) {
-          char port[300];
-          describe_endpoint(bd, last, port, sizeof port);
-          const xmlNode *at = bd->eps[last].via;
-          fdc_error_at(bd->diag, fdc_node_file(at), fdc_node_line(at),
-                       "input '%s' has no driver: subsystem ports are wired in a ring "
-                       "(through '%s') that no block output feeds",
-                       name, port);
-        } else {
-          char port[300];
-          describe_endpoint(bd, last, port, sizeof port);
-          const endpoint *lp = &bd->eps[last];
-          /* An open inport is the using block's omission, so point there;
-             an open outport is the definition's. */
-          const xmlNode *use = lp->kind == EP_SUB_IN ? bd->scopes[lp->owner].use : NULL;
-          const xmlNode *at = use ? use : lp->decl ? lp->decl : bd->eps[e].via;
-          fdc_error_at(bd->diag, fdc_node_file(at), fdc_node_line(at),
-                       "input '%s' has no driver: %s '%s' is not connected", name,
-                       lp->kind == EP_SUB_IN ? "subsystem input" : "subsystem output",
-                       port);
-          if (use && lp->decl)
-            fdc_note_at(bd->diag, fdc_node_file(lp->decl), fdc_node_line(lp->decl),
-                        "inport '%s' is declared here",
-                        bd->scopes[lp->owner].in_names[lp->port]);
-        }
-        rc = -1;
-      } else {
-        endpoint *dp = &bd->eps[drv];
-        mb->in[i].block = dp->owner;
-        mb->in[i].port = dp->port;
-        if (place_of(bd, bd->eps[e].via, &mb->in[i].via) != 0) return -1;
-      }
-    }
-  }
-  return rc;
-}
-
-/* Subsystem ports become other names of the outputs they carry. */
-static int collect_aliases(builder *bd) {
-  fdc_netlist *nl = bd->nl;
-  nl->aliases = calloc((size_t)bd->neps + 1, sizeof *nl->aliases);
-  if (!nl->aliases) return out_of_memory(bd);
-  for (int e = 0; e < bd->neps; e++) {
-    endpoint *ep = &bd->eps[e];
-    if (ep->kind != EP_SUB_IN && ep->kind != EP_SUB_OUT) continue;
-    int last;
-    int drv = trace_driver(bd, e, &last);
-    if (drv < 0) continue;
-    fdc_net_alias *a = &nl->aliases[nl->naliases++];
-    a->name = endpoint_name(bd, e);
-    a->block = bd->eps[drv].owner;
-    a->port = bd->eps[drv].port;
-    a->inport = ep->kind == EP_SUB_IN;
-    a->width = ep->width;
-    char *el = fdc_attr(ep->decl, "elements");
-    a->elements = el ? strdup(el) : NULL;
-    xmlFree(el);
-    if (!a->name || (el && !a->elements) || place_of(bd, ep->decl, &a->decl) != 0 ||
-        place_of(bd, ep->via, &a->via) != 0)
-      return out_of_memory(bd);
-  }
-  return 0;
-}
-
-/* Every attribute of el into a setting of list. 0, or -1. */
-static int read_setting(builder *bd, const xmlNode *el, fdc_net_setting **list, int *n) {
-  fdc_net_setting *s =
-      fdc_netlist_new_setting(list, n, fdc_node_file(el), fdc_node_line(el));
-  if (!s) return out_of_memory(bd);
-  for (const xmlAttr *a = el->properties; a; a = a->next) {
-    char *text = fdc_attr(el, (const char *)a->name);
-    int rc = text ? fdc_net_setting_add(s, (const char *)a->name, text) : 0;
-    xmlFree(text);
-    if (rc != 0) return out_of_memory(bd);
-  }
-  return 0;
-}
-
-/* The <experiment>, <log> and <stop> elements, as text. */
-static int read_settings(builder *bd, const xmlNode *top) {
-  fdc_netlist *nl = bd->nl;
-  for (const xmlNode *el = top->children; el; el = el->next) {
-    int rc = 0;
-    if (is_el(el, "experiment")) {
-      rc = read_setting(bd, el, &nl->experiments, &nl->nexperiments);
-    } else if (is_el(el, "stop")) {
-      rc = read_setting(bd, el, &nl->stops, &nl->nstops);
-    } else if (is_el(el, "log")) {
-      nl->has_log = 1;
-      for (const xmlNode *s = el->children; s && rc == 0; s = s->next) {
-        if (!is_el(s, "signal")) continue;
-        char *ref = fdc_attr(s, "ref");
-        if (fdc_netlist_add_log(nl, ref, fdc_node_file(s), fdc_node_line(s)) != 0)
-          rc = out_of_memory(bd);
-        xmlFree(ref);
-      }
-    }
-    if (rc != 0) return -1;
-  }
-  return 0;
 }
 
 static void free_builder(builder *bd) {
@@ -1151,7 +743,7 @@ int fdc_netlist_from_xml(fdc_netlist *nl, const fdc_loader *l, fdc_override *ove
     bd->scopes[top].parent = -1;
     bd->scopes[top].def = l->top;
     bd->scopes[top].path = strdup("");
-    rc = bd->scopes[top].path ? instantiate(bd, top, 0) : out_of_memory(bd);
+    rc = bd->scopes[top].path ? instantiate(bd, top, 0) : nx_out_of_memory(bd);
   }
   for (int i = 0; rc == 0 && i < noverrides; i++) {
     if (!overrides[i].used) {
@@ -1161,9 +753,9 @@ int fdc_netlist_from_xml(fdc_netlist *nl, const fdc_loader *l, fdc_override *ove
       rc = -1;
     }
   }
-  if (rc == 0) rc = wire(bd);
-  if (rc == 0) rc = collect_aliases(bd);
-  if (rc == 0) rc = read_settings(bd, l->top);
+  if (rc == 0) rc = nx_wire(bd);
+  if (rc == 0) rc = nx_collect_aliases(bd);
+  if (rc == 0) rc = nx_read_settings(bd, l->top);
   free_builder(bd);
   return rc != 0 || diag->errors ? -1 : 0;
 }
