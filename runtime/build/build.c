@@ -716,6 +716,19 @@ static int read_stops(builder *bd) {
 
 /* ---- entry ----------------------------------------------------------------- */
 
+/* The sampled blocks' first outputs at the start, so that what reads the
+   built model (trim, lin) sees them held; a run starts them again. */
+static int first_samples(builder *bd) {
+  fdc_model *m = bd->m;
+  if (m->nsampled == 0 || fdc_model_start_samples(m, m->run.start, m->x0) == FDC_BLOCK_OK)
+    return 0;
+  const fdc_model_block *mb = (const fdc_model_block *)m->failed; /* b comes first */
+  fdc_error_at(bd->diag, mb->file, mb->line, "block '%s' (%s): at the start: %s",
+               mb->path, mb->b.type->name,
+               mb->b.message[0] ? mb->b.message : "refused to start");
+  return -1;
+}
+
 fdc_model *fdc_build(fdc_netlist *nl, const fdc_build_options *opt, fdc_diag *diag) {
   static const fdc_build_options none = {0};
   builder bdv;
@@ -742,6 +755,7 @@ fdc_model *fdc_build(fdc_netlist *nl, const fdc_build_options *opt, fdc_diag *di
   if (rc == 0) rc = fdc_run_config_make(&m->run, nl, bd->opt->run, diag);
   if (rc == 0) rc = read_log(bd);
   if (rc == 0) rc = read_stops(bd);
+  if (rc == 0) rc = first_samples(bd);
   if (rc != 0 || diag->errors) {
     fdc_model_free(m);
     return NULL;
