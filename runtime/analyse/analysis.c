@@ -10,7 +10,7 @@
 #include "cli.h"
 #include "fdc/status.h"
 #include "lin.h"
-#include "opvars.h"
+#include "oppoint.h"
 #include "trim.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
@@ -473,7 +473,7 @@ int fdc_cmd_trim(int argc, char **argv) {
     snprintf(kind, sizeof kind, "%s", res.flight ? "flight" : "steady");
     const char *notes[] = {"made_by",      "fdcrun trim", "kind", kind,
                            "max_residual", resid,         NULL};
-    if (fdc_trim_write(m, cli.run.output, cli.diagram, &shown, notes) != 0) {
+    if (fdc_oppoint_write(m, cli.run.output, cli.diagram, &shown, notes) != 0) {
       fprintf(stderr, "fdcrun: %s: cannot write: %s\n", cli.run.output, strerror(errno));
       status = FDC_ERR_IO;
       goto out;

@@ -15,7 +15,7 @@
 #define FDC_LIN_H
 
 #include "model.h"
-#include "opvars.h"
+#include "oppoint.h"
 
 /* One output: a state (state >= 0) or a signal element. */
 typedef struct fdc_lin_output {

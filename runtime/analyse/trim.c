@@ -26,7 +26,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "fdc/status.h"
-#include "opvars.h"
+#include "oppoint.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
 
@@ -907,75 +907,4 @@ void fdc_trim_result_free(fdc_trim_result *res) {
   res->eq_name = NULL;
   res->var = NULL;
   res->residual = NULL;
-}
-
-/* ---- operating-point files -------------------------------------------------- */
-
-static void put_escaped(FILE *f, const char *s) {
-  for (; *s; s++) {
-    switch (*s) {
-    case '&':
-      fputs("&amp;", f);
-      break;
-    case '<':
-      fputs("&lt;", f);
-      break;
-    case '>':
-      fputs("&gt;", f);
-      break;
-    case '"':
-      fputs("&quot;", f);
-      break;
-    default:
-      fputc(*s, f);
-    }
-  }
-}
-
-int fdc_trim_write(fdc_model *m, const char *path, const char *diagram,
-                   const fdc_input_list *extra, const char *const *notes) {
-  fdc_input_list in = {0};
-  if (fdc_top_inputs(m, &in) != 0) {
-    fdc_input_list_free(&in);
-    errno = ENOMEM;
-    return -1;
-  }
-  FILE *f = fopen(path, "w");
-  if (!f) {
-    int e = errno;
-    fdc_input_list_free(&in);
-    errno = e;
-    return -1;
-  }
-  fputs("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<operating-point", f);
-  if (diagram) {
-    fputs(" diagram=\"", f);
-    put_escaped(f, diagram);
-    fputc('"', f);
-  }
-  fprintf(f, " time=\"%.17g\">\n", m->run.start);
-  for (int i = 0; notes && notes[i] && notes[i + 1]; i += 2) {
-    fprintf(f, "  <note name=\"%s\">", notes[i]);
-    put_escaped(f, notes[i + 1]);
-    fputs("</note>\n", f);
-  }
-  for (int i = 0; i < m->nx; i++) {
-    fputs("  <state name=\"", f);
-    put_escaped(f, m->state_names[i]);
-    fprintf(f, "\" value=\"%.17g\"/>\n", m->x0[i]);
-  }
-  for (int pass = 0; pass < 2; pass++) {
-    const fdc_input_list *l = pass == 0 ? &in : extra;
-    for (int i = 0; l && i < l->n; i++) {
-      if (pass == 1 && fdc_input_list_find(&in, l->slot[i]) >= 0) continue;
-      fputs("  <input name=\"", f);
-      put_escaped(f, l->name[i]);
-      fprintf(f, "\" value=\"%.17g\"/>\n", *l->slot[i]);
-    }
-  }
-  fputs("</operating-point>\n", f);
-  fdc_input_list_free(&in);
-  int bad = ferror(f);
-  if (fclose(f) != 0 || bad) return -1;
-  return 0;
 }

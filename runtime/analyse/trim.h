@@ -27,7 +27,7 @@
 #define FDC_TRIM_H
 
 #include "model.h"
-#include "opvars.h"
+#include "oppoint.h"
 
 typedef enum fdc_trim_kind {
   FDC_TRIM_DEFAULT = 0, /* LEVEL when the diagram has flight states, else STEADY */
@@ -102,19 +102,10 @@ typedef struct fdc_trim_result {
 /*
  * Trims m. Afterwards m->x0 and the Constant values hold the point found
  * (on FDC_ERR_NO_TRIM the closest point found), ready for a run or for
- * fdc_trim_write. Returns res->status.
+ * fdc_oppoint_write. Returns res->status.
  */
 int fdc_trim(fdc_model *m, const fdc_trim_spec *spec, fdc_trim_result *res);
 
 void fdc_trim_result_free(fdc_trim_result *res);
-
-/*
- * Writes m's operating point (its x0 and the inputs: every element of the
- * top-level Constant blocks and any other in extra) as an <operating-point>
- * file, values with 17 significant digits. notes: name, text pairs ending
- * with NULL. 0, or -1 (errno set).
- */
-int fdc_trim_write(fdc_model *m, const char *path, const char *diagram,
-                   const fdc_input_list *extra, const char *const *notes);
 
 #endif

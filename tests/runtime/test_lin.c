@@ -21,7 +21,7 @@
 #include "build.h"
 #include "fdc/status.h"
 #include "lin.h"
-#include "opvars.h"
+#include "oppoint.h"
 #include "trim.h"
 
 /* A 3-state, 2-input, 2-output system with feedthrough; x0 and u are off

@@ -20,7 +20,6 @@
 #include "build.h"
 #include "fdc/status.h"
 #include "oppoint.h"
-#include "opvars.h"
 #include "solver.h"
 #include "trim.h"
 
@@ -195,7 +194,7 @@ static void test_round_trip(void **st) {
   fdc_trim_result_free(&r);
   char op[TMP_PATH_MAX];
   tmp_path(op, "op45.xml");
-  assert_int_equal(fdc_trim_write(m, op, BEAVER, NULL, NULL), 0);
+  assert_int_equal(fdc_oppoint_write(m, op, BEAVER, NULL, NULL), 0);
 
   fdc_model *m2 = rt_load(BEAVER, NULL);
   fdc_diag d;
