@@ -8,4 +8,6 @@ set -eu
 cd "$(dirname "$0")/.."
 exec cppcheck --enable=warning,portability,performance --std=c11 --inline-suppr \
   --suppressions-list=.ci/cppcheck-suppressions.txt --error-exitcode=1 -q \
-  -I include -I runtime -I blocks/core -I blocks/fdc runtime blocks
+  -I include -I runtime -I runtime/load -I runtime/build -I runtime/solve \
+  -I runtime/analyse -I runtime/output -I runtime/cli -I blocks/core -I blocks/fdc \
+  runtime blocks
