@@ -73,6 +73,15 @@ int fdc_cli_parse_more(fdc_cli *cli, int argc, char **argv) {
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
     const char *next = i + 1 < argc ? argv[i + 1] : NULL;
+    /* --name=VALUE is --name VALUE, for every option of every command. */
+    char name[64];
+    const char *eq = strncmp(a, "--", 2) == 0 ? strchr(a, '=') : NULL;
+    int joined = eq && (size_t)(eq - a) < sizeof name;
+    if (joined) {
+      snprintf(name, sizeof name, "%.*s", (int)(eq - a), a);
+      a = name;
+      next = eq + 1;
+    }
     int needs = 0;
 #define VALUE()                                                                          \
   do {                                                                                   \
@@ -149,7 +158,7 @@ int fdc_cli_parse_more(fdc_cli *cli, int argc, char **argv) {
         fprintf(stderr, "fdcrun: unknown option '%s' (see fdcrun --help)\n", a);
         return -1;
       }
-      i += took - 1;
+      needs = took - 1; /* 1: it took the value */
     } else if (!cli->diagram) {
       cli->diagram = a;
     } else {
@@ -157,7 +166,11 @@ int fdc_cli_parse_more(fdc_cli *cli, int argc, char **argv) {
               cli->diagram, a);
       return -1;
     }
-    i += needs;
+    if (joined && !needs) {
+      fprintf(stderr, "fdcrun: %s takes no value\n", a);
+      return -1;
+    }
+    if (!joined) i += needs;
 #undef VALUE
   }
   if (!cli->diagram) {

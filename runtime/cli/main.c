@@ -43,7 +43,7 @@ static const char usage[] =
     "help lin)\n"
     "       fdcrun --help | --version\n"
     "\n"
-    "options for a run:\n"
+    "options for a run (an option's value may also be written --option=VALUE):\n"
     "  -o FILE            write the CSV to FILE (default: standard output)\n"
     "  --start T          start time [s]          --stop T      stop time [s]\n"
     "  --dt-out H         output interval [s]\n"

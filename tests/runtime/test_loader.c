@@ -549,6 +549,12 @@ static void test_cli_times_and_dt_out(void **state) {
   assert_non_null(m);
   assert_true(m->run.dt_out == 0.5);
   fdc_model_free(m);
+  /* The same written --option=VALUE. */
+  m = load_with(DIAGRAMS "dt_out_default.xml",
+                (const char *[]){"--stop=20", "--dt-out=0.5", NULL}, &d);
+  assert_non_null(m);
+  assert_true(m->run.stop == 20.0 && m->run.dt_out == 0.5);
+  fdc_model_free(m);
 
   /* Through fdcrun: t = 0, 0.1, ..., 20 is 201 rows after the header. */
   char dir[1024], csv[1200], args[3000], line[200];
