@@ -114,27 +114,29 @@ static fdc_model *load_text(const char *text, char *dir, size_t dirlen, char *pa
    below atol the steps grow until a stage overshoots below zero; each
    such stage is a retry, and the run still ends well, near exp(-t) and
    never negative. */
-static void test_retry_takes_a_smaller_step(void **state) {
-  (void)state;
-  char dir[256], path[300];
-  fdc_model *m = load_text(
+/* The decay diagram with the given method, run: the retries it took. */
+static long run_decay(const char *method) {
+  char dir[256], path[300], text[1200];
+  snprintf(
+      text, sizeof text,
       "<diagram name=\"decay\">\n"
-      "  <experiment stop=\"100\" rtol=\"1e-3\" atol=\"1e-3\" dt-out=\"25\"/>\n"
+      "  <experiment stop=\"100\" rtol=\"1e-3\" atol=\"1e-3\" dt-out=\"25\" "
+      "method=\"%s\"/>\n"
       "  <block type=\"TestDecay\" name=\"d\"/>\n"
       "  <block type=\"Integrator\" name=\"x\"><param name=\"x0\">1</param></block>\n"
       "  <connect from=\"x.y\" to=\"d.u\"/>\n"
       "  <connect from=\"d.y\" to=\"x.u\"/>\n"
       "  <log><signal ref=\"x.y\"/></log>\n"
       "</diagram>\n",
-      dir, sizeof dir, path, sizeof path);
+      method);
+  fdc_model *m = load_text(text, dir, sizeof dir, path, sizeof path);
   rt_record r;
   rt_record_signals(&r, m, (const char *[]){"x.y", NULL});
   fdc_sink sink = {NULL, rt_record_row, &r};
   fdc_run_result res;
   decay_retries = 0;
   int st = fdc_simulate(m, NULL, &sink, NULL, &res);
-  if (st != FDC_OK) fail_msg("%s", res.message);
-  assert_true(decay_retries > 0);
+  if (st != FDC_OK) fail_msg("%s: %s", method, res.message);
   assert_int_equal(r.rows, 5);
   for (int k = 0; k < r.rows; k++) {
     assert_true(rt_at(&r, k, 0) >= 0);
@@ -143,6 +145,24 @@ static void test_retry_takes_a_smaller_step(void **state) {
   rt_record_free(&r);
   fdc_model_free(m);
   rt_rm_rf(dir);
+  return decay_retries;
+}
+
+/* x' = -x, x(0) = 1 with loose tolerances and rows far apart: once x is
+   below atol the steps grow until a stage overshoots below zero; each
+   such stage is a retry, and the run still ends well, near exp(-t) and
+   never negative. */
+static void test_retry_takes_a_smaller_step(void **state) {
+  (void)state;
+  assert_true(run_decay("erk") > 0);
+}
+
+/* The same with the implicit method (ARKStep), whose larger steps meet
+   the boundary too (9 retries when this was written): the run ends
+   well. */
+static void test_retry_with_the_implicit_method(void **state) {
+  (void)state;
+  assert_true(run_decay("implicit") > 0);
 }
 
 static void test_endless_retry_names_the_block(void **state) {
@@ -201,6 +221,7 @@ static void test_failure_is_located_and_rows_kept(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_retry_takes_a_smaller_step),
+      cmocka_unit_test(test_retry_with_the_implicit_method),
       cmocka_unit_test(test_endless_retry_names_the_block),
       cmocka_unit_test(test_failure_is_located_and_rows_kept),
   };
