@@ -161,6 +161,32 @@ static const char *type_candidate(int i, const void *ctx) {
   return bd->l->defs[i - n].name;
 }
 
+/* --set may also give a parameter the diagram leaves at its default.
+   0, or -1 after reporting. */
+static int overrides_of_defaults(builder *bd, const xmlNode *el, fdc_net_block *mb,
+                                 const fdc_block_type *type, unsigned char *given) {
+  int rc = 0;
+  for (int k = 0; k < type->nparams && rc == 0; k++) {
+    if (given[k]) continue;
+    fdc_override *ov = nx_find_override(bd, mb->path, type->params[k].name);
+    if (!ov) continue;
+    char err[300];
+    ov->used = 1;
+    if (fdc_value_parse(ov->value, type->params[k].kind, &mb->values[k], err,
+                        sizeof err) != 0) {
+      ERR(el, "block '%s': --set %s: %s", mb->path, ov->key, err);
+      rc = -1;
+    } else if (type->params[k].kind == FDC_FILE &&
+               nx_resolve_file(bd, el, mb->path, type->params[k].name, NULL,
+                               &mb->values[k]) != 0) {
+      rc = -1;
+    } else {
+      given[k] = 1;
+    }
+  }
+  return rc;
+}
+
 static int make_primitive(builder *bd, int s, const xmlNode *el,
                           const fdc_block_type *type, const char *name) {
   scope *sc = &bd->scopes[s];
@@ -238,25 +264,7 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
     }
     xmlFree(pname);
   }
-  /* --set may also give a parameter the diagram leaves at its default. */
-  for (int k = 0; k < type->nparams && rc == 0; k++) {
-    if (given[k]) continue;
-    fdc_override *ov = nx_find_override(bd, mb->path, type->params[k].name);
-    if (!ov) continue;
-    char err[300];
-    ov->used = 1;
-    if (fdc_value_parse(ov->value, type->params[k].kind, &mb->values[k], err,
-                        sizeof err) != 0) {
-      ERR(el, "block '%s': --set %s: %s", mb->path, ov->key, err);
-      rc = -1;
-    } else if (type->params[k].kind == FDC_FILE &&
-               nx_resolve_file(bd, el, mb->path, type->params[k].name, NULL,
-                               &mb->values[k]) != 0) {
-      rc = -1;
-    } else {
-      given[k] = 1;
-    }
-  }
+  if (rc == 0) rc = overrides_of_defaults(bd, el, mb, type, given);
   if (rc == 0) {
     char err[300];
     int bad = fdc_params_complete(type, mb->values, given, err, sizeof err);
