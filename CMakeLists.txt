@@ -59,8 +59,15 @@ add_custom_command(
   DEPENDS ${PROJECT_SOURCE_DIR}/docs/fdc.xsd ${PROJECT_SOURCE_DIR}/tools/embed_text.cmake
   COMMENT "Embedding the diagram schema" VERBATIM)
 
-file(GLOB FDC_RUNTIME_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/*.c)
-list(REMOVE_ITEM FDC_RUNTIME_SOURCES ${PROJECT_SOURCE_DIR}/runtime/main.c)
+# The runtime, one folder per stage (docs/architecture.md): load (files,
+# values, the netlist from XML), build (netlist -> model -> plan), solve,
+# analyse (trim, lin), output (CSV), cli (fdcrun); shared pieces at the top.
+set(FDC_RUNTIME_INCLUDES ${PROJECT_SOURCE_DIR}/runtime)
+foreach(stage load build solve analyse output cli)
+  list(APPEND FDC_RUNTIME_INCLUDES ${PROJECT_SOURCE_DIR}/runtime/${stage})
+endforeach()
+file(GLOB_RECURSE FDC_RUNTIME_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/*.c)
+list(REMOVE_ITEM FDC_RUNTIME_SOURCES ${PROJECT_SOURCE_DIR}/runtime/cli/main.c)
 
 # Where the installed library finds share/fdc/lib, relative to its own
 # directory (runtime/install_dir.c), so an installation works from any prefix.
@@ -107,7 +114,7 @@ foreach(lib IN ITEMS fdc fdc_shared)
   endif()
   target_include_directories(${lib}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-    PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${PROJECT_SOURCE_DIR}/blocks/core
+    PRIVATE ${FDC_RUNTIME_INCLUDES} ${PROJECT_SOURCE_DIR}/blocks/core
             ${PROJECT_SOURCE_DIR}/blocks/fdc)
   target_compile_options(${lib} PRIVATE ${FDC_WARNINGS})
   target_compile_definitions(${lib} PRIVATE ${FDC_LIBRARY_DEFINITIONS}
@@ -119,8 +126,8 @@ endforeach()
 add_library(fdc::fdc ALIAS fdc_shared)
 add_library(fdc::fdc_static ALIAS fdc)
 
-add_executable(fdcrun runtime/main.c)
-target_include_directories(fdcrun PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
+add_executable(fdcrun runtime/cli/main.c)
+target_include_directories(fdcrun PRIVATE ${FDC_RUNTIME_INCLUDES})
 target_compile_options(fdcrun PRIVATE ${FDC_WARNINGS})
 target_compile_definitions(fdcrun PRIVATE FDC_VERSION="${PROJECT_VERSION}")
 # fdcrun uses the runtime's internal headers, whose types name libxml2's.

@@ -157,8 +157,8 @@ static void per_block(bench *bn, double total) {
   double by_type[3] = {0}, sum = 0;
   printf("\nper call of the evaluation (the block function alone, median of %d x %d):\n",
          BATCHES, N);
-  for (int k = 0; k < m->nrhs_calls; k++) {
-    const fdc_call *c = &m->rhs_calls[k];
+  for (int k = 0; k < m->plan.nrhs_calls; k++) {
+    const fdc_call *c = &m->plan.rhs_calls[k];
     double t[BATCHES];
     for (int b = 0; b < BATCHES; b++) {
       double t0 = now_ns();
@@ -184,9 +184,9 @@ static void flight(const char *rel) {
   fdc_run_result res;
   for (int k = 0; k < 5; k++) {
     fdc_model *m = load(rel);
-    m->exp.stop = 60;
-    m->exp.dt_out = 0.01;
-    m->exp.dt_out_given = 1;
+    m->run.stop = 60;
+    m->run.dt_out = 0.01;
+    m->run.dt_out_given = 1;
     FILE *out = tmpfile();
     fdc_csv csv;
     fdc_csv_init(&csv, out);
@@ -226,7 +226,8 @@ int main(void) {
   double rt = time_it(eval_runtime, &bn), fu = time_it(eval_fused, &bn);
   printf("\none right-hand side at the check case (median of %d batches of %d):\n",
          BATCHES, N);
-  printf("  runtime (fdc_model_derivatives, %d calls) %7.1f ns\n", bn.m->nrhs_calls, rt);
+  printf("  runtime (fdc_model_derivatives, %d calls) %7.1f ns\n", bn.m->plan.nrhs_calls,
+         rt);
   printf("  fused (f16_fused_xdot)                   %7.1f ns\n", fu);
   printf("  ratio runtime / fused                    %7.2f\n", rt / fu);
   per_block(&bn, rt);

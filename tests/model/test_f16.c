@@ -172,8 +172,8 @@ static void step_response(const char *pow0, double thtl, double cpow, double rat
   const char *const sets[] = {"f16.POW0", pow0, NULL};
   fdc_model *m = mu_load("diagrams/f16.xml", sets);
   mu_set_input(m, "u.y.thtl", thtl);
-  m->exp.stop = stop;
-  m->exp.dt_out = stop / 20;
+  m->run.stop = stop;
+  m->run.dt_out = stop / 20;
   rt_record r;
   rt_record_signals(&r, m, (const char *const[]){"f16.POW", NULL});
   mu_run(m, &r);
@@ -208,8 +208,8 @@ static void test_engine_lag_large_gap(void **state) {
   mu_set_input(m, "u.y.thtl", thtl);
   double p0 = m->x0[fdc_model_find_state(m, "f16.POW")], d0 = cpow - p0;
   assert_true(d0 > 25 && d0 < 50);
-  m->exp.stop = 6;
-  m->exp.dt_out = 0.05;
+  m->run.stop = 6;
+  m->run.dt_out = 0.05;
   rt_record r;
   rt_record_signals(&r, m, (const char *const[]){"f16.POW", NULL});
   mu_run(m, &r);

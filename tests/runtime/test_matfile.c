@@ -93,7 +93,7 @@ static void round_trip(int v73, double stop, long want_rows) {
   rt_tmpdir("mat", dir, sizeof dir);
   snprintf(path, sizeof path, "%s/run.mat", dir);
   fdc_model *m = rt_load("diagrams/examples/elevator_step.xml", NULL);
-  m->exp.stop = stop;
+  m->run.stop = stop;
   tee t;
   memset(&t, 0, sizeof t);
   assert_int_equal(fdc_mat_init(&t.mat, path, v73), 0);

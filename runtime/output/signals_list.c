@@ -169,8 +169,13 @@ int fdc_cmd_signals(int argc, char **argv) {
   fdc_loader l;
   int status = FDC_ERR_DIAGRAM;
   if (fdc_loader_load(&l, cli.diagram, cli.lib_dirs, cli.nlib_dirs, &diag) == 0) {
-    fdc_build_options bo = {cli.sets, cli.nsets, NULL, 0};
-    fdc_model *m = fdc_build(&l, &bo, &diag);
+    fdc_build_options bo = {.overrides = cli.sets, .noverrides = cli.nsets};
+    fdc_netlist nl;
+    memset(&nl, 0, sizeof nl);
+    fdc_model *m = NULL;
+    if (fdc_netlist_from_xml(&nl, &l, cli.sets, cli.nsets, &diag) == 0)
+      m = fdc_build(&nl, &bo, &diag);
+    fdc_netlist_free(&nl);
     if (m) {
       fdc_print_signals(&l, m, stdout);
       status = fflush(stdout) == 0 ? FDC_OK : FDC_ERR_IO;

@@ -1,5 +1,38 @@
 /*
- * opvars.h: the variables of an operating point, found by name, for the
+ * oppoint.h: operating points: their variables found by name, and their
+ * files (FDC's xinco/uinco) read and written, as fdcrun trim writes them
+ * and fdcrun --init and fdcrun lin read them.
+ *
+ *   <operating-point diagram="diagrams/beaver.xml">
+ *     <state name="ac.x.V" value="35"/>
+ *     <input name="uaero.y.de" value="-0.1087"/>
+ *   </operating-point>
+ *
+ * A state is named as in `fdcrun check`; an input is an element of a
+ * Constant block's output.
+ */
+#ifndef FDC_OPPOINT_H
+#define FDC_OPPOINT_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "diag.h"
+#include "model.h"
+
+/* Sets m's initial states and Constant values from the file. */
+int fdc_oppoint_apply(fdc_model *m, const char *path, fdc_diag *diag);
+
+/*
+ * Finds the Constant block element an input name stands for: *value
+ * points at the number inside the block's parameter. -1 if the name is
+ * not an element of a Constant's output.
+ */
+int fdc_input_slot(fdc_model *m, const char *name, double **value, char *err, size_t len);
+
+/* ---- variables by name ------------------------------------------------------ */
+/*
+ * The variables of an operating point, found by name, for the
  * analysis commands (fdcrun trim, fdcrun lin).
  *
  * States are named as `fdcrun check` lists them. Inputs are elements of
@@ -12,12 +45,6 @@
  * for a given PREFIX (a signal such as beaver.x), or, without one, the one
  * prefix for which all nine of V .. phi are states.
  */
-#ifndef FDC_OPVARS_H
-#define FDC_OPVARS_H
-
-#include <stddef.h>
-
-#include "model.h"
 
 enum {
   FDC_FL_V,
@@ -97,5 +124,15 @@ void fdc_input_list_free(fdc_input_list *list);
  */
 int fdc_split_words(const char *text, char ***words);
 void fdc_words_free(char **words, int n);
+
+/*
+ * Writes m's operating point (its x0 and the inputs: every element of the
+ * top-level Constant blocks and any other in extra) as an <operating-point>
+ * file, values with 17 significant digits, through libxml2's writer (which
+ * escapes what needs escaping). notes: name, text pairs ending with NULL.
+ * 0, or -1 (errno set).
+ */
+int fdc_oppoint_write(fdc_model *m, const char *path, const char *diagram,
+                      const fdc_input_list *extra, const char *const *notes);
 
 #endif

@@ -106,7 +106,7 @@ const fdc_sink *fdc_run_outputs_begin(fdc_run_outputs *r, fdc_model *m,
     fdc_mat_abandon(&r->mat);
     return NULL;
   }
-  fdc_progress_init(&r->progress, stderr, m->exp.start, m->exp.stop, r->quiet);
+  fdc_progress_init(&r->progress, stderr, m->run.start, m->run.stop, r->quiet);
   r->sink.begin = begin;
   r->sink.row = row;
   r->sink.ctx = r;

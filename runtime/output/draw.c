@@ -462,11 +462,11 @@ int fdc_cmd_draw(int argc, char **argv) {
   }
   int status = FDC_ERR_USAGE;
   char err[1200];
-  if (!cli.output) {
+  if (!cli.run.output) {
     fprintf(stderr, "fdcrun: draw: give -o FILE (see fdcrun draw --help)\n");
     goto out;
   }
-  if (!fdc_format_for(cli.output, formats, err, sizeof err)) {
+  if (!fdc_format_for(cli.run.output, formats, err, sizeof err)) {
     fprintf(stderr, "fdcrun: draw: %s\n", err);
     goto out;
   }
@@ -476,16 +476,21 @@ int fdc_cmd_draw(int argc, char **argv) {
   status = FDC_ERR_DIAGRAM;
   if (fdc_loader_load(&l, cli.diagram, cli.lib_dirs, cli.nlib_dirs, &diag) == 0) {
     /* Only a diagram that builds is drawn: its errors are reported located. */
-    fdc_build_options bo = {cli.sets, cli.nsets, NULL, 0};
-    fdc_model *m = fdc_build(&l, &bo, &diag);
+    fdc_build_options bo = {.overrides = cli.sets, .noverrides = cli.nsets};
+    fdc_netlist nl;
+    memset(&nl, 0, sizeof nl);
+    fdc_model *m = NULL;
+    if (fdc_netlist_from_xml(&nl, &l, cli.sets, cli.nsets, &diag) == 0)
+      m = fdc_build(&nl, &bo, &diag);
+    fdc_netlist_free(&nl);
     if (m) {
       char *title = fdc_attr(l.top, "name");
       fdc_draw_opts o = {a.depth, a.focus, title, 0, 0, 0, 0};
-      if (fdc_draw(&l, &o, cli.output, err, sizeof err) != 0) {
+      if (fdc_draw(&l, &o, cli.run.output, err, sizeof err) != 0) {
         fprintf(stderr, "fdcrun: draw: %s\n", err);
         status = strstr(err, "--focus") ? FDC_ERR_USAGE : FDC_ERR_IO;
       } else {
-        printf("%s: %d blocks, %d connections, %d subsystems opened\n", cli.output,
+        printf("%s: %d blocks, %d connections, %d subsystems opened\n", cli.run.output,
                o.blocks, o.connections, o.subsystems);
         status = FDC_OK;
       }

@@ -1,10 +1,88 @@
-/* opvars.c: states and inputs of an operating point by name (see opvars.h). */
+/* oppoint.c: operating points: variables by name, files read and written (see oppoint.h).
+ */
 #define _POSIX_C_SOURCE 200809L /* strdup */
-#include "opvars.h"
+#include "oppoint.h"
 
+#include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include <libxml/xmlwriter.h>
+
+#include "loader.h"
+
+int fdc_input_slot(fdc_model *m, const char *name, double **value, char *err,
+                   size_t len) {
+  int s, e;
+  if (fdc_model_find_signal(m, name, &s, &e, err, len) != 0) return -1;
+  const fdc_signal *sg = &m->signals[s];
+  const fdc_model_block *mb = &m->blocks[sg->block];
+  if (!fdc_input_element(m, s, 0)) {
+    snprintf(err, len, "'%s' is an output of %s block '%s'; inputs are Constant elements",
+             name, mb->b.type->name, mb->path);
+    return -1;
+  }
+  if (e < 0) {
+    if (sg->width != 1) {
+      snprintf(err, len, "'%s' has %d elements; name one", name, sg->width);
+      return -1;
+    }
+    e = 0;
+  }
+  /* A Constant's output is its parameter's storage, so the value written
+     there is the input that every reader sees; nothing copies it. */
+  *value = fdc_input_element(m, s, e);
+  return 0;
+}
+
+int fdc_oppoint_apply(fdc_model *m, const char *path, fdc_diag *diag) {
+  xmlDoc *doc = fdc_read_xml_file(path, "operating-point", diag);
+  if (!doc) return -1;
+  int rc = 0;
+  for (xmlNode *n = xmlDocGetRootElement(doc)->children; n; n = n->next) {
+    if (n->type != XML_ELEMENT_NODE) continue;
+    int is_state = xmlStrcmp(n->name, (const xmlChar *)"state") == 0;
+    int is_input = xmlStrcmp(n->name, (const xmlChar *)"input") == 0;
+    if (!is_state && !is_input) continue;
+    /* Each wrong name costs a nearest-name search: a file of thousands
+       must not take hours to refuse. */
+    if (diag->errors > 50) break;
+    char *name = fdc_attr(n, "name");
+    char *text = fdc_attr(n, "value");
+    char *end;
+    double v = strtod(text, &end);
+    char err[600];
+    if (end == text || *end || !isfinite(v)) {
+      fdc_error_at(diag, path, fdc_node_line(n),
+                   "'%s': value '%s' is not a finite number", name, text);
+      rc = -1;
+    } else if (is_state) {
+      int k = fdc_model_find_state(m, name);
+      if (k < 0) {
+        fdc_error_at(diag, path, fdc_node_line(n), "the diagram has no state '%s'", name);
+        rc = -1;
+      } else {
+        m->x0[k] = v;
+      }
+    } else {
+      double *slot;
+      if (fdc_input_slot(m, name, &slot, err, sizeof err) != 0) {
+        fdc_error_at(diag, path, fdc_node_line(n), "%s", err);
+        rc = -1;
+      } else {
+        *slot = v;
+      }
+    }
+    xmlFree(name);
+    xmlFree(text);
+  }
+  xmlFreeDoc(doc);
+  return rc;
+}
+
+/* ---- variables by name ------------------------------------------------------ */
 
 const char *const fdc_flight_element[FDC_FL_COUNT] = {
     "V", "alpha", "beta", "p", "q", "r", "psi", "theta", "phi", "xe", "ye", "H"};
@@ -276,4 +354,76 @@ void fdc_words_free(char **words, int n) {
   for (int i = 0; i < n; i++)
     free(words[i]);
   free(words);
+}
+
+/* ---- writing ------------------------------------------------------------------ */
+
+/* Each call of the writer returns < 0 on failure: counted, not branched on. */
+static int write_value(xmlTextWriterPtr w, const char *element, const char *name,
+                       double value) {
+  int bad = xmlTextWriterStartElement(w, BAD_CAST element) < 0;
+  bad |= xmlTextWriterWriteAttribute(w, BAD_CAST "name", BAD_CAST name) < 0;
+  bad |= xmlTextWriterWriteFormatAttribute(w, BAD_CAST "value", "%.17g", value) < 0;
+  bad |= xmlTextWriterEndElement(w) < 0;
+  return bad;
+}
+
+static int write_point(xmlTextWriterPtr w, fdc_model *m, const char *diagram,
+                       const fdc_input_list *in, const fdc_input_list *extra,
+                       const char *const *notes) {
+  int bad = xmlTextWriterSetIndent(w, 1) < 0;
+  bad |= xmlTextWriterSetIndentString(w, BAD_CAST "  ") < 0;
+  bad |= xmlTextWriterStartDocument(w, NULL, "UTF-8", NULL) < 0;
+  bad |= xmlTextWriterStartElement(w, BAD_CAST "operating-point") < 0;
+  if (diagram)
+    bad |= xmlTextWriterWriteAttribute(w, BAD_CAST "diagram", BAD_CAST diagram) < 0;
+  bad |= xmlTextWriterWriteFormatAttribute(w, BAD_CAST "time", "%.17g", m->run.start) < 0;
+  for (int i = 0; notes && notes[i] && notes[i + 1]; i += 2) {
+    bad |= xmlTextWriterStartElement(w, BAD_CAST "note") < 0;
+    bad |= xmlTextWriterWriteAttribute(w, BAD_CAST "name", BAD_CAST notes[i]) < 0;
+    bad |= xmlTextWriterWriteString(w, BAD_CAST notes[i + 1]) < 0;
+    bad |= xmlTextWriterEndElement(w) < 0;
+  }
+  for (int i = 0; i < m->nx; i++)
+    bad |= write_value(w, "state", m->state_names[i], m->x0[i]);
+  for (int pass = 0; pass < 2; pass++) {
+    const fdc_input_list *l = pass == 0 ? in : extra;
+    for (int i = 0; l && i < l->n; i++) {
+      if (pass == 1 && fdc_input_list_find(in, l->slot[i]) >= 0) continue;
+      bad |= write_value(w, "input", l->name[i], *l->slot[i]);
+    }
+  }
+  bad |= xmlTextWriterEndDocument(w) < 0;
+  return bad ? -1 : 0;
+}
+
+int fdc_oppoint_write(fdc_model *m, const char *path, const char *diagram,
+                      const fdc_input_list *extra, const char *const *notes) {
+  fdc_input_list in = {0};
+  if (fdc_top_inputs(m, &in) != 0) {
+    fdc_input_list_free(&in);
+    errno = ENOMEM;
+    return -1;
+  }
+  /* Opened here, so that a file that cannot be written says why (errno). */
+  FILE *f = fopen(path, "w");
+  if (!f) {
+    int e = errno;
+    fdc_input_list_free(&in);
+    errno = e;
+    return -1;
+  }
+  errno = 0;
+  xmlOutputBufferPtr buf = xmlOutputBufferCreateFile(f, NULL);
+  xmlTextWriterPtr w = buf ? xmlNewTextWriter(buf) : NULL;
+  if (!w) xmlOutputBufferClose(buf); /* NULL-safe */
+  int rc = w ? write_point(w, m, diagram, &in, extra, notes) : -1;
+  xmlFreeTextWriter(w); /* flushes and closes buf, not f */
+  fdc_input_list_free(&in);
+  int bad = ferror(f);
+  if (fclose(f) != 0 || bad || rc != 0) {
+    if (!errno) errno = EIO;
+    return -1;
+  }
+  return 0;
 }

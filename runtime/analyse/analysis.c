@@ -10,8 +10,8 @@
 #include "cli.h"
 #include "fdc/status.h"
 #include "lin.h"
+#include "oppoint.h"
 #include "results.h"
-#include "opvars.h"
 #include "trim.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
@@ -483,18 +483,18 @@ int fdc_cmd_trim(int argc, char **argv) {
     fprintf(stderr, "fdcrun: trim: %s\n", res.message);
     goto out;
   }
-  if (cli.output) {
+  if (cli.run.output) {
     char resid[64], kind[64];
     snprintf(resid, sizeof resid, "%.3g", res.max_residual);
     snprintf(kind, sizeof kind, "%s", res.flight ? "flight" : "steady");
     const char *notes[] = {"made_by",      "fdcrun trim", "kind", kind,
                            "max_residual", resid,         NULL};
-    if (fdc_trim_write(m, cli.output, cli.diagram, &shown, notes) != 0) {
-      fprintf(stderr, "fdcrun: %s: cannot write: %s\n", cli.output, strerror(errno));
+    if (fdc_oppoint_write(m, cli.run.output, cli.diagram, &shown, notes) != 0) {
+      fprintf(stderr, "fdcrun: %s: cannot write: %s\n", cli.run.output, strerror(errno));
       status = FDC_ERR_IO;
       goto out;
     }
-    printf("operating point written to %s\n", cli.output);
+    printf("operating point written to %s\n", cli.run.output);
   }
 out:
   fdc_trim_result_free(&res);
@@ -705,10 +705,10 @@ int fdc_cmd_lin(int argc, char **argv) {
             o.preset == 1 ? "long" : "lat");
     goto out;
   }
-  if (cli.output) {
-    size_t n = strlen(cli.output);
-    if ((n < 3 || strcmp(cli.output + n - 2, ".m") != 0) &&
-        !fdc_lin_mat_output(cli.output)) {
+  if (cli.run.output) {
+    size_t n = strlen(cli.run.output);
+    if ((n < 3 || strcmp(cli.run.output + n - 2, ".m") != 0) &&
+        !fdc_lin_mat_output(cli.run.output)) {
       fprintf(stderr,
               "fdcrun: lin: -o writes an Octave/MATLAB script and needs a name ending in "
               ".m (or .mat for a MAT file; for numpy use --txt PREFIX)\n");
@@ -835,18 +835,18 @@ int fdc_cmd_lin(int argc, char **argv) {
   }
   if (nm > 0) print_modes(md, nm);
   status = FDC_OK;
-  if (fdc_lin_results(&lin, md, nm, cli.output, o.plot, cli.diagram, cli.init_file) !=
+  if (fdc_lin_results(&lin, md, nm, cli.run.output, o.plot, cli.diagram, cli.init_file) !=
       0) {
     status = FDC_ERR_IO;
     goto out;
   }
-  if (cli.output && !fdc_lin_mat_output(cli.output)) {
-    if (fdc_lin_write_octave(&lin, cli.output, what) != 0) {
-      fprintf(stderr, "fdcrun: %s: cannot write: %s\n", cli.output, strerror(errno));
+  if (cli.run.output && !fdc_lin_mat_output(cli.run.output)) {
+    if (fdc_lin_write_octave(&lin, cli.run.output, what) != 0) {
+      fprintf(stderr, "fdcrun: %s: cannot write: %s\n", cli.run.output, strerror(errno));
       status = FDC_ERR_IO;
       goto out;
     }
-    printf("written to %s\n", cli.output);
+    printf("written to %s\n", cli.run.output);
   }
   if (o.txt) {
     char failed[600];
@@ -857,7 +857,7 @@ int fdc_cmd_lin(int argc, char **argv) {
     }
     printf("written to %s_A.txt, _B.txt, _C.txt, _D.txt\n", o.txt);
   }
-  if (!cli.output && !o.txt) {
+  if (!cli.run.output && !o.txt) {
     printf("states:");
     for (int i = 0; i < lin.nx; i++)
       printf(" %s", lin.xname[i]);

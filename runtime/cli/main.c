@@ -47,7 +47,7 @@ static const char usage[] =
     "help lin)\n"
     "       fdcrun --help | --version\n"
     "\n"
-    "options for a run:\n"
+    "options for a run (an option's value may also be written --option=VALUE):\n"
     "  -o FILE            write the CSV to FILE (default: standard output)\n"
     "  --start T          start time [s]          --stop T      stop time [s]\n"
     "  --dt-out H         output interval [s]\n"
@@ -56,6 +56,8 @@ static const char usage[] =
     "  --set PATH.PARAM=VALUE   change a block or subsystem parameter (repeatable)\n"
     "  --log SIGNAL       log this signal instead of the diagram's log (repeatable)\n"
     "  --init FILE        start from an operating point written by fdcrun trim\n"
+    "  --plan P           fast (default) | reference: every block called, every\n"
+    "                     signal in its own buffer (the same results, slower)\n"
     "  -I DIR             add DIR to the library path (and allow files there)\n"
     "  --plot FILE        plot the run (FDC's standard panels) as PDF, SVG or PNG\n"
     "  --quiet            no progress line (shown on a terminal for runs over 1 s)\n"
@@ -129,15 +131,16 @@ static int cmd_run(fdc_cli *cli) {
   fdc_diag_init(&diag, stderr);
   fdc_model *m = fdc_cli_load(cli, &diag);
   if (!m) return FDC_ERR_DIAGRAM;
+  const char *path = m->run.output; /* -o, in the run's configuration */
   /* The output file is opened only once the diagram is known to be good, so
      a bad diagram never leaves a misleading file behind. */
   FILE *out = stdout;
   fdc_run_outputs *extras = cli->extra_ctx;
-  int to_csv = !fdc_run_outputs_claims(cli->output);
-  if (to_csv && cli->output && strcmp(cli->output, "-") != 0) {
-    out = fopen(cli->output, "w");
+  int to_csv = !fdc_run_outputs_claims(path);
+  if (to_csv && path && strcmp(path, "-") != 0) {
+    out = fopen(path, "w");
     if (!out) {
-      fprintf(stderr, "fdcrun: %s: cannot write: %s\n", cli->output, strerror(errno));
+      fprintf(stderr, "fdcrun: %s: cannot write: %s\n", path, strerror(errno));
       fdc_model_free(m);
       return FDC_ERR_IO;
     }
@@ -152,8 +155,8 @@ static int cmd_run(fdc_cli *cli) {
   fdc_csv csv;
   fdc_csv_init(&csv, out);
   fdc_sink sink = {fdc_csv_begin, fdc_csv_row, &csv};
-  const fdc_sink *run_sink =
-      fdc_run_outputs_begin(extras, m, cli->diagram, cli->output, to_csv ? &sink : NULL);
+  const fdc_sink *run_sink = fdc_run_outputs_begin(
+      extras, m, cli->diagram, cli->run.output, to_csv ? &sink : NULL);
   if (!run_sink) {
     if (out != stdout) fclose(out);
     fdc_model_free(m);
@@ -171,10 +174,10 @@ static int cmd_run(fdc_cli *cli) {
   if (failed) {
     /* Never a silent success. A file is cut back to its last whole row,
        so that what is there can be read. */
-    const char *name = out == stdout ? "standard output" : cli->output;
+    const char *name = out == stdout ? "standard output" : path;
     struct stat st;
-    int cut_short = out != stdout && stat(cli->output, &st) == 0 && S_ISREG(st.st_mode) &&
-                    (csv.complete < 0 || truncate(cli->output, (off_t)csv.complete) != 0);
+    int cut_short = out != stdout && stat(path, &st) == 0 && S_ISREG(st.st_mode) &&
+                    (csv.complete < 0 || truncate(path, (off_t)csv.complete) != 0);
     fprintf(stderr, "fdcrun: %s: write failed: %s; %ld complete row%s written%s\n", name,
             strerror(csv.err ? csv.err : EIO), csv.rows, csv.rows == 1 ? "" : "s",
             cut_short ? " (the last may be cut short)" : "");

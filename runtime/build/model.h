@@ -1,10 +1,11 @@
 /*
  * model.h: a flattened, ordered diagram ready to evaluate.
  *
- * The builder (build.c) turns the loaded XML into this: primitive blocks
- * in evaluation order, every output in one signal buffer, every input a
- * pointer into it, the states in one vector. Evaluating the right-hand
- * side is then two loops over arrays: no names, no XML, no allocation.
+ * The builder (build.c) turns a netlist into this: primitive blocks in
+ * evaluation order, every output in one signal buffer, every input a
+ * pointer into it, the states in one vector; the plan (plan.h) says what
+ * an evaluation calls. Evaluating the right-hand side is then two loops
+ * over arrays: no names, no XML, no allocation.
  */
 #ifndef FDC_MODEL_H
 #define FDC_MODEL_H
@@ -13,6 +14,8 @@
 
 #include "diag.h"
 #include "names.h"
+#include "plan.h"
+#include "runconfig.h"
 #include "fdc/block.h"
 
 typedef struct fdc_signal {
@@ -35,24 +38,6 @@ typedef struct fdc_model_block {
   int driver[FDC_MAX_PORTS]; /* signal index of each input */
 } fdc_model_block;
 
-typedef enum fdc_method { FDC_METHOD_ERK = 0, FDC_METHOD_IMPLICIT = 1 } fdc_method;
-
-typedef struct fdc_experiment {
-  double start, stop;
-  fdc_method method;
-  char table[64]; /* an ARKODE Butcher table name, or "" for the default */
-  int order;      /* 0: ARKODE's default */
-  double rtol, atol;
-  double step;     /* > 0: fixed step */
-  double max_step; /* 0: unlimited */
-  long max_steps;
-  /* The output interval. Given (dt-out=, --dt-out), it stays when the
-     span changes; not given, fdc_experiment_check makes it a 100th of the
-     span, again for each new span. */
-  double dt_out;
-  int dt_out_given;
-} fdc_experiment;
-
 /* One logged quantity: a signal, or one element of it. */
 typedef struct fdc_log_item {
   int signal;
@@ -69,49 +54,12 @@ typedef struct fdc_stop_condition {
   char *text; /* "ac.x.H below 0", for messages */
 } fdc_stop_condition;
 
-/* One step of an evaluation: a block function and its block, packed so
-   that the right-hand side is a single pass over a small array. */
-typedef struct fdc_call {
-  fdc_block_status (*fn)(fdc_block *b, double t);
-  fdc_block *b;
-} fdc_call;
-
 /* A sampled block and its next hit, offset + k * period. */
 typedef struct fdc_sampled {
   fdc_block *b;
   long k;      /* index of the next hit */
   double next; /* its time */
 } fdc_sampled;
-
-/* One output in a sample hit's pass: every output in evaluation order,
-   the sampled blocks' among them (sampled >= 0: its index in
-   model->sampled, called only when that block is hit). */
-typedef struct fdc_hit_call {
-  fdc_call call;
-  int sampled;
-} fdc_hit_call;
-
-/* The runtime's own copies in place of calling an integrator: its states
-   into its output, and its input into its derivatives. */
-typedef struct fdc_state_copy {
-  double *out; /* the output signal */
-  int x_offset, n;
-} fdc_state_copy;
-
-typedef struct fdc_derivative_copy {
-  const double *in; /* the input signal */
-  int x_offset, n;
-} fdc_derivative_copy;
-
-/* An integrator's input whose only writer is one block's output that
-   nothing else evaluated for the derivatives reads: during
-   fdc_model_derivatives that output points into dx itself (no copy), and
-   back home after. */
-typedef struct fdc_writer {
-  double **slot; /* the writer's output pointer, b->y[o] */
-  double *home;  /* where it points otherwise: its signal */
-  int x_offset;  /* the integrator's derivatives in dx */
-} fdc_writer;
 
 /* Another name for a signal: a subsystem port it passes through. */
 typedef struct fdc_alias {
@@ -122,18 +70,8 @@ typedef struct fdc_alias {
 typedef struct fdc_model {
   fdc_model_block *blocks;
   int nblocks;
-  int *order;          /* evaluation order: indices into blocks */
-  int nrhs;            /* how many blocks the derivatives depend on */
-  fdc_call *out_calls; /* every block's output, in evaluation order */
-  int nout_calls;
-  fdc_call *rhs_calls; /* outputs the derivatives need, then the derivatives */
-  int nrhs_calls;
-  fdc_state_copy *state_outs; /* done before the calls of either list */
-  int nstate_outs;
-  fdc_derivative_copy *derivative_ins; /* done after rhs_calls */
-  int nderivative_ins;
-  fdc_writer *writers; /* pointed into dx around rhs_calls */
-  int nwriters;
+  int *order;    /* evaluation order: indices into blocks */
+  fdc_plan plan; /* what the evaluations call (plan.h) */
   int *stateful; /* blocks with states, in evaluation order */
   int nstateful;
   int *evented; /* blocks with next_event */
@@ -141,8 +79,6 @@ typedef struct fdc_model {
   fdc_sampled *sampled; /* sampled blocks, in evaluation order; their
                            outputs are in neither call list */
   int nsampled;
-  fdc_hit_call *hit_calls; /* the pass at a sample hit */
-  int nhit_calls;
   double *z0; /* the sampled states as init wrote them */
   double *z;  /* the sampled states now (each block's b.z points here) */
   int nz;
@@ -165,7 +101,7 @@ typedef struct fdc_model {
   double *work_dx;
 
   double t_segment;
-  fdc_experiment exp;
+  fdc_run_config run; /* the run's settings (runconfig.h), final once built */
   fdc_log_item *log;
   int nlog;
   fdc_stop_condition *stops;
@@ -175,6 +111,18 @@ typedef struct fdc_model {
   fdc_name_index signal_ix; /* aliases, then signal names -> signal */
   fdc_name_index state_ix;  /* state names -> state */
 } fdc_model;
+
+/* Every block's port pointers at its signals' values, where they are now. */
+void fdc_model_bind_ports(fdc_model *m);
+
+/* A sampled block (sample_period > 0): its output is its own, written at
+   its hits only, never aliased, skipped or shared by a plan. */
+int fdc_is_sampled(const fdc_block *b);
+
+/* A block whose output 0 is its states (FDC_STATES_ARE_OUTPUT, not
+   sampled, and the widths agree): its states take that output's element names, and it is
+   logged by that output when a diagram has no log. */
+int fdc_states_are_output(const fdc_model_block *mb);
 
 /* Outputs of every block at (t, x), in evaluation order; a sampled
    block's output is held. FDC_BLOCK_OK, or the first other status a block

@@ -10,6 +10,23 @@
 #include "suggest.h"
 #include "value.h"
 
+void fdc_model_bind_ports(fdc_model *m) {
+  for (int b = 0; b < m->nblocks; b++) {
+    fdc_model_block *mb = &m->blocks[b];
+    for (int o = 0; o < mb->b.nout; o++)
+      mb->b.y[o] = m->signals[mb->signal0 + o].data;
+    for (int i = 0; i < mb->b.nin; i++)
+      mb->b.u[i] = m->signals[mb->driver[i]].data;
+  }
+}
+
+int fdc_is_sampled(const fdc_block *b) { return b->sample_period > 0; }
+
+int fdc_states_are_output(const fdc_model_block *mb) {
+  return (mb->b.type->flags & FDC_STATES_ARE_OUTPUT) && !fdc_is_sampled(&mb->b) &&
+         mb->b.nout == 1 && mb->b.out_width[0] == mb->b.nx;
+}
+
 /* Only blocks with states read x: point them at this call's vectors. */
 static void bind_states(fdc_model *m, const double *x, double *dx) {
   for (int k = 0; k < m->nstateful; k++) {
@@ -27,8 +44,8 @@ static void bind_states(fdc_model *m, const double *x, double *dx) {
  * and went with where the heap put the signals.
  */
 static void copy_states_out(const fdc_model *m, const double *x) {
-  for (int k = 0; k < m->nstate_outs; k++) {
-    const fdc_state_copy *c = &m->state_outs[k];
+  for (int k = 0; k < m->plan.nstate_outs; k++) {
+    const fdc_state_copy *c = &m->plan.state_outs[k];
     const double *from = x + c->x_offset;
     double *to = c->out;
     for (int i = 0; i < c->n; i++)
@@ -46,7 +63,7 @@ static int note_failure(fdc_model *m, const fdc_block *b, int st) {
 int fdc_model_outputs(fdc_model *m, double t, const double *x) {
   bind_states(m, x, NULL);
   copy_states_out(m, x);
-  const fdc_call *c = m->out_calls, *end = c + m->nout_calls;
+  const fdc_call *c = m->plan.out_calls, *end = c + m->plan.nout_calls;
   for (; c < end; c++) {
     int st = c->fn(c->b, t);
     if (st != FDC_BLOCK_OK) return note_failure(m, c->b, st);
@@ -57,19 +74,19 @@ int fdc_model_outputs(fdc_model *m, double t, const double *x) {
 int fdc_model_derivatives(fdc_model *m, double t, const double *x, double *dx) {
   bind_states(m, x, dx);
   copy_states_out(m, x);
-  for (int k = 0; k < m->nwriters; k++)
-    *m->writers[k].slot = dx + m->writers[k].x_offset;
-  const fdc_call *c = m->rhs_calls, *end = c + m->nrhs_calls;
+  for (int k = 0; k < m->plan.nwriters; k++)
+    *m->plan.writers[k].slot = dx + m->plan.writers[k].x_offset;
+  const fdc_call *c = m->plan.rhs_calls, *end = c + m->plan.nrhs_calls;
   int st = FDC_BLOCK_OK;
   for (; c < end; c++) {
     st = c->fn(c->b, t);
     if (st != FDC_BLOCK_OK) break;
   }
-  for (int k = 0; k < m->nwriters; k++)
-    *m->writers[k].slot = m->writers[k].home;
+  for (int k = 0; k < m->plan.nwriters; k++)
+    *m->plan.writers[k].slot = m->plan.writers[k].home;
   if (st != FDC_BLOCK_OK) return note_failure(m, c->b, st);
-  for (int k = 0; k < m->nderivative_ins; k++) {
-    const fdc_derivative_copy *d = &m->derivative_ins[k];
+  for (int k = 0; k < m->plan.nderivative_ins; k++) {
+    const fdc_derivative_copy *d = &m->plan.derivative_ins[k];
     const double *from = d->in;
     double *to = dx + d->x_offset;
     for (int i = 0; i < d->n; i++)
@@ -112,8 +129,8 @@ int fdc_model_hit_due(const fdc_model *m, double t) {
 static int hit_pass(fdc_model *m, double t, const double *x, int first) {
   bind_states(m, x, NULL);
   copy_states_out(m, x);
-  for (int k = 0; k < m->nhit_calls; k++) {
-    const fdc_hit_call *h = &m->hit_calls[k];
+  for (int k = 0; k < m->plan.nhit_calls; k++) {
+    const fdc_hit_call *h = &m->plan.hit_calls[k];
     if (h->sampled >= 0 && !first && !is_due(&m->sampled[h->sampled], t)) continue;
     int st = h->call.fn(h->call.b, t);
     if (st != FDC_BLOCK_OK) return note_failure(m, h->call.b, st);
@@ -337,15 +354,10 @@ void fdc_model_free(fdc_model *m) {
   free(m->aliases);
   free(m->sig);
   free(m->order);
-  free(m->out_calls);
-  free(m->rhs_calls);
-  free(m->state_outs);
-  free(m->derivative_ins);
-  free(m->writers);
+  fdc_plan_free(&m->plan);
   free(m->stateful);
   free(m->evented);
   free(m->sampled);
-  free(m->hit_calls);
   free(m->z0);
   free(m->z);
   free(m->x0);

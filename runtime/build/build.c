@@ -1,0 +1,779 @@
+/*
+ * build.c: a netlist into an ordered, allocated model (see build.h).
+ *
+ * Signals (one per primitive output), widths, the subsystem ports' names
+ * and declared widths, the evaluation order, the state vector, init, and
+ * the experiment, log and stop settings read from the netlist's text.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include "build.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "instance.h"
+#include "names.h"
+#include "solver.h"
+#include "value.h"
+
+/* Errors after which reading the log and stop settings stops. */
+#define MAX_ERRORS 50
+
+typedef struct builder {
+  fdc_netlist *nl;
+  const fdc_build_options *opt;
+  fdc_diag *diag;
+  fdc_model *m;
+  int oom; /* memory ran out (said once) */
+} builder;
+
+static char *join_path(const char *a, const char *b) {
+  size_t n = strlen(a) + strlen(b) + 2;
+  char *p = malloc(n);
+  if (p) snprintf(p, n, "%s.%s", a, b);
+  return p;
+}
+
+#define ERR(place, ...) fdc_error_at(bd->diag, (place)->file, (place)->line, __VA_ARGS__)
+
+static int stop_building(const builder *bd) { return bd->diag->errors > MAX_ERRORS; }
+
+/* Memory ran out: said once. -1. */
+static int out_of_memory(builder *bd) {
+  if (!bd->oom) fdc_error_at(bd->diag, bd->m->diagram_path, 0, "out of memory");
+  bd->oom = 1;
+  return -1;
+}
+
+static void note_block_instances(builder *bd, int b) {
+  fdc_netlist_note_scope(bd->nl, bd->diag, bd->nl->blocks[b].scope);
+}
+
+/* "block.input" for messages, cut to fit buf. */
+static void describe_input(const fdc_model_block *mb, int i, char *buf, size_t len) {
+  char pb[64];
+  snprintf(buf, len, "%s.%s", mb->path, fdc_input_name(&mb->b, i, pb, sizeof pb));
+}
+
+/* The netlist's instances become the model's blocks (moved, not copied),
+   with one signal per output and each input's driving signal. */
+static int take_blocks(builder *bd) {
+  fdc_netlist *nl = bd->nl;
+  fdc_model *m = bd->m;
+  m->blocks = calloc((size_t)nl->nblocks + 1, sizeof *m->blocks);
+  if (!m->blocks) return out_of_memory(bd);
+  int nsig = 0;
+  for (int b = 0; b < nl->nblocks; b++) {
+    fdc_net_block *nb = &nl->blocks[b];
+    fdc_model_block *mb = &m->blocks[b];
+    mb->b = nb->b;
+    mb->path = nb->path;
+    mb->file = nb->file;
+    mb->line = nb->line;
+    mb->values = nb->values;
+    mb->b.t_segment = &m->t_segment;
+    mb->signal0 = nsig;
+    nsig += mb->b.nout;
+    nb->path = nb->file = NULL;
+    nb->values = NULL;
+    nb->b.type = NULL; /* the model releases it now */
+  }
+  m->nblocks = nl->nblocks;
+  m->signals = calloc((size_t)nsig + 1, sizeof *m->signals);
+  if (!m->signals) return out_of_memory(bd);
+  m->nsignals = nsig;
+  int rc = 0;
+  for (int b = 0; b < m->nblocks; b++) {
+    fdc_model_block *mb = &m->blocks[b];
+    for (int o = 0; o < mb->b.nout; o++) {
+      fdc_signal *sg = &m->signals[mb->signal0 + o];
+      char pb[64];
+      sg->name = join_path(mb->path, fdc_output_name(&mb->b, o, pb, sizeof pb));
+      if (!sg->name) return out_of_memory(bd);
+      sg->block = b;
+      sg->port = o;
+    }
+    for (int i = 0; i < mb->b.nin; i++) {
+      const fdc_net_input *in = &nl->blocks[b].in[i];
+      if (in->block < 0) {
+        /* Only a netlist made by calls can get here: the diagram reader
+           reports an undriven input as it follows the connections. */
+        char name[300];
+        describe_input(mb, i, name, sizeof name);
+        fdc_error_at(bd->diag, mb->file, mb->line, "input '%s' has no driver", name);
+        mb->driver[i] = -1;
+        rc = -1;
+        continue;
+      }
+      mb->driver[i] = m->blocks[in->block].signal0 + in->port;
+    }
+  }
+  return rc;
+}
+
+static int resolve_widths(builder *bd) {
+  fdc_model *m = bd->m;
+  int rc = 0;
+  /* An output "as wide as input k" follows that input to its driver, which
+     may follow its own input, and so on. Each chain is walked once, from
+     its start to a known width, and every width on it set on the way back:
+     sweeping the blocks until nothing changes would take as many sweeps as
+     the longest chain. state: 0 not seen, 1 on this walk, 2 done. */
+  int *state = calloc((size_t)m->nsignals + 1, sizeof *state);
+  int *path = malloc(((size_t)m->nsignals + 1) * sizeof *path);
+  if (!state || !path) {
+    free(state);
+    free(path);
+    return out_of_memory(bd);
+  }
+  for (int s0 = 0; s0 < m->nsignals; s0++) {
+    int n = 0, s = s0, w = 0;
+    for (;;) {
+      if (state[s] == 1) break; /* a loop of "same as": no width */
+      const fdc_signal *sg = &m->signals[s];
+      fdc_block *blk = &m->blocks[sg->block].b;
+      int ow = blk->out_width[sg->port];
+      if (state[s] == 2 || !FDC_IS_SAME_AS_INPUT(ow)) {
+        w = FDC_IS_SAME_AS_INPUT(ow) ? 0 : ow;
+        break;
+      }
+      state[s] = 1;
+      path[n++] = s;
+      int in = FDC_SAME_AS_INPUT_INDEX(ow);
+      if (blk->in_width[in] != FDC_WIDTH_ANY) {
+        w = blk->in_width[in];
+        break;
+      }
+      s = m->blocks[sg->block].driver[in];
+      if (s < 0) break;
+    }
+    for (int k = n - 1; k >= 0; k--) {
+      const fdc_signal *sg = &m->signals[path[k]];
+      fdc_block *blk = &m->blocks[sg->block].b;
+      state[path[k]] = 2;
+      if (w <= 0) continue;
+      int in = FDC_SAME_AS_INPUT_INDEX(blk->out_width[sg->port]);
+      if (blk->in_width[in] == FDC_WIDTH_ANY) blk->in_width[in] = w;
+      w = blk->out_width[sg->port] = blk->in_width[in];
+    }
+  }
+  free(state);
+  free(path);
+  for (int b = 0; b < m->nblocks; b++) {
+    fdc_block *blk = &m->blocks[b].b;
+    for (int i = 0; i < blk->nin; i++) {
+      int s = m->blocks[b].driver[i];
+      if (blk->in_width[i] != FDC_WIDTH_ANY || s < 0) continue;
+      int w = m->blocks[m->signals[s].block].b.out_width[m->signals[s].port];
+      if (w > 0) blk->in_width[i] = w;
+    }
+  }
+  for (int b = 0; b < m->nblocks; b++) {
+    fdc_model_block *mb = &m->blocks[b];
+    fdc_block *blk = &mb->b;
+    char pb[64];
+    for (int o = 0; o < blk->nout; o++) {
+      if (blk->out_width[o] <= 0) {
+        fdc_error_at(
+            bd->diag, mb->file, mb->line,
+            "block '%s': the width of output '%s' cannot be determined (it follows an "
+            "input whose width follows it in a loop)",
+            mb->path, fdc_output_name(blk, o, pb, sizeof pb));
+        note_block_instances(bd, b);
+        rc = -1;
+      }
+      m->signals[mb->signal0 + o].width = blk->out_width[o];
+    }
+  }
+  return rc;
+}
+
+/*
+ * After a width mismatch at an input whose width the block set from its
+ * parameters (a Gain's K, a StateSpace's B): the shapes of those
+ * parameters, where the block is, so the user sees what to change.
+ */
+static void note_width_from_params(builder *bd, const fdc_model_block *mb, int input) {
+  const fdc_block_type *type = mb->b.type;
+  if (input >= type->ninputs && !(type->flags & FDC_VARIADIC_INPUTS)) return;
+  const fdc_port_spec *spec = &type->inputs[input < type->ninputs ? input : 0];
+  if (spec->width > 0) return; /* fixed by the type, not by the parameters */
+  char shapes[400] = "";
+  size_t n = 0;
+  for (int k = 0; k < type->nparams && n < sizeof shapes; k++) {
+    const fdc_value *v = &mb->values[k];
+    if (type->params[k].kind != FDC_NUMBER || v->count <= 1) continue;
+    n += (size_t)snprintf(shapes + n, sizeof shapes - n, "%s%s is %dx%d", n ? ", " : "",
+                          type->params[k].name, v->rows, v->cols);
+  }
+  if (n == 0) return;
+  fdc_note_at(bd->diag, mb->file, mb->line,
+              "'%s' (%s) takes its widths from its parameters: %s", mb->path, type->name,
+              shapes);
+}
+
+/*
+ * Every primitive input against the width of its driver. This runs after
+ * the declared subsystem port widths are checked (make_aliases), so that a
+ * wrong signal fed to a subsystem is reported where the user connected it,
+ * not at a connection inside a library it passes through.
+ */
+static int check_input_widths(builder *bd) {
+  fdc_model *m = bd->m;
+  int rc = 0;
+  for (int b = 0; b < m->nblocks; b++) {
+    fdc_model_block *mb = &m->blocks[b];
+    fdc_block *blk = &mb->b;
+    for (int i = 0; i < blk->nin; i++) {
+      int s = mb->driver[i];
+      if (s < 0) continue;
+      int have = m->signals[s].width;
+      /* Every driven input has its width: resolve_widths gave each
+         FDC_WIDTH_ANY input its driver's, and refused any output without
+         one. */
+      if (blk->in_width[i] != have) {
+        char name[300];
+        describe_input(mb, i, name, sizeof name);
+        const fdc_net_place *at = &bd->nl->blocks[b].in[i].via;
+        fdc_error_at(bd->diag, at->file ? at->file : mb->file,
+                     at->file ? at->line : mb->line,
+                     "width mismatch: '%s' has width %d but '%s' takes width %d",
+                     m->signals[s].name, have, name, blk->in_width[i]);
+        note_width_from_params(bd, mb, i);
+        rc = -1;
+      }
+    }
+  }
+  return rc;
+}
+
+static int count_dots(const char *s) {
+  int n = 0;
+  for (; *s; s++)
+    n += *s == '.';
+  return n;
+}
+
+static void free_list(char **list, int n) {
+  for (int i = 0; i < n; i++)
+    free(list[i]);
+  free(list);
+}
+
+/* The words of text in *out (caller frees); their number, or -1 when out
+   of memory. */
+static int split_elements(const char *text, char ***out) {
+  int n = 0, cap = 8;
+  char **list = malloc((size_t)cap * sizeof *list);
+  const char *c = text;
+  *out = NULL;
+  if (!list) return -1;
+  while (*c) {
+    while (*c == ' ' || *c == '\t' || *c == '\n' || *c == '\r')
+      c++;
+    if (!*c) break;
+    const char *start = c;
+    while (*c && *c != ' ' && *c != '\t' && *c != '\n' && *c != '\r')
+      c++;
+    if (n == cap) {
+      char **grown = realloc(list, (size_t)(2 * cap) * sizeof *list);
+      if (!grown) {
+        free_list(list, n);
+        return -1;
+      }
+      list = grown;
+      cap *= 2;
+    }
+    list[n] = malloc((size_t)(c - start) + 1);
+    if (!list[n]) {
+      free_list(list, n);
+      return -1;
+    }
+    memcpy(list[n], start, (size_t)(c - start));
+    list[n][c - start] = '\0';
+    n++;
+  }
+  *out = list;
+  return n;
+}
+
+/* Subsystem ports become aliases of the signals they carry. */
+static int make_aliases(builder *bd) {
+  fdc_model *m = bd->m;
+  int rc = 0;
+  /* Element names from the block types first. */
+  for (int s = 0; s < m->nsignals; s++) {
+    fdc_signal *sg = &m->signals[s];
+    const char *el = fdc_output_elements(&m->blocks[sg->block].b, sg->port);
+    if (!el) continue;
+    char **names;
+    int n = split_elements(el, &names);
+    if (n < 0) return out_of_memory(bd);
+    if (n == sg->width) {
+      sg->elements = names;
+    } else {
+      free_list(names, n);
+    }
+  }
+  const fdc_netlist *nl = bd->nl;
+  m->aliases = calloc((size_t)nl->naliases + 1, sizeof *m->aliases);
+  if (!m->aliases) return out_of_memory(bd);
+  for (int k = 0; k < nl->naliases; k++) {
+    const fdc_net_alias *na = &nl->aliases[k];
+    int s = m->blocks[na->block].signal0 + na->port;
+    fdc_signal *sg = &m->signals[s];
+    if (na->width > 0 && na->width != sg->width) {
+      /* An inport is given the wrong width by the connection that feeds it
+         (where the subsystem is used); an outport by its definition. */
+      int at_via = na->inport && na->via.file;
+      const fdc_net_place *at = at_via ? &na->via : &na->decl;
+      ERR(at,
+          "width mismatch: port '%s' is declared with width %d but carries '%s' of "
+          "width %d",
+          na->name, na->width, sg->name, sg->width);
+      if (at_via)
+        fdc_note_at(bd->diag, na->decl.file, na->decl.line, "'%s' is declared here",
+                    na->name);
+      rc = -1;
+      continue;
+    }
+    if (na->elements) {
+      char **names;
+      int n = split_elements(na->elements, &names);
+      if (n < 0) return out_of_memory(bd);
+      if (n != sg->width) {
+        ERR(&na->decl, "port '%s' names %d elements but carries width %d", na->name, n,
+            sg->width);
+        free_list(names, n);
+        rc = -1;
+      } else if (!sg->elements) {
+        sg->elements = names;
+      } else {
+        free_list(names, n);
+      }
+    }
+    m->aliases[m->naliases].name = strdup(na->name);
+    if (!m->aliases[m->naliases].name) return out_of_memory(bd);
+    m->aliases[m->naliases].signal = s;
+    m->naliases++;
+  }
+  /* Display name: the top-most alias (fewest dots, then shortest). */
+  for (int a = 0; a < m->naliases; a++) {
+    fdc_signal *sg = &m->signals[m->aliases[a].signal];
+    const char *cand = m->aliases[a].name;
+    int dc = count_dots(cand), ds = count_dots(sg->name);
+    if (dc < ds || (dc == ds && strlen(cand) < strlen(sg->name))) {
+      /* Keep the block-port name reachable as an alias. */
+      char *old = sg->name, *copy = strdup(cand);
+      if (!copy) return out_of_memory(bd);
+      sg->name = copy;
+      free(m->aliases[a].name);
+      m->aliases[a].name = old;
+    }
+  }
+  return rc;
+}
+
+/* ---- order --------------------------------------------------------------- */
+
+/* A binary min-heap of block indices, for sort_blocks. */
+static void heap_push(int *h, int *n, int v) {
+  int i = (*n)++;
+  while (i > 0 && h[(i - 1) / 2] > v) {
+    h[i] = h[(i - 1) / 2];
+    i = (i - 1) / 2;
+  }
+  h[i] = v;
+}
+
+static int heap_pop(int *h, int *n) {
+  int top = h[0], v = h[--(*n)], i = 0;
+  for (;;) {
+    int c = 2 * i + 1;
+    if (c >= *n) break;
+    if (c + 1 < *n && h[c + 1] < h[c]) c++;
+    if (h[c] >= v) break;
+    h[i] = h[c];
+    i = c;
+  }
+  h[i] = v;
+  return top;
+}
+
+static int sort_blocks(builder *bd) {
+  fdc_model *m = bd->m;
+  int n = m->nblocks;
+  int *indeg = calloc((size_t)n + 1, sizeof *indeg);
+  /* Edges driver -> reader for direct-feedthrough inputs; kept as counts
+     and re-derived by scanning readers (diagrams are small). */
+  int *first_reader = malloc(((size_t)n + 1) * sizeof(int));
+  int nedges = 0;
+  for (int b = 0; b < n; b++)
+    for (int i = 0; i < m->blocks[b].b.nin; i++)
+      if (m->blocks[b].b.direct[i] && m->blocks[b].driver[i] >= 0) nedges++;
+  int *edge_to = malloc(((size_t)nedges + 1) * sizeof(int));
+  int *edge_next = malloc(((size_t)nedges + 1) * sizeof(int));
+  m->order = malloc(((size_t)n + 1) * sizeof(int));
+  int *heap = malloc(((size_t)n + 1) * sizeof *heap), nheap = 0, tail = 0;
+  if (!indeg || !first_reader || !edge_to || !edge_next || !m->order || !heap) {
+    free(indeg);
+    free(first_reader);
+    free(edge_to);
+    free(edge_next);
+    free(heap);
+    return out_of_memory(bd);
+  }
+  for (int b = 0; b < n; b++)
+    first_reader[b] = -1;
+  int e = 0;
+  for (int b = 0; b < n; b++) {
+    for (int i = 0; i < m->blocks[b].b.nin; i++) {
+      if (!m->blocks[b].b.direct[i] || m->blocks[b].driver[i] < 0) continue;
+      int from = m->signals[m->blocks[b].driver[i]].block;
+      edge_to[e] = b;
+      edge_next[e] = first_reader[from];
+      first_reader[from] = e;
+      indeg[b]++;
+      e++;
+    }
+  }
+  /* Of the blocks whose inputs are ready, the one declared first goes
+     next (a min-heap on the block index, which follows the diagram's
+     order, depth first through subsystems): the order is the diagram's
+     wherever the data flow leaves it free, as FDC's groups expect. */
+  for (int b = 0; b < n; b++)
+    if (indeg[b] == 0) heap_push(heap, &nheap, b);
+  while (nheap > 0) {
+    int b = heap_pop(heap, &nheap);
+    m->order[tail++] = b;
+    for (int k = first_reader[b]; k >= 0; k = edge_next[k])
+      if (--indeg[edge_to[k]] == 0) heap_push(heap, &nheap, edge_to[k]);
+  }
+  free(heap);
+  int rc = 0;
+  int *seen = tail < n ? calloc((size_t)n + 1, sizeof *seen) : NULL;
+  int *path = tail < n ? malloc(((size_t)n + 1) * sizeof *path) : NULL;
+  if (tail < n && (!seen || !path)) {
+    rc = out_of_memory(bd);
+  } else if (tail < n) {
+    /* What is left holds at least one cycle: walk back along unsorted
+       drivers until a block repeats. */
+    int start = -1;
+    for (int b = 0; b < n && start < 0; b++)
+      if (indeg[b] > 0) start = b;
+    int len = 0, cur = start;
+    while (!seen[cur]) {
+      seen[cur] = len + 1;
+      path[len++] = cur;
+      int next = -1;
+      fdc_model_block *mb = &m->blocks[cur];
+      for (int i = 0; i < mb->b.nin && next < 0; i++) {
+        if (!mb->b.direct[i] || mb->driver[i] < 0) continue;
+        int from = m->signals[mb->driver[i]].block;
+        if (indeg[from] > 0) next = from;
+      }
+      cur = next;
+    }
+    int begin = seen[cur] - 1;
+    char text[2000] = "";
+    /* path runs reader -> driver; print it in the direction signals flow. */
+    for (int i = len - 1; i >= begin; i--) {
+      strncat(text, m->blocks[path[i]].path, sizeof text - strlen(text) - 1);
+      strncat(text, " -> ", sizeof text - strlen(text) - 1);
+    }
+    strncat(text, m->blocks[path[len - 1]].path, sizeof text - strlen(text) - 1);
+    fdc_model_block *at = &m->blocks[path[len - 1]];
+    fdc_error_at(bd->diag, at->file, at->line,
+                 "algebraic loop (every block on it has direct feedthrough): %s", text);
+    for (int i = len - 1; i >= begin; i--)
+      fdc_note_at(bd->diag, m->blocks[path[i]].file, m->blocks[path[i]].line,
+                  "'%s' (%s) is on the loop", m->blocks[path[i]].path,
+                  m->blocks[path[i]].b.type->name);
+    rc = -1;
+  }
+  free(seen);
+  free(path);
+  free(indeg);
+  free(first_reader);
+  free(edge_to);
+  free(edge_next);
+  return rc;
+}
+
+/* ---- allocation and init ------------------------------------------------ */
+
+/* The sampled blocks in evaluation order, and their states moved from z0
+   (where init wrote them) to z. */
+static int list_sampled(fdc_model *m) {
+  m->sampled = calloc((size_t)m->nblocks + 1, sizeof *m->sampled);
+  if (!m->sampled) return -1;
+  if (m->nz > 0) memcpy(m->z, m->z0, (size_t)m->nz * sizeof(double));
+  for (int k = 0; k < m->nblocks; k++) {
+    fdc_model_block *mb = &m->blocks[m->order[k]];
+    mb->b.z = m->z + (mb->b.z - m->z0);
+    if (fdc_is_sampled(&mb->b)) m->sampled[m->nsampled++] = (fdc_sampled){&mb->b, 0, 0.0};
+  }
+  return 0;
+}
+
+static int allocate(builder *bd) {
+  fdc_model *m = bd->m;
+  long nsig = 0, nx = 0, nz = 0;
+  for (int s = 0; s < m->nsignals; s++)
+    nsig += m->signals[s].width;
+  for (int b = 0; b < m->nblocks; b++) {
+    m->blocks[b].x_offset = (int)nx;
+    nx += m->blocks[b].b.nx;
+    fdc_block *blk = &m->blocks[b].b;
+    if (FDC_IS_SAME_AS_INPUT(blk->nz)) /* as wide as an input, now resolved */
+      blk->nz = blk->in_width[FDC_SAME_AS_INPUT_INDEX(blk->nz)];
+    nz += blk->nz;
+  }
+  if (nsig > 50000000L || nx > 10000000L || nz > 10000000L) {
+    fdc_error_at(bd->diag, m->diagram_path, 0,
+                 "the diagram is too large (%ld signal values, %ld states)", nsig, nx);
+    return -1;
+  }
+  m->nsig = (int)nsig;
+  m->nx = (int)nx;
+  m->sig = calloc((size_t)nsig + 1, sizeof(double));
+  m->x0 = calloc((size_t)nx + 1, sizeof(double));
+  m->work_x = calloc((size_t)nx + 1, sizeof(double));
+  m->work_dx = calloc((size_t)nx + 1, sizeof(double));
+  m->state_names = calloc((size_t)nx + 1, sizeof(char *));
+  m->nz = (int)nz;
+  m->z0 = calloc((size_t)nz + 1, sizeof(double));
+  m->z = calloc((size_t)nz + 1, sizeof(double));
+  if (!m->sig || !m->x0 || !m->work_x || !m->work_dx || !m->state_names || !m->z0 ||
+      !m->z)
+    return out_of_memory(bd);
+  /* Every signal in a buffer of its own (the plan may move some). */
+  long off = 0;
+  for (int s = 0; s < m->nsignals; s++) {
+    m->signals[s].data = m->sig + off;
+    off += m->signals[s].width;
+  }
+  fdc_model_bind_ports(m);
+  long z_offset = 0;
+  for (int b = 0; b < m->nblocks; b++) {
+    fdc_model_block *mb = &m->blocks[b];
+    mb->b.x = m->x0 + mb->x_offset;
+    mb->b.dx = m->work_dx + mb->x_offset;
+    mb->b.z = m->z0 + z_offset; /* init writes the initial values here */
+    z_offset += mb->b.nz;
+  }
+  int rc = 0;
+  int nstateful = 0, nevented = 0;
+  m->stateful = malloc(((size_t)m->nblocks + 1) * sizeof(int));
+  m->evented = malloc(((size_t)m->nblocks + 1) * sizeof(int));
+  if (!m->stateful || !m->evented) return out_of_memory(bd);
+  for (int k = 0; k < m->nblocks; k++) {
+    int b = m->order[k];
+    fdc_model_block *mb = &m->blocks[b];
+    if (mb->b.type->init && mb->b.type->init(&mb->b, m->x0 + mb->x_offset) != 0) {
+      fdc_error_at(bd->diag, mb->file, mb->line, "block '%s' (%s): %s", mb->path,
+                   mb->b.type->name,
+                   mb->b.message[0] ? mb->b.message : "refused to start");
+      note_block_instances(bd, b);
+      rc = -1;
+    }
+    if (mb->b.nx > 0) m->stateful[nstateful++] = b;
+    if (mb->b.type->next_event) m->evented[nevented++] = b;
+    for (int i = 0; i < mb->b.nx; i++) {
+      char *name;
+      if (fdc_states_are_output(mb)) {
+        name = fdc_element_name_dup(&m->signals[mb->signal0], i);
+      } else {
+        size_t len = strlen(mb->path) + 16; /* ".x[k]" */
+        name = malloc(len);
+        if (name) snprintf(name, len, "%s.x[%d]", mb->path, i + 1);
+      }
+      if (!name) return out_of_memory(bd);
+      m->state_names[mb->x_offset + i] = name;
+    }
+  }
+  m->nstateful = nstateful;
+  m->nevented = nevented;
+  if (list_sampled(m) != 0) return out_of_memory(bd);
+  return rc;
+}
+
+/* ---- experiment, log, stop conditions ------------------------------------ */
+
+static int add_log(builder *bd, const char *ref, const fdc_net_place *where) {
+  fdc_model *m = bd->m;
+  int s, e;
+  char err[600];
+  if (fdc_model_find_signal(m, ref, &s, &e, err, sizeof err) != 0) {
+    if (where)
+      ERR(where, "log: %s", err);
+    else
+      fdc_error_at(bd->diag, NULL, 0, "--log %s: %s", ref, err);
+    return -1;
+  }
+  /* The header names the signal as written: "q.y" stays "q.y" even where
+     the signal's own display name is another alias of it. */
+  char whole[600];
+  snprintf(whole, sizeof whole, "%s", ref);
+  if (e >= 0) {
+    char *cut = strchr(whole, '[');
+    if (!cut) cut = strrchr(whole, '.');
+    if (cut) *cut = '\0';
+  }
+  int ws, we;
+  int known = fdc_model_find_signal(m, whole, &ws, &we, err, sizeof err) == 0;
+  fdc_log_item *log = realloc(m->log, (size_t)(m->nlog + 1) * sizeof *log);
+  if (!log) return out_of_memory(bd);
+  m->log = log;
+  log[m->nlog].signal = s;
+  log[m->nlog].element = e;
+  log[m->nlog].name = strdup(known ? whole : m->signals[s].name);
+  if (!log[m->nlog].name) return out_of_memory(bd);
+  m->nlog++;
+  return 0;
+}
+
+static int read_log(builder *bd) {
+  int rc = 0;
+  fdc_model *m = bd->m;
+  if (bd->opt->nextra_log > 0) {
+    for (int i = 0; i < bd->opt->nextra_log; i++)
+      rc |= add_log(bd, bd->opt->extra_log[i], NULL);
+    return rc ? -1 : 0;
+  }
+  const fdc_netlist *nl = bd->nl;
+  for (int k = 0; k < nl->nlog; k++)
+    rc |= stop_building(bd) ? -1 : add_log(bd, nl->log[k].ref, &nl->log[k].at);
+  if (!nl->has_log) {
+    /* Without a log section: every state, by its signal. */
+    for (int k = 0; k < m->nstateful; k++) {
+      fdc_model_block *mb = &m->blocks[m->stateful[k]];
+      if (fdc_states_are_output(mb)) {
+        fdc_log_item *log = realloc(m->log, (size_t)(m->nlog + 1) * sizeof *log);
+        if (!log) return out_of_memory(bd);
+        m->log = log;
+        log[m->nlog].signal = mb->signal0;
+        log[m->nlog].element = -1;
+        log[m->nlog].name = strdup(m->signals[mb->signal0].name);
+        if (!log[m->nlog].name) return out_of_memory(bd);
+        m->nlog++;
+      }
+    }
+  }
+  return rc ? -1 : 0;
+}
+
+static int read_stops(builder *bd) {
+  fdc_model *m = bd->m;
+  int rc = 0;
+  for (int k = 0; k < bd->nl->nstops; k++) {
+    const fdc_net_setting *el = &bd->nl->stops[k];
+    if (stop_building(bd)) return -1;
+    const char *ref = fdc_net_setting_get(el, "signal");
+    char err[600];
+    int s, e;
+    double below = NAN, above = NAN, code = 0;
+    int bad = fdc_net_setting_number(el, "below", &below, bd->diag) |
+              fdc_net_setting_number(el, "above", &above, bd->diag) |
+              fdc_net_setting_number(el, "exit", &code, bd->diag);
+    if (bad) {
+      rc = -1;
+    } else if (fdc_model_find_signal(m, ref, &s, &e, err, sizeof err) != 0) {
+      ERR(&el->at, "stop: %s", err);
+      rc = -1;
+    } else if (e < 0 && m->signals[s].width != 1) {
+      ERR(&el->at, "stop: '%s' has %d elements; name one (signal.element or signal[k])",
+          ref, m->signals[s].width);
+      rc = -1;
+    } else if (isnan(below) == isnan(above)) {
+      ERR(&el->at, "stop: give exactly one of below= or above=");
+      rc = -1;
+    } else if (code > 255) {
+      ERR(&el->at, "stop: exit code %g is above 255", code);
+      rc = -1;
+    } else {
+      fdc_stop_condition *stops =
+          realloc(m->stops, (size_t)(m->nstops + 1) * sizeof *stops);
+      if (!stops) return out_of_memory(bd);
+      m->stops = stops;
+      fdc_stop_condition *c = &m->stops[m->nstops++];
+      c->signal = s;
+      c->element = e < 0 ? 0 : e;
+      c->above = !isnan(above);
+      c->threshold = c->above ? above : below;
+      c->exit_code = (int)code;
+      char text[600];
+      snprintf(text, sizeof text, "%s %s %g", ref, c->above ? "above" : "below",
+               c->threshold);
+      c->text = strdup(text);
+      if (!c->text) rc = out_of_memory(bd);
+    }
+  }
+  return rc;
+}
+
+/* ---- entry ----------------------------------------------------------------- */
+
+/* The sampled blocks' first outputs at the start, so that what reads the
+   built model (trim, lin) sees them held; a run starts them again. */
+static int first_samples(builder *bd) {
+  fdc_model *m = bd->m;
+  if (m->nsampled == 0 || fdc_model_start_samples(m, m->run.start, m->x0) == FDC_BLOCK_OK)
+    return 0;
+  const fdc_model_block *mb = (const fdc_model_block *)m->failed; /* b comes first */
+  fdc_error_at(bd->diag, mb->file, mb->line, "block '%s' (%s): at the start: %s",
+               mb->path, mb->b.type->name,
+               mb->b.message[0] ? mb->b.message : "refused to start");
+  return -1;
+}
+
+fdc_model *fdc_build(fdc_netlist *nl, const fdc_build_options *opt, fdc_diag *diag) {
+  static const fdc_build_options none = {0};
+  builder bdv;
+  builder *bd = &bdv;
+  memset(bd, 0, sizeof *bd);
+  bd->nl = nl;
+  bd->opt = opt ? opt : &none;
+  bd->diag = diag;
+  bd->m = calloc(1, sizeof *bd->m);
+  fdc_model *m = bd->m;
+  if (!m) {
+    fdc_error_at(diag, nl->path, 0, "out of memory");
+    return NULL;
+  }
+  m->diagram_path = strdup(nl->path);
+  int rc = m->diagram_path ? take_blocks(bd) : out_of_memory(bd);
+  if (rc == 0) rc = resolve_widths(bd);
+  if (rc == 0) rc = make_aliases(bd);
+  if (rc == 0) rc = check_input_widths(bd);
+  if (rc == 0) rc = sort_blocks(bd);
+  if (rc == 0) rc = allocate(bd);
+  if (rc == 0 && fdc_plan_make(m, bd->opt->plan) != 0) rc = out_of_memory(bd);
+  if (rc == 0 && fdc_model_index_names(m) != 0) rc = out_of_memory(bd);
+  if (rc == 0) rc = fdc_run_config_make(&m->run, nl, bd->opt->run, diag);
+  if (rc == 0) rc = read_log(bd);
+  if (rc == 0) rc = read_stops(bd);
+  if (rc == 0) rc = first_samples(bd);
+  if (rc != 0 || diag->errors) {
+    fdc_model_free(m);
+    return NULL;
+  }
+  return m;
+}
+
+fdc_model *fdc_model_load(const char *path, const char *const *lib_dirs, int nlib_dirs,
+                          const fdc_build_options *opt, fdc_diag *diag) {
+  fdc_loader l;
+  fdc_netlist nl;
+  memset(&nl, 0, sizeof nl);
+  fdc_model *m = NULL;
+  if (fdc_loader_load(&l, path, lib_dirs, nlib_dirs, diag) == 0 &&
+      fdc_netlist_from_xml(&nl, &l, opt ? opt->overrides : NULL,
+                           opt ? opt->noverrides : 0, diag) == 0)
+    m = fdc_build(&nl, opt, diag);
+  fdc_netlist_free(&nl);
+  fdc_loader_free(&l);
+  return m;
+}
