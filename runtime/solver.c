@@ -193,6 +193,8 @@ static int write_row(const fdc_sink *sink, fdc_model *m, double t, const double 
   }
   res->t_end = t;
   res->rows++;
+  /* The state at t_end, for a caller that goes on from there (api.c). */
+  if (x != m->work_x) memcpy(m->work_x, x, (size_t)m->nx * sizeof *x);
   return 0;
 }
 

@@ -40,7 +40,8 @@ typedef struct fdc_run_result {
 /*
  * Runs m from m->exp.start with initial state x0 (m->x0 when NULL).
  * interrupt, when non-NULL, is polled: a nonzero value ends the run with
- * the rows so far. Returns res->status.
+ * the rows so far. Afterwards m->work_x holds the state at res->t_end.
+ * Returns res->status.
  */
 int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
                  volatile sig_atomic_t *interrupt, fdc_run_result *res);
