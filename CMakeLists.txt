@@ -31,8 +31,10 @@ if(FDC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The block registry: every blocks/<Name>.c, its leading comment as help.
-file(GLOB FDC_BLOCK_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/blocks/*.c)
+# The block registry: every blocks/core/<Name>.c (generic blocks) and
+# blocks/fdc/<Name>.c (FDC's aircraft blocks), its leading comment as help.
+file(GLOB FDC_BLOCK_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/blocks/core/*.c
+     ${PROJECT_SOURCE_DIR}/blocks/fdc/*.c)
 set(FDC_REGISTRY_C ${PROJECT_BINARY_DIR}/generated/registry_generated.c)
 string(REPLACE ";" "|" FDC_BLOCK_SOURCE_LIST "${FDC_BLOCK_SOURCES}")
 add_custom_command(
@@ -95,7 +97,8 @@ foreach(lib IN ITEMS fdc fdc_shared)
   endif()
   target_include_directories(${lib}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-    PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${PROJECT_SOURCE_DIR}/blocks)
+    PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${PROJECT_SOURCE_DIR}/blocks/core
+            ${PROJECT_SOURCE_DIR}/blocks/fdc)
   target_compile_options(${lib} PRIVATE ${FDC_WARNINGS})
   target_compile_definitions(${lib} PRIVATE ${FDC_LIBRARY_DEFINITIONS})
 endforeach()

@@ -27,6 +27,7 @@
 #include "instance.h"
 #include "lin.h"
 #include "loader.h"
+#include "netlist_xml.h"
 #include "oppoint.h"
 #include "opvars.h"
 #include "solver.h"
@@ -89,6 +90,7 @@ struct fdc_sim {
   char *string_file; /* the temporary file of a diagram given as a string */
   fdc_override *ovr; /* keys and values owned */
   int novr;
+  fdc_plan_kind plan;
   double t_now;
   double *x_now;
   double *base_x0; /* x0 as the last build made it */
@@ -341,11 +343,16 @@ static int make_names(fdc_sim *s, fdc_model *m) {
 static int rebuild(fdc_sim *s) {
   for (int i = 0; i < s->novr; i++)
     s->ovr[i].used = 0;
-  fdc_build_options bo = {s->ovr, s->novr, NULL, 0};
+  fdc_build_options bo = {s->ovr, s->novr, NULL, 0, s->plan};
   fdc_diag_init(&s->diag, NULL);
+  fdc_netlist nl;
+  memset(&nl, 0, sizeof nl);
   pthread_mutex_lock(&build_lock);
-  fdc_model *m = fdc_build(&s->loader, &bo, &s->diag);
+  fdc_model *m = fdc_netlist_from_xml(&nl, &s->loader, s->ovr, s->novr, &s->diag) == 0
+                     ? fdc_build(&nl, &bo, &s->diag)
+                     : NULL;
   pthread_mutex_unlock(&build_lock);
+  fdc_netlist_free(&nl);
   if (!m) {
     put_error(s, s->diag.first);
     return s->diag.first[0] && strstr(s->diag.first, "out of memory") ? FDC_ERR_MEMORY
@@ -468,6 +475,10 @@ static fdc_sim *open_path(const char *path, const fdc_open_options *opt, int *st
   if (rc != 0) {
     put_error(s, s->diag.first);
     st = FDC_ERR_DIAGRAM;
+    goto fail;
+  }
+  if (opt->plan && fdc_plan_parse(opt->plan, &s->plan) != 0) {
+    st = fail(s, FDC_ERR_USAGE, "plan '%s': use fast or reference", opt->plan);
     goto fail;
   }
   for (int i = 0; i < opt->nsets && st == FDC_OK; i++)
@@ -916,6 +927,13 @@ int fdc_sim_advance(fdc_sim *s, double t) {
                 s->t_now);
   if (t == s->t_now) return ok(s);
   fdc_model *m = s->m;
+  /* A run restarts the sampled blocks' states and hits at its start: from
+     the middle of a flight that would lose them. */
+  if (m->nsampled > 0 && s->t_now != m->exp.start)
+    return fail(s, FDC_ERR_USAGE,
+                "advance: the diagram has sampled blocks, which can be stepped from the "
+                "start only (fdc_sim_reset), not from t = %.17g",
+                s->t_now);
   fdc_experiment saved = m->exp;
   /* One span from the time reached: no output times in between. */
   m->exp.start = s->t_now;

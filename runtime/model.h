@@ -1,10 +1,11 @@
 /*
  * model.h: a flattened, ordered diagram ready to evaluate.
  *
- * The builder (build.c) turns the loaded XML into this: primitive blocks
- * in evaluation order, every output in one signal buffer, every input a
- * pointer into it, the states in one vector. Evaluating the right-hand
- * side is then two loops over arrays: no names, no XML, no allocation.
+ * The builder (build.c) turns a netlist into this: primitive blocks in
+ * evaluation order, every output in one signal buffer, every input a
+ * pointer into it, the states in one vector; the plan (plan.h) says what
+ * an evaluation calls. Evaluating the right-hand side is then two loops
+ * over arrays: no names, no XML, no allocation.
  */
 #ifndef FDC_MODEL_H
 #define FDC_MODEL_H
@@ -13,6 +14,7 @@
 
 #include "diag.h"
 #include "names.h"
+#include "plan.h"
 #include "fdc/block.h"
 
 typedef struct fdc_signal {
@@ -69,34 +71,12 @@ typedef struct fdc_stop_condition {
   char *text; /* "ac.x.H below 0", for messages */
 } fdc_stop_condition;
 
-/* One step of an evaluation: a block function and its block, packed so
-   that the right-hand side is a single pass over a small array. */
-typedef struct fdc_call {
-  void (*fn)(fdc_block *b, double t);
+/* A sampled block and its next hit, offset + k * period. */
+typedef struct fdc_sampled {
   fdc_block *b;
-} fdc_call;
-
-/* The runtime's own copies in place of calling an integrator: its states
-   into its output, and its input into its derivatives. */
-typedef struct fdc_state_copy {
-  double *out; /* the output signal */
-  int x_offset, n;
-} fdc_state_copy;
-
-typedef struct fdc_derivative_copy {
-  const double *in; /* the input signal */
-  int x_offset, n;
-} fdc_derivative_copy;
-
-/* An integrator's input whose only writer is one block's output that
-   nothing else evaluated for the derivatives reads: during
-   fdc_model_derivatives that output points into dx itself (no copy), and
-   back home after. */
-typedef struct fdc_writer {
-  double **slot; /* the writer's output pointer, b->y[o] */
-  double *home;  /* where it points otherwise: its signal */
-  int x_offset;  /* the integrator's derivatives in dx */
-} fdc_writer;
+  long k;      /* index of the next hit */
+  double next; /* its time */
+} fdc_sampled;
 
 /* Another name for a signal: a subsystem port it passes through. */
 typedef struct fdc_alias {
@@ -107,22 +87,22 @@ typedef struct fdc_alias {
 typedef struct fdc_model {
   fdc_model_block *blocks;
   int nblocks;
-  int *order;          /* evaluation order: indices into blocks */
-  int nrhs;            /* how many blocks the derivatives depend on */
-  fdc_call *out_calls; /* every block's output, in evaluation order */
-  int nout_calls;
-  fdc_call *rhs_calls; /* outputs the derivatives need, then the derivatives */
-  int nrhs_calls;
-  fdc_state_copy *state_outs; /* done before the calls of either list */
-  int nstate_outs;
-  fdc_derivative_copy *derivative_ins; /* done after rhs_calls */
-  int nderivative_ins;
-  fdc_writer *writers; /* pointed into dx around rhs_calls */
-  int nwriters;
+  int *order;    /* evaluation order: indices into blocks */
+  fdc_plan plan; /* what the evaluations call (plan.h) */
   int *stateful; /* blocks with states, in evaluation order */
   int nstateful;
   int *evented; /* blocks with next_event */
   int nevented;
+  fdc_sampled *sampled; /* sampled blocks, in evaluation order; their
+                           outputs are in neither call list */
+  int nsampled;
+  double *z0; /* the sampled states as init wrote them */
+  double *z;  /* the sampled states now (each block's b.z points here) */
+  int nz;
+  /* The block whose function last returned other than FDC_BLOCK_OK (its
+     reason in its message), and what it returned. */
+  const fdc_block *failed;
+  int failed_status;
 
   fdc_signal *signals;
   int nsignals;
@@ -149,17 +129,49 @@ typedef struct fdc_model {
   fdc_name_index state_ix;  /* state names -> state */
 } fdc_model;
 
-/* Outputs of every block at (t, x), in evaluation order. */
-void fdc_model_outputs(fdc_model *m, double t, const double *x);
+/* Every block's port pointers at its signals' values, where they are now. */
+void fdc_model_bind_ports(fdc_model *m);
+
+/* A sampled block (sample_period > 0): its output is its own, written at
+   its hits only, never aliased, skipped or shared by a plan. */
+int fdc_is_sampled(const fdc_block *b);
+
+/* A block whose output 0 is its states (FDC_STATES_ARE_OUTPUT, not
+   sampled, and the widths agree): its states take that output's element names, and it is
+   logged by that output when a diagram has no log. */
+int fdc_states_are_output(const fdc_model_block *mb);
+
+/* Outputs of every block at (t, x), in evaluation order; a sampled
+   block's output is held. FDC_BLOCK_OK, or the first other status a block
+   returned (the evaluation stops there; m->failed names the block). */
+int fdc_model_outputs(fdc_model *m, double t, const double *x);
 
 /* Every state derivative into dx: outputs of only the blocks the
    derivatives depend on, then the derivatives. Signals no state depends
    on (additional outputs) are left as they were: fdc_model_outputs
-   brings every signal up to date. */
-void fdc_model_derivatives(fdc_model *m, double t, const double *x, double *dx);
+   brings every signal up to date. Status as fdc_model_outputs. */
+int fdc_model_derivatives(fdc_model *m, double t, const double *x, double *dx);
 
-/* The earliest block event strictly after t (INFINITY if none). */
+/* The earliest block event or sample hit strictly after t (INFINITY if
+   none). */
 double fdc_model_next_event(const fdc_model *m, double t);
+
+/*
+ * The sampled states back to their initial values and the hits from t0
+ * on; then every output at (t0, x), each sampled block's once (its first
+ * value), and the update of those hit at t0. Status as fdc_model_outputs.
+ */
+int fdc_model_start_samples(fdc_model *m, double t0, const double *x);
+
+/* The earliest pending sample hit (INFINITY if none). */
+double fdc_model_next_hit(const fdc_model *m);
+
+/* 1 when some sampled block's next hit is at or before t (to rounding). */
+int fdc_model_hit_due(const fdc_model *m, double t);
+
+/* The hit at t: every output at (t, x) with the sampled blocks hit at t,
+   then their updates, in evaluation order. Status as fdc_model_outputs. */
+int fdc_model_sample(fdc_model *m, double t, const double *x);
 
 /*
  * After a non-finite value: the first block in evaluation order with a

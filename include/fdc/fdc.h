@@ -89,6 +89,7 @@ typedef struct fdc_open_options {
   const char *const *sets; /* "PATH.PARAM=VALUE", as fdcrun --set takes them */
   int nsets;
   const char *init; /* an operating-point file to start from (fdcrun --init) */
+  const char *plan; /* "fast" (NULL, the default) or "reference" (fdcrun --plan) */
 } fdc_open_options;
 
 /*
@@ -191,7 +192,9 @@ int fdc_sim_reset(fdc_sim *s);
  * Integrates from the time reached to t (>= fdc_sim_time). A stop
  * condition of the diagram that fires ends it early: FDC_OK, with the time
  * reached at the crossing and the condition in fdc_sim_error. A solver
- * failure: FDC_ERR_SOLVER, staying at the last good point.
+ * failure: FDC_ERR_SOLVER, staying at the last good point. A diagram with
+ * sampled (discrete-time) blocks is stepped from its start only: a second
+ * advance is FDC_ERR_USAGE (fdc_sim_run runs it whole).
  */
 int fdc_sim_advance(fdc_sim *s, double t);
 double fdc_sim_time(const fdc_sim *s);

@@ -221,11 +221,12 @@ class Model:
 
     Model(path) or Model(xml=TEXT); lib_dirs: library directories (fdcrun
     -I); sets: {"PATH.PARAM": value} or ["PATH.PARAM=VALUE"] (fdcrun --set);
-    init: an operating-point file (fdcrun --init).
+    init: an operating-point file (fdcrun --init); plan: "fast" (default)
+    or "reference" (fdcrun --plan).
     """
 
     def __init__(self, path=None, *, xml=None, lib_dirs=(), sets=None,
-                 init=None):
+                 init=None, plan=None):
         if (path is None) == (xml is None):
             raise ValueError("give a diagram path or xml=, one of them")
         if isinstance(sets, dict):
@@ -236,7 +237,7 @@ class Model:
         dirs, ndirs = _c_strings(lib_dirs)
         sts, nsets = _c_strings(sets or ())
         self._keep = (dirs, sts)
-        opt = _capi.OpenOptions(dirs, ndirs, sts, nsets, _b(init))
+        opt = _capi.OpenOptions(dirs, ndirs, sts, nsets, _b(init), _b(plan))
         status = ctypes.c_int(0)
         err = ctypes.create_string_buffer(2048)
         if path is not None:

@@ -44,7 +44,7 @@ def _load():
 class OpenOptions(ctypes.Structure):
     _fields_ = [("lib_dirs", POINTER(c_char_p)), ("nlib_dirs", c_int),
                 ("sets", POINTER(c_char_p)), ("nsets", c_int),
-                ("init", c_char_p)]
+                ("init", c_char_p), ("plan", c_char_p)]
 
 
 class TrimRange(ctypes.Structure):

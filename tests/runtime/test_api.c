@@ -171,6 +171,35 @@ static void test_open_options(void **state) {
   fdc_sim_close(s);
 }
 
+/* The reference plan (every block called) gives the fast plan's rows bit
+   for bit; a plan fdc does not have is refused. */
+static void test_plan(void **state) {
+  (void)state;
+  fdc_open_options ref = {.plan = "reference"};
+  fdc_sim *a = open_ok(BEAVER, NULL), *b = open_ok(BEAVER, &ref);
+  enum { ROWS = 64, COLS = 64 };
+  static double ta[ROWS], tb[ROWS], va[ROWS * COLS], vb[ROWS * COLS];
+  long na, nb;
+  assert_true(fdc_sim_num_columns(a) <= COLS);
+  assert_int_equal(fdc_sim_set_experiment(a, "stop", "5"), FDC_OK);
+  assert_int_equal(fdc_sim_set_experiment(b, "stop", "5"), FDC_OK);
+  assert_int_equal(fdc_sim_set(a, "uaero.y.de", "-0.12"), FDC_OK);
+  assert_int_equal(fdc_sim_set(b, "uaero.y.de", "-0.12"), FDC_OK);
+  assert_int_equal(fdc_sim_run_arrays(a, ta, va, ROWS, &na), FDC_OK);
+  assert_int_equal(fdc_sim_run_arrays(b, tb, vb, ROWS, &nb), FDC_OK);
+  assert_int_equal(na, 51);
+  assert_int_equal(nb, na);
+  assert_memory_equal(va, vb, (size_t)na * (size_t)fdc_sim_num_columns(a) * sizeof *va);
+  fdc_sim_close(a);
+  fdc_sim_close(b);
+  fdc_open_options bad = {.plan = "quick"};
+  int status;
+  char err[1024];
+  assert_null(fdc_sim_open(FIRST, &bad, &status, err, sizeof err));
+  assert_int_equal(status, FDC_ERR_USAGE);
+  assert_non_null(strstr(err, "quick"));
+}
+
 /* ---- stepping and reading ---- */
 
 static void test_advance_get_reset(void **state) {
@@ -593,6 +622,7 @@ int main(void) {
       cmocka_unit_test(test_names),
       cmocka_unit_test(test_open_errors),
       cmocka_unit_test(test_open_options),
+      cmocka_unit_test(test_plan),
       cmocka_unit_test(test_advance_get_reset),
       cmocka_unit_test(test_run),
       cmocka_unit_test(test_set),
