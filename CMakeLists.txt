@@ -140,6 +140,23 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/fdcConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/fdcConfig.cmake ${PROJECT_BINARY_DIR}/fdcConfigVersion.cmake
   DESTINATION ${FDC_CMAKE_DIR})
 
+# Python: the package fdc (python/fdc) over libfdc.so, in a
+# site-packages-style directory under the prefix; PYTHONPATH=<prefix>/
+# FDC_PYTHON_DIR makes it importable. _install.py tells it where the
+# library is, relative to itself, so the prefix can move.
+set(FDC_PYTHON_DIR "lib/python3/dist-packages" CACHE STRING
+    "Where the Python package fdc is installed, relative to the prefix")
+file(RELATIVE_PATH FDC_PY_TO_LIBDIR ${CMAKE_INSTALL_PREFIX}/${FDC_PYTHON_DIR}/fdc
+     ${CMAKE_INSTALL_FULL_LIBDIR})
+file(WRITE ${PROJECT_BINARY_DIR}/python/_install.py
+     "# Written by cmake: the library directory, relative to this package.\n"
+     "LIBDIR_FROM_PACKAGE = \"${FDC_PY_TO_LIBDIR}\"\n")
+install(FILES python/fdc/__init__.py python/fdc/_capi.py
+              ${PROJECT_BINARY_DIR}/python/_install.py
+        DESTINATION ${FDC_PYTHON_DIR}/fdc)
+install(FILES python/examples/beaver_elevator_step.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/fdc/examples)
+
 if(FDC_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -44,5 +44,18 @@ endif()
 
 # Installing: a temporary prefix, used by pkg-config, find_package and the
 # installed fdcrun, then moved (tests/install/run.sh).
+# The Python package: pytest over the build tree's libfdc.so. The Python
+# with numpy and pytest is Debian's (tools/install-deps.sh); another can be
+# named with -DFDC_PYTHON=. pytest exits 5 when it collects no test, which
+# ctest counts as a failure like any other non-zero exit.
+find_program(FDC_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(FDC_PYTHON NAMES python3)
+add_test(NAME python/pytest
+  COMMAND ${FDC_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(python/pytest PROPERTIES ENVIRONMENT
+  "FDC_LIBRARY=$<TARGET_FILE:fdc_shared>;FDC_LIB_PATH=${PROJECT_SOURCE_DIR}/lib")
+
 add_test(NAME install/prefix
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR} ${FDC_PYTHON})

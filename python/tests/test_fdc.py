@@ -159,3 +159,19 @@ def test_oppoint_file(tmp_path):
     assert n.get("x.y") == 3.0 and n.get("u.y") == 0.5
     n2 = fdc.Model(FIRST, sets={"x.x0": 3})
     assert n2.get("x.y") == 3.0
+
+
+def test_example_script(tmp_path):
+    # The example runs as a user would run it (a short flight).
+    import subprocess
+    import sys
+    script = os.path.join(SOURCE, "python/examples/beaver_elevator_step.py")
+    env = dict(os.environ, PYTHONPATH=os.path.join(SOURCE, "python"))
+    out = subprocess.run([sys.executable, script, BEAVER, "--stop", "3",
+                          "-o", str(tmp_path / "step.png")],
+                         capture_output=True, text=True, env=env, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert "trimmed: max |residual|" in out.stdout
+    assert "short period" in out.stdout and "phugoid" in out.stdout
+    assert ("plot written" in out.stdout or
+            "matplotlib is not installed" in out.stdout)

@@ -5,14 +5,17 @@
 # open a diagram that includes the installed FDC library; the installed
 # fdcrun runs from another directory; and all of it still works after the
 # whole prefix has been moved elsewhere (nothing in it names its prefix).
-#   run.sh BUILD_DIR SOURCE_DIR
+# With PYTHON given, the installed Python package fdc is imported from the
+# prefix and flies the Beaver for two seconds with the installed libfdc.so.
+#   run.sh BUILD_DIR SOURCE_DIR [PYTHON]
 set -eu
 build=$1
 src=$2
+python=${3:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # Nothing from the build or source tree may help the installed copy.
-unset FDC_LIB_PATH
+unset FDC_LIB_PATH FDC_LIBRARY PYTHONPATH
 fail() {
   echo "install test: $*" >&2
   exit 1
@@ -78,9 +81,24 @@ CMAKE
   (cd / && "$prefix/bin/fdcrun" "$work/beaver.xml" -o "$work/fdcrun.csv") ||
     fail "installed fdcrun failed"
   [ "$(wc -l <"$work/fdcrun.csv")" -eq 22 ] || fail "installed fdcrun wrote a short CSV"
+
+  [ -n "$python" ] || return 0
+  # The Python package, from the prefix alone: its libfdc.so is the
+  # installed one, the diagram's lib= include the installed library.
+  out=$(cd / && PYTHONPATH="$prefix/lib/python3/dist-packages" "$python" -c "
+import fdc, os, sys
+prefix = os.path.realpath(sys.argv[2])
+assert os.path.realpath(fdc.__file__).startswith(prefix + '/'), fdc.__file__
+assert os.path.realpath(fdc._capi.lib._name).startswith(prefix + '/'), fdc._capi.lib._name
+m = fdc.Model(sys.argv[1])
+r = m.run(stop=2)
+print(len(r), '%.6f' % r['beaver.x.V'][-1], '%.4f' % r['beaver.x.H'][-1])
+" "$work/beaver.xml" "$prefix" 2>&1) || fail "installed Python package failed: $out"
+  # 21 rows from 0 to 2 s; the trimmed Beaver keeps V = 35 and H = 609.6.
+  [ "$out" = "21 35.000000 609.6000" ] || fail "installed Python package: $out"
 }
 
 check_all "$work/prefix"
 mv "$work/prefix" "$work/moved"
 check_all "$work/moved"
-echo "install test: passed (pkg-config, find_package shared and static, fdcrun; moved prefix)"
+echo "install test: passed (pkg-config, find_package shared and static, fdcrun${python:+, Python}; moved prefix)"
