@@ -245,6 +245,49 @@ static void test_advance_get_reset(void **state) {
   fdc_sim_close(s);
 }
 
+/* A stop condition ends an advance where it fires: x = 1 + 2 t rises
+   above 4 at t = 1.5 (ramp_stop.xml). */
+static void test_advance_stop(void **state) {
+  (void)state;
+  fdc_sim *s = open_ok("tests/runtime/diagrams/ramp_stop.xml", NULL);
+  assert_int_equal(fdc_sim_advance(s, 1.0), FDC_OK);
+  assert_float_equal(get1(s, "x.y"), 3.0, 1e-9);
+  assert_int_equal(fdc_sim_advance(s, 5.0), FDC_OK);
+  assert_non_null(strstr(fdc_sim_error(s), "x.y above 4"));
+  assert_float_equal(fdc_sim_time(s), 1.5, 1e-9);
+  assert_float_equal(get1(s, "x.y"), 4.0, 1e-8);
+  fdc_sim_close(s);
+}
+
+/* The first API on the model under a handle, and on its own. */
+static void test_model_calls(void **state) {
+  (void)state;
+  fdc_sim *s = open_ok(FIRST, NULL);
+  assert_int_equal(fdc_sim_set(s, "x.x0", "3"), FDC_OK);
+  fdc_model *m = fdc_sim_model(s);
+  assert_int_equal(fdc_num_states(m), 1);
+  double x0, dx;
+  fdc_initial_state(m, &x0);
+  assert_float_equal(x0, 3.0, 0);
+  /* dx/dt = K x + u = -0.5 * 3 + 2. */
+  fdc_rhs(m, 0.0, &x0, &dx);
+  assert_float_equal(dx, 0.5, 1e-15);
+  fdc_sim_close(s);
+
+  char err[1024], path[600];
+  m = fdc_open(FIRST, err, sizeof err);
+  assert_non_null(m);
+  snprintf(path, sizeof path, "%s/first.csv", tmpdir);
+  FILE *f = fopen(path, "w");
+  assert_non_null(f);
+  assert_int_equal(fdc_run_csv(m, f, err, sizeof err), FDC_OK);
+  fclose(f);
+  char *text = rt_read_file(path);
+  assert_non_null(strstr(text, "time,x.y,rate.y\n0,1,1.5\n"));
+  free(text);
+  fdc_close(m);
+}
+
 /* ---- runs ---- */
 
 typedef struct rows {
@@ -624,6 +667,8 @@ int main(void) {
       cmocka_unit_test(test_open_options),
       cmocka_unit_test(test_plan),
       cmocka_unit_test(test_advance_get_reset),
+      cmocka_unit_test(test_advance_stop),
+      cmocka_unit_test(test_model_calls),
       cmocka_unit_test(test_run),
       cmocka_unit_test(test_set),
       cmocka_unit_test(test_set_errors),
