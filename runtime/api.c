@@ -309,28 +309,57 @@ static int make_columns(fdc_sim *s, fdc_model *m) {
   return s->row ? 0 : -1;
 }
 
-/* Names of the parameters and inputs, the columns. 0, -1 (out of memory),
-   -2 (a selected name is gone; message set). */
-static int make_names(fdc_sim *s, fdc_model *m) {
+static int add_param(fdc_sim *s, const char *path, const char *pname, int block,
+                     int index) {
+  size_t len = strlen(path) + strlen(pname) + 2;
+  char *name = malloc(len);
+  if (!name) return -1;
+  snprintf(name, len, "%s.%s", path, pname);
+  s->params[s->nparams] = name;
+  s->param_block[s->nparams] = block;
+  s->param_index[s->nparams++] = index;
+  return 0;
+}
+
+/* The <parameter> elements of subsystem definition def, or their count. */
+static int subsystem_params(fdc_sim *s, const xmlNode *def, const char *path) {
+  int n = 0;
+  for (const xmlNode *c = def ? def->children : NULL; c; c = c->next) {
+    if (c->type != XML_ELEMENT_NODE || xmlStrcmp(c->name, (const xmlChar *)"parameter"))
+      continue;
+    n++;
+    if (!path) continue;
+    char *pname = fdc_attr(c, "name");
+    int rc = pname ? add_param(s, path, pname, -1, -1) : 0;
+    xmlFree(pname);
+    if (rc != 0) return -1;
+  }
+  return n;
+}
+
+/* Names of the parameters (the blocks', then the subsystems' from the
+   netlist's instances) and inputs, the columns. 0, -1 (out of memory), -2
+   (a selected name is gone; message set). */
+static int make_names(fdc_sim *s, fdc_model *m, const fdc_loader *l,
+                      const fdc_netlist *nl) {
   int n = 0;
   for (int i = 0; i < m->nblocks; i++)
     n += m->blocks[i].b.type->nparams;
+  for (int i = 0; nl && i < nl->nscopes; i++)
+    n += subsystem_params(s, fdc_loader_find_def(l, nl->scopes[i].type), NULL);
   s->params = calloc((size_t)n + 1, sizeof *s->params);
   s->param_block = calloc((size_t)n + 1, sizeof *s->param_block);
   s->param_index = calloc((size_t)n + 1, sizeof *s->param_index);
   if (!s->params || !s->param_block || !s->param_index) return -1;
   for (int i = 0; i < m->nblocks; i++) {
     const fdc_model_block *mb = &m->blocks[i];
-    for (int k = 0; k < mb->b.type->nparams; k++) {
-      size_t len = strlen(mb->path) + strlen(mb->b.type->params[k].name) + 2;
-      char *name = malloc(len);
-      if (!name) return -1;
-      snprintf(name, len, "%s.%s", mb->path, mb->b.type->params[k].name);
-      s->params[s->nparams] = name;
-      s->param_block[s->nparams] = i;
-      s->param_index[s->nparams++] = k;
-    }
+    for (int k = 0; k < mb->b.type->nparams; k++)
+      if (add_param(s, mb->path, mb->b.type->params[k].name, i, k) != 0) return -1;
   }
+  for (int i = 0; nl && i < nl->nscopes; i++)
+    if (subsystem_params(s, fdc_loader_find_def(l, nl->scopes[i].type),
+                         nl->scopes[i].path) < 0)
+      return -1;
   if (fdc_top_inputs(m, &s->inputs) != 0) return -1;
   return make_columns(s, m);
 }
@@ -352,8 +381,8 @@ static int rebuild(fdc_sim *s) {
                      ? fdc_build(&nl, &bo, &s->diag)
                      : NULL;
   pthread_mutex_unlock(&build_lock);
-  fdc_netlist_free(&nl);
   if (!m) {
+    fdc_netlist_free(&nl);
     put_error(s, s->diag.first);
     return s->diag.first[0] && strstr(s->diag.first, "out of memory") ? FDC_ERR_MEMORY
                                                                       : FDC_ERR_DIAGRAM;
@@ -367,7 +396,9 @@ static int rebuild(fdc_sim *s) {
   /* The new names are made aside, so that a failure keeps the old ones. */
   fdc_sim names = {0};
   names.select = s->select, names.nselect = s->nselect;
-  int rc = base && x_now && x0_user && cbase ? make_names(&names, m) : -1;
+  int rc =
+      base && x_now && x0_user && cbase ? make_names(&names, m, &s->loader, &nl) : -1;
+  fdc_netlist_free(&nl);
   if (rc != 0) {
     free_names(&names);
     free(base), free(x_now), free(x0_user), free(cbase);
@@ -582,7 +613,7 @@ const char *fdc_sim_param_name(const fdc_sim *s, int i) {
 
 void fdc_sim_param_shape(const fdc_sim *s, int i, int *rows, int *cols) {
   int r = 0, c = 0;
-  if (i >= 0 && i < s->nparams) {
+  if (i >= 0 && i < s->nparams && s->param_block[i] >= 0) {
     const fdc_value *v = &s->m->blocks[s->param_block[i]].values[s->param_index[i]];
     if (v->v) r = v->rows, c = v->cols;
   }

@@ -111,7 +111,8 @@ fdc_sim *fdc_sim_open_string(const char *xml, const fdc_open_options *opt, int *
 
 void fdc_sim_close(fdc_sim *s);
 
-/* The message of the last call that failed ("" after a success). */
+/* The message of the last call: why it failed, "" after a success (or,
+   for a run or an advance, the stop condition that ended it). */
 const char *fdc_sim_error(const fdc_sim *s);
 
 /* The model as built now (for fdc_rhs and the like): valid until the next
@@ -131,8 +132,9 @@ const char *fdc_sim_signal_element(fdc_sim *s, int i, int k);
 int fdc_sim_num_states(const fdc_sim *s);
 const char *fdc_sim_state_name(const fdc_sim *s, int i);
 
-/* Parameters of the primitive blocks: "beaver.aero.AM", with their shape
-   (rows, cols; 0 x 0 for a text parameter such as a file name). */
+/* Parameters: the primitive blocks' ("beaver.aero.AM"), with their shape
+   (rows, cols; 0 x 0 for a text parameter such as a file name), then the
+   subsystems' ("beaver.GM1", 0 x 0: text until a block takes it). */
 int fdc_sim_num_params(const fdc_sim *s);
 const char *fdc_sim_param_name(const fdc_sim *s, int i);
 void fdc_sim_param_shape(const fdc_sim *s, int i, int *rows, int *cols);

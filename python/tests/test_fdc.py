@@ -34,6 +34,8 @@ def test_names():
     assert b.elements("beaver.x")[0] == "beaver.x.V"
     assert b.states[11] == "beaver.x.H"
     assert "uaero.y.de" in b.inputs
+    assert b.params["beaver.aero.aeromod.AM"] == (6, 19)  # beaver-model.md
+    assert "beaver.GM1" in b.params and "aircraft.GM1" in b.data
 
 
 def test_run_closed_form():

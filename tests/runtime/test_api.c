@@ -114,6 +114,18 @@ static void test_names(void **state) {
     inputs[i] = fdc_sim_input_name(s, i);
   assert_true(find_name(inputs, nu, "uaero.y.de") >= 0);
   assert_true(find_name(inputs, nu, "uprop.y.pz") >= 0);
+  /* Subsystems' parameters are listed after the blocks'. */
+  int gm1 = -1, am = -1;
+  for (int i = 0; i < fdc_sim_num_params(s); i++) {
+    if (strcmp(fdc_sim_param_name(s, i), "beaver.GM1") == 0) gm1 = i;
+    if (strcmp(fdc_sim_param_name(s, i), "beaver.aero.aeromod.AM") == 0) am = i;
+  }
+  assert_true(gm1 >= 0 && am >= 0 && am < gm1);
+  fdc_sim_param_shape(s, gm1, &rows, &cols);
+  assert_int_equal(rows, 0);
+  fdc_sim_param_shape(s, am, &rows, &cols); /* beaver-model.md: AM is 6x19 */
+  assert_int_equal(rows, 6);
+  assert_int_equal(cols, 19);
   fdc_sim_close(s);
 }
 
@@ -550,6 +562,12 @@ static double var(const fdc_operating_point *p, const char *name) {
 static void test_trim_lin_beaver(void **state) {
   (void)state;
   fdc_sim *s = open_ok(BEAVER, NULL);
+  /* A subsystem parameter: whole, checked by the blocks that use it; one
+     element of it is refused with the way round. */
+  assert_int_equal(fdc_sim_set(s, "beaver.GM1", "1 2 3"), FDC_ERR_DIAGRAM);
+  assert_non_null(strstr(fdc_sim_error(s), "must be a vector of 10 values, got 1x3"));
+  assert_int_equal(fdc_sim_set(s, "beaver.GM1[3]", "20"), FDC_ERR_USAGE);
+  assert_non_null(strstr(fdc_sim_error(s), "data entry"));
   /* Start away from the diagram's trimmed point. */
   assert_int_equal(fdc_sim_set(s, "uaero.y.de", "0"), FDC_OK);
   fdc_trim_request r;
