@@ -97,8 +97,10 @@ struct fdc_sim {
   double *x0_user; /* x0 from an operating point or a trim, if has_x0_user */
   int has_x0_user;
   double *const_base; /* every Constant's values as the last build made them */
-  char **params;      /* "path.NAME" of every block parameter */
+  char **params;      /* "path.NAME" of every block and subsystem parameter */
   int *param_block, *param_index, nparams;
+  char **scope_path, **scope_type; /* the subsystem instances */
+  int nscopes;
   fdc_input_list inputs;
   char **select; /* names the caller chose for runs; none: the log */
   int nselect;
@@ -260,6 +262,10 @@ static void free_names(fdc_sim *s) {
     free(s->params[i]);
   free(s->params), free(s->param_block), free(s->param_index);
   s->params = NULL, s->param_block = s->param_index = NULL, s->nparams = 0;
+  for (int i = 0; i < s->nscopes; i++)
+    free(s->scope_path[i]), free(s->scope_type[i]);
+  free(s->scope_path), free(s->scope_type);
+  s->scope_path = s->scope_type = NULL, s->nscopes = 0;
   fdc_input_list_free(&s->inputs);
   for (int i = 0; i < s->ncols; i++)
     free(s->cols[i].name);
@@ -356,10 +362,19 @@ static int make_names(fdc_sim *s, fdc_model *m, const fdc_loader *l,
     for (int k = 0; k < mb->b.type->nparams; k++)
       if (add_param(s, mb->path, mb->b.type->params[k].name, i, k) != 0) return -1;
   }
-  for (int i = 0; nl && i < nl->nscopes; i++)
+  int ns = nl ? nl->nscopes : 0;
+  s->scope_path = calloc((size_t)ns + 1, sizeof *s->scope_path);
+  s->scope_type = calloc((size_t)ns + 1, sizeof *s->scope_type);
+  if (!s->scope_path || !s->scope_type) return -1;
+  for (int i = 0; i < ns; i++) {
     if (subsystem_params(s, fdc_loader_find_def(l, nl->scopes[i].type),
                          nl->scopes[i].path) < 0)
       return -1;
+    s->scope_path[i] = strdup(nl->scopes[i].path);
+    s->scope_type[i] = strdup(nl->scopes[i].type);
+    s->nscopes = i + 1;
+    if (!s->scope_path[i] || !s->scope_type[i]) return -1;
+  }
   if (fdc_top_inputs(m, &s->inputs) != 0) return -1;
   return make_columns(s, m);
 }
@@ -427,6 +442,8 @@ static int rebuild(fdc_sim *s) {
   s->params = names.params, s->param_block = names.param_block;
   s->param_index = names.param_index, s->nparams = names.nparams;
   s->inputs = names.inputs;
+  s->scope_path = names.scope_path, s->scope_type = names.scope_type;
+  s->nscopes = names.nscopes;
   s->cols = names.cols, s->ncols = names.ncols, s->row = names.row;
   free(s->base_x0), free(s->x_now), free(s->x0_user), free(s->const_base);
   s->base_x0 = base, s->x_now = x_now, s->x0_user = x0_user, s->const_base = cbase;
@@ -759,40 +776,64 @@ static int set_input(fdc_sim *s, const char *name, const char *value) {
   return ok(s);
 }
 
+static int is_element(const xmlNode *n, const char *name) {
+  return n->type == XML_ELEMENT_NODE && xmlStrcmp(n->name, (const xmlChar *)name) == 0;
+}
+
+/*
+ * The numbers a parameter has in the model: a block's as built; a
+ * subsystem's as the first block inside that takes it by ref= (through
+ * any depth of subsystems) was given them. NULL when it has none.
+ */
+static const fdc_value *param_value(const fdc_sim *s, const char *name, int depth) {
+  const char *dot = strrchr(name, '.');
+  if (!dot || depth > 64) return NULL;
+  char path[700];
+  snprintf(path, sizeof path, "%.*s", (int)(dot - name), name);
+  const char *pname = dot + 1;
+  const fdc_model_block *mb = fdc_model_find_block(s->m, path);
+  if (mb) {
+    int k = fdc_param_index(mb->b.type, pname);
+    return k >= 0 && mb->values[k].v ? &mb->values[k] : NULL;
+  }
+  const xmlNode *def = NULL;
+  for (int i = 0; i < s->nscopes && !def; i++)
+    if (strcmp(s->scope_path[i], path) == 0)
+      def = fdc_loader_find_def(&s->loader, s->scope_type[i]);
+  const fdc_value *v = NULL;
+  for (const xmlNode *b = def ? def->children : NULL; b && !v; b = b->next) {
+    if (!is_element(b, "block")) continue;
+    char *bname = fdc_attr(b, "name");
+    for (const xmlNode *p = b->children; p && !v && bname; p = p->next) {
+      if (!is_element(p, "param")) continue;
+      char *ref = fdc_attr(p, "ref"), *taker = fdc_attr(p, "name");
+      if (ref && taker && strcmp(ref, pname) == 0) {
+        char inner[1400];
+        snprintf(inner, sizeof inner, "%s.%s.%s", path, bname, taker);
+        v = param_value(s, inner, depth + 1);
+      }
+      xmlFree(ref);
+      xmlFree(taker);
+    }
+    xmlFree(bname);
+  }
+  return v;
+}
+
 static int set_param(fdc_sim *s, const char *name, long r, long c, const char *value) {
   char *text = NULL;
   if (r) {
-    /* One element: of a block's parameter as built, or of a value set
-       through here before. */
-    const char *dot = strrchr(name, '.');
-    fdc_model_block *mb = NULL;
-    if (dot) {
-      char path[600];
-      snprintf(path, sizeof path, "%.*s", (int)(dot - name), name);
-      mb = fdc_model_find_block(s->m, path);
+    /* One element of the value the parameter has now. */
+    const fdc_value *v = param_value(s, name, 0);
+    if (!v) {
+      for (int i = 0; i < s->nparams; i++)
+        if (strcmp(s->params[i], name) == 0)
+          return fail(s, FDC_ERR_DIAGRAM,
+                      "set '%s[...]': not a numeric parameter, or no block takes it",
+                      name);
+      return no_such_name(s, name);
     }
-    int k = mb ? fdc_param_index(mb->b.type, dot + 1) : -1;
-    int o = find_override(s, name);
-    if (k >= 0 && mb->values[k].v) {
-      const fdc_value *v = &mb->values[k];
-      text = with_element(s, name, v->v, v->rows, v->cols, r, c, value);
-    } else if (k < 0 && o >= 0) {
-      fdc_value cur;
-      char err[300];
-      if (fdc_value_parse(s->ovr[o].value, FDC_NUMBER, &cur, err, sizeof err) != 0)
-        return fail(s, FDC_ERR_DIAGRAM, "set '%s': %s", name, err);
-      text = with_element(s, name, cur.v, cur.rows, cur.cols, r, c, value);
-      fdc_value_free(&cur);
-    } else if (k >= 0) {
-      return fail(s, FDC_ERR_DIAGRAM, "set '%s': not a numeric parameter", name);
-    } else {
-      /* A subsystem's parameter is known only as text in the diagram. */
-      return fail(s, FDC_ERR_USAGE,
-                  "set '%s[...]': one element of a subsystem parameter or an unknown "
-                  "name: set the whole parameter, or an element of the data entry it "
-                  "comes from",
-                  name);
-    }
+    text = with_element(s, name, v->v, v->rows, v->cols, r, c, value);
     if (!text) return FDC_ERR_DIAGRAM;
   } else {
     text = strdup(value);

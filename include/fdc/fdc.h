@@ -155,8 +155,8 @@ const char *fdc_sim_input_name(const fdc_sim *s, int i);
  *   an input:           "uaero.y.de"           (one number)
  *   a parameter:        "beaver.aero.AM", "beaver.GM1" (a subsystem's)
  *   a data entry:       "aircraft.GM1"
- *   one element of a block parameter or data entry: "aircraft.GM1[10]"
- *                       (1-based, row by row) or "beaver.aero.AM[2,19]"
+ *   one element of a parameter or data entry: "beaver.GM1[10]" (1-based,
+ *                       row by row) or "beaver.aero.AM[2,19]"
  * value is text as in a diagram ("1 2; 3 4"; rows by ';'). The diagram is
  * rebuilt with the new value and checked as its own values are (shape,
  * range, every block's setup); the state and time reached are kept. A bad

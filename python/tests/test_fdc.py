@@ -151,6 +151,18 @@ def test_beaver_modes():
     assert long.B[2, 0] == pytest.approx(-7.2324, rel=2e-4)
 
 
+def test_subsystem_element():
+    # The Beaver's mass, GM1(10), from 2288.231 kg (beaver-model.md) to 2500:
+    # trimmed for the lighter aircraft, the heavier one sinks.
+    m = fdc.Model(BEAVER)
+    m.set("beaver.GM1[10]", 2500)
+    r = m.run(stop=10, signals=["beaver.x.H"])
+    assert r["beaver.x.H"][-1] < 609.6 - 1
+    with pytest.raises(fdc.FdcError) as e:
+        m.set("beaver.GM1[11]", 1)
+    assert "1x10" in e.value.message
+
+
 def test_oppoint_file(tmp_path):
     m = fdc.Model(FIRST)
     m.set("x.x0", 3)

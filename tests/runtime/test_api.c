@@ -22,6 +22,8 @@
 #include "rt_common.h"
 
 #include "fdc/fdc.h"
+#include "instance.h"
+#include "model.h"
 
 #define FIRST  "tests/runtime/diagrams/first_order.xml"
 #define BEAVER "diagrams/beaver.xml"
@@ -566,8 +568,23 @@ static void test_trim_lin_beaver(void **state) {
      element of it is refused with the way round. */
   assert_int_equal(fdc_sim_set(s, "beaver.GM1", "1 2 3"), FDC_ERR_DIAGRAM);
   assert_non_null(strstr(fdc_sim_error(s), "must be a vector of 10 values, got 1x3"));
-  assert_int_equal(fdc_sim_set(s, "beaver.GM1[3]", "20"), FDC_ERR_USAGE);
-  assert_non_null(strstr(fdc_sim_error(s), "data entry"));
+  /* One element of it: the mass, GM1(10) (beaver-model.md), from 2288.231
+     kg to 2500, as every block inside sees it. */
+  assert_int_equal(fdc_sim_set(s, "beaver.GM1[10]", "2500"), FDC_OK);
+  const fdc_model *m = fdc_sim_model(s);
+  int found = 0;
+  for (int i = 0; i < m->nblocks; i++) {
+    const fdc_model_block *mb = &m->blocks[i];
+    int k = fdc_param_index(mb->b.type, "GM1");
+    if (k < 0 || strncmp(mb->path, "beaver.", 7) != 0) continue;
+    assert_float_equal(mb->values[k].v[9], 2500.0, 0);
+    assert_float_equal(mb->values[k].v[0], 1.5875, 0); /* cbar kept */
+    found++;
+  }
+  assert_true(found >= 5);
+  assert_int_equal(fdc_sim_set(s, "beaver.GM1[11]", "1"), FDC_ERR_DIAGRAM);
+  assert_non_null(strstr(fdc_sim_error(s), "1x10"));
+  assert_int_equal(fdc_sim_set(s, "beaver.GM1[10]", "2288.231"), FDC_OK);
   /* Start away from the diagram's trimmed point. */
   assert_int_equal(fdc_sim_set(s, "uaero.y.de", "0"), FDC_OK);
   fdc_trim_request r;
