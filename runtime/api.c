@@ -91,6 +91,8 @@ struct fdc_sim {
   fdc_override *ovr; /* keys and values owned */
   int novr;
   fdc_plan_kind plan;
+  fdc_run_overrides runovr; /* the experiment as set through here */
+  char *method;             /* runovr.method's text */
   double t_now;
   double *x_now;
   double *base_x0; /* x0 as the last build made it */
@@ -387,7 +389,7 @@ static int make_names(fdc_sim *s, fdc_model *m, const fdc_loader *l,
 static int rebuild(fdc_sim *s) {
   for (int i = 0; i < s->novr; i++)
     s->ovr[i].used = 0;
-  fdc_build_options bo = {s->ovr, s->novr, NULL, 0, s->plan};
+  fdc_build_options bo = {s->ovr, s->novr, NULL, 0, s->plan, &s->runovr};
   fdc_diag_init(&s->diag, NULL);
   fdc_netlist nl;
   memset(&nl, 0, sizeof nl);
@@ -424,7 +426,6 @@ static int rebuild(fdc_sim *s) {
   memcpy(base, m->x0, nx * sizeof *base);
   constants_copy(m, cbase, 0);
   int same_states = old && old->nx == m->nx;
-  if (old) m->exp = old->exp;
   /* An operating point's states stay unless this change gave the states
      new initial values of its own. */
   if (s->has_x0_user && same_states && memcmp(s->base_x0, base, nx * sizeof *base) == 0)
@@ -436,7 +437,7 @@ static int rebuild(fdc_sim *s) {
     memcpy(x0_user, s->x0_user, nx * sizeof *x0_user);
   } else {
     memcpy(x_now, m->x0, nx * sizeof *x_now);
-    s->t_now = m->exp.start;
+    s->t_now = m->run.start;
   }
   free_names(s);
   s->params = names.params, s->param_block = names.param_block;
@@ -591,6 +592,7 @@ void fdc_sim_close(fdc_sim *s) {
   fdc_words_free(s->select, s->nselect);
   free(s->x_now), free(s->base_x0), free(s->x0_user), free(s->const_base);
   free(s->string_file);
+  free(s->method);
   free(s);
 }
 
@@ -886,52 +888,61 @@ int fdc_sim_set_values(fdc_sim *s, const char *name, const double *values, int r
 }
 
 int fdc_sim_set_experiment(fdc_sim *s, const char *key, const char *value) {
-  fdc_experiment x = s->m->exp;
-  char err[400];
   if (!key || !value) return fail(s, FDC_ERR_USAGE, "set_experiment: no key or value");
+  /* As fdcrun's options: run overrides, merged over the diagram's
+     <experiment> and checked by the build. */
+  fdc_run_overrides saved = s->runovr;
+  char *method = NULL;
+  fdc_run_overrides *o = &s->runovr;
   if (strcmp(key, "method") == 0) {
-    if (fdc_method_parse(value, &x, err, sizeof err) != 0)
-      return fail(s, FDC_ERR_USAGE, "method '%s': %s", value, err);
+    method = strdup(value);
+    if (!method) return fail(s, FDC_ERR_MEMORY, "out of memory");
+    o->method = method;
   } else {
     char *end;
     double d = strtod(value, &end);
     if (end == value || *end || !isfinite(d))
       return fail(s, FDC_ERR_USAGE, "%s '%s': not a finite number", key, value);
-    int positive = 1;
+    /* As fdcrun's parser: every setting but the times is positive. */
+    if (strcmp(key, "start") != 0 && strcmp(key, "stop") != 0 && !(d > 0))
+      return fail(s, FDC_ERR_USAGE, "%s must be positive, got %s", key, value);
     if (strcmp(key, "start") == 0)
-      x.start = d, positive = 0;
+      o->start = d, o->has_start = 1;
     else if (strcmp(key, "stop") == 0)
-      x.stop = d, positive = 0;
+      o->stop = d, o->has_stop = 1;
     else if (strcmp(key, "dt-out") == 0)
-      x.dt_out = d, x.dt_out_given = 1;
+      o->dt_out = d, o->has_dt_out = 1;
     else if (strcmp(key, "rtol") == 0)
-      x.rtol = d;
+      o->rtol = d, o->has_rtol = 1;
     else if (strcmp(key, "atol") == 0)
-      x.atol = d;
+      o->atol = d, o->has_atol = 1;
     else if (strcmp(key, "step") == 0)
-      x.step = d;
-    else if (strcmp(key, "max-step") == 0)
-      x.max_step = d;
+      o->step = d, o->has_step = 1;
     else
       return fail(s, FDC_ERR_USAGE,
                   "no experiment setting '%s' (start, stop, dt-out, rtol, atol, step, "
-                  "max-step, method)",
+                  "method)",
                   key);
-    if (positive && !(d > 0)) return fail(s, FDC_ERR_USAGE, "%s must be positive", key);
   }
-  fdc_diag_init(&s->diag, NULL);
-  if (fdc_experiment_check(&x, &s->diag, NULL, 0) != 0)
-    return fail(s, FDC_ERR_USAGE, "%s", s->diag.first);
-  int restart = x.start != s->m->exp.start;
-  s->m->exp = x;
-  if (restart) return fdc_sim_reset(s);
+  double start = s->m->run.start;
+  int st = rebuild(s);
+  if (st != FDC_OK) {
+    s->runovr = saved;
+    free(method);
+    return st == FDC_ERR_DIAGRAM ? (s->err[0] ? FDC_ERR_USAGE : st) : st;
+  }
+  if (method) {
+    free(s->method);
+    s->method = method;
+  }
+  if (s->m->run.start != start) return fdc_sim_reset(s);
   return ok(s);
 }
 
 void fdc_sim_times(const fdc_sim *s, double *start, double *stop, double *dt_out) {
-  if (start) *start = s->m->exp.start;
-  if (stop) *stop = s->m->exp.stop;
-  if (dt_out) *dt_out = s->m->exp.dt_out;
+  if (start) *start = s->m->run.start;
+  if (stop) *stop = s->m->run.stop;
+  if (dt_out) *dt_out = s->m->run.dt_out;
 }
 
 int fdc_sim_apply_oppoint(fdc_sim *s, const char *path) {
@@ -962,7 +973,7 @@ int fdc_sim_write_oppoint(fdc_sim *s, const char *path) {
 
 int fdc_sim_reset(fdc_sim *s) {
   fdc_model *m = s->m;
-  s->t_now = m->exp.start;
+  s->t_now = m->run.start;
   memcpy(s->x_now, m->x0, (size_t)m->nx * sizeof *s->x_now);
   m->t_segment = s->t_now;
   fdc_model_outputs(m, s->t_now, s->x_now);
@@ -1001,19 +1012,20 @@ int fdc_sim_advance(fdc_sim *s, double t) {
   fdc_model *m = s->m;
   /* A run restarts the sampled blocks' states and hits at its start: from
      the middle of a flight that would lose them. */
-  if (m->nsampled > 0 && s->t_now != m->exp.start)
+  if (m->nsampled > 0 && s->t_now != m->run.start)
     return fail(s, FDC_ERR_USAGE,
                 "advance: the diagram has sampled blocks, which can be stepped from the "
                 "start only (fdc_sim_reset), not from t = %.17g",
                 s->t_now);
-  fdc_experiment saved = m->exp;
-  /* One span from the time reached: no output times in between. */
-  m->exp.start = s->t_now;
-  m->exp.stop = t;
-  m->exp.dt_out = t - s->t_now;
+  /* The run's configuration for one span from the time reached (no output
+     times in between), put back after. */
+  fdc_run_config saved = m->run;
+  m->run.start = s->t_now;
+  m->run.stop = t;
+  m->run.dt_out = t - s->t_now;
   fdc_run_result res;
   fdc_simulate(m, s->x_now, NULL, NULL, &res);
-  m->exp = saved;
+  m->run = saved;
   return ended(s, &res);
 }
 
@@ -1098,7 +1110,7 @@ int fdc_sim_run(fdc_sim *s, fdc_row_fn row, void *ctx) {
 }
 
 long fdc_sim_max_rows(const fdc_sim *s) {
-  const fdc_experiment *x = &s->m->exp;
+  const fdc_run_config *x = &s->m->run;
   /* A row at the start, one per output interval (the last at the stop
      time), and one at a stop condition. */
   return (long)ceil((x->stop - x->start) / x->dt_out) + 2;

@@ -26,7 +26,8 @@
  * Ownership: the caller owns what it passes in (nothing is kept after a
  * call returns, except where noted); strings returned by the name
  * functions belong to the handle and stay valid until the next call that
- * changes the diagram (fdc_sim_set, fdc_sim_set_values) or fdc_sim_close.
+ * rebuilds the model (fdc_sim_set, fdc_sim_set_values, fdc_sim_set_experiment)
+ * or fdc_sim_close.
  * Results of fdc_sim_trim and fdc_sim_lin belong to the caller, freed with
  * one call each (fdc_operating_point_free, fdc_linear_model_free).
  *
@@ -116,7 +117,8 @@ void fdc_sim_close(fdc_sim *s);
 const char *fdc_sim_error(const fdc_sim *s);
 
 /* The model as built now (for fdc_rhs and the like): valid until the next
-   fdc_sim_set or fdc_sim_set_values, which rebuild it. */
+   fdc_sim_set, fdc_sim_set_values or fdc_sim_set_experiment, which rebuild
+   it. */
 fdc_model *fdc_sim_model(fdc_sim *s);
 
 /* ---- names ------------------------------------------------------------- */
@@ -171,7 +173,7 @@ int fdc_sim_set_values(fdc_sim *s, const char *name, const double *values, int r
 
 /*
  * The experiment, as fdcrun's options: key "start", "stop", "dt-out" [s],
- * "rtol", "atol", "step" (fixed step [s]), "max-step", or "method" (erk,
+ * "rtol", "atol", "step" (fixed step [s]), or "method" (erk,
  * implicit, an ARKODE table name); value as text. Checked as fdcrun checks
  * them (FDC_ERR_USAGE).
  */

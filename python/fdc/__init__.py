@@ -326,7 +326,7 @@ class Model:
                                              a.shape[0], a.shape[1]))
 
     def experiment(self, **settings):
-        """start=, stop=, dt_out=, rtol=, atol=, step=, max_step=, method=."""
+        """start=, stop=, dt_out=, rtol=, atol=, step=, method= (fdcrun's options)."""
         for key, value in settings.items():
             if value is None:
                 continue

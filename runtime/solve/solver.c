@@ -32,6 +32,7 @@ typedef struct run {
   int block_failed;  /* a block returned FDC_BLOCK_FAIL (m->failed) */
   int block_retried; /* the last right-hand side met FDC_BLOCK_RETRY */
   double block_t;    /* when */
+  double retry_t;    /* where the last retry restarted */
 } run;
 
 /* A block's status other than OK in the right-hand side: a retry asks
@@ -114,7 +115,7 @@ static int init_roots(run *r) {
   return rc == 0 ? 0 : -1;
 }
 
-static int create(run *r, double t0, const fdc_experiment *x) {
+static int create(run *r, double t0, const fdc_run_config *x) {
   fdc_model *m = r->m;
   if (SUNContext_Create(NULL, &r->ctx) != 0) return -1;
   r->y = N_VNew_Serial(m->nx, r->ctx);
@@ -173,6 +174,41 @@ static int advance(run *r, double tout, double *tret) {
 
 static int restart(run *r, double t) {
   return r->implicit ? ARKStepReset(r->mem, t, r->y) : ERKStepReset(r->mem, t, r->y);
+}
+
+/* Most retries in a row at one time before a block's retry fails the run. */
+enum { MAX_RETRIES = 20 };
+
+/*
+ * ERKStep (SUNDIALS 6.4) gives up on any nonzero return of the right-hand
+ * side, a positive one too; a block's retry is honoured here instead: the
+ * integration restarts at the last accepted step t (where ARKODE left y)
+ * with a quarter of the step it tried, at most MAX_RETRIES times in a row
+ * at one t. 1 when it restarted, 0 when no smaller step is to be had.
+ */
+static int retry_smaller(run *r, double t, double fixed_step, int *left) {
+  if (t > r->retry_t) *left = MAX_RETRIES; /* progress since the last retry */
+  r->retry_t = t;
+  if (fixed_step > 0 || (*left)-- <= 0) return 0;
+  double h = 0;
+  if (r->implicit)
+    ARKStepGetCurrentStep(r->mem, &h);
+  else
+    ERKStepGetCurrentStep(r->mem, &h);
+  if (!(h > 0) || restart(r, t) != 0) return 0;
+  int rc = r->implicit ? ARKStepSetInitStep(r->mem, 0.25 * h)
+                       : ERKStepSetInitStep(r->mem, 0.25 * h);
+  r->block_retried = 0;
+  return rc == 0;
+}
+
+/* After a retry's restart has gone well: later restarts (events) estimate
+   their first step again. */
+static void unforce_step(run *r) {
+  if (r->implicit)
+    ARKStepSetInitStep(r->mem, 0.0);
+  else
+    ERKStepSetInitStep(r->mem, 0.0);
 }
 
 static void counters(run *r, fdc_run_result *res) {
@@ -272,7 +308,7 @@ static int simulate_algebraic(fdc_model *m, const fdc_sink *sink,
                               volatile sig_atomic_t *interrupt, fdc_run_result *res) {
   /* No states: evaluate at each output time after the start (whose row
      the caller wrote); events still split time. */
-  const fdc_experiment *x = &m->exp;
+  const fdc_run_config *x = &m->run;
   for (long k = 1;; k++) {
     double t = x->start + (double)k * x->dt_out;
     if (t > x->stop || x->stop - t < 1e-12 * fabs(x->stop)) t = x->stop;
@@ -304,7 +340,7 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
                  volatile sig_atomic_t *interrupt, fdc_run_result *res) {
   memset(res, 0, sizeof *res);
   res->stop_fired = -1;
-  const fdc_experiment *x = &m->exp;
+  const fdc_run_config *x = &m->run;
   memcpy(m->work_x, x0 ? x0 : m->x0, (size_t)m->nx * sizeof(double));
   m->t_segment = x->start;
   if (sink && sink->begin && sink->begin(sink->ctx, m) != 0) {
@@ -326,6 +362,7 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
   memset(&r, 0, sizeof r);
   r.m = m;
   r.interrupt = interrupt;
+  r.retry_t = -INFINITY;
   /* The implicit method's Newton matrix is dense, nx^2 doubles: a diagram
      with 10^5 states would ask for 80 GB. */
   if (x->method == FDC_METHOD_IMPLICIT && m->nx > FDC_MAX_DENSE_STATES) {
@@ -345,6 +382,7 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
   }
   double t = x->start;
   long k_out = 1;
+  int retries_left = MAX_RETRIES;
   double next_event = fdc_model_next_event(m, t);
   /* Output times are start + k dt, computed by product so they do not drift. */
   for (;;) {
@@ -357,6 +395,15 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
     double tret = t;
     int flag = advance(&r, target, &tret);
     double *y = N_VGetArrayPointer(r.y);
+    if (flag < 0 && r.block_retried && !r.block_failed && !(interrupt && *interrupt) &&
+        retry_smaller(&r, tret, x->step, &retries_left)) {
+      t = tret;
+      continue;
+    }
+    if (flag >= 0 && retries_left < MAX_RETRIES) {
+      retries_left = MAX_RETRIES;
+      unforce_step(&r);
+    }
     if (flag < 0) {
       counters(&r, res);
       if (interrupt && *interrupt) {
@@ -488,7 +535,7 @@ static const struct {
 };
 #undef TABLE
 
-int fdc_method_parse(const char *text, fdc_experiment *x, char *err, size_t len) {
+int fdc_method_parse(const char *text, fdc_run_config *x, char *err, size_t len) {
   if (strcmp(text, "erk") == 0 || strcmp(text, "explicit") == 0) {
     x->method = FDC_METHOD_ERK;
     x->table[0] = '\0';
