@@ -1022,7 +1022,9 @@ int fdc_sim_advance(fdc_sim *s, double t) {
   fdc_run_config saved = m->run;
   m->run.start = s->t_now;
   m->run.stop = t;
-  m->run.dt_out = t - s->t_now;
+  /* Sampled blocks are hit as a run hits them, on the run's own output
+     times (the solver takes a hit due by an output time at that time). */
+  if (m->nsampled == 0) m->run.dt_out = t - s->t_now;
   fdc_run_result res;
   fdc_simulate(m, s->x_now, NULL, NULL, &res);
   m->run = saved;

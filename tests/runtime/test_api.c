@@ -273,6 +273,27 @@ static void test_advance_stop(void **state) {
   fdc_sim_close(s);
 }
 
+/* Sampled blocks: one advance from the start, then refused; a run whole.
+   sampled_staircase.xml integrates a hold of t, Ts = 0.25: at t = 1 by
+   hand 0.25 (0 + 0.25 + 0.5 + 0.75) = 0.375. */
+static void test_sampled(void **state) {
+  (void)state;
+  fdc_sim *s = open_ok("tests/runtime/diagrams/sampled_staircase.xml", NULL);
+  assert_int_equal(fdc_sim_advance(s, 1.0), FDC_OK);
+  assert_float_equal(get1(s, "int.y"), 0.375, 1e-12);
+  assert_int_equal(fdc_sim_advance(s, 2.0), FDC_ERR_USAGE);
+  assert_non_null(strstr(fdc_sim_error(s), "sampled"));
+  const char *cols[] = {"int.y"};
+  assert_int_equal(fdc_sim_select(s, cols, 1), FDC_OK);
+  double t[32], v[32];
+  long n;
+  assert_int_equal(fdc_sim_run_arrays(s, t, v, 32, &n), FDC_OK);
+  assert_int_equal(n, 17); /* 0, 0.125, ..., 2 */
+  assert_float_equal(t[8], 1.0, 1e-15);
+  assert_float_equal(v[8], 0.375, 1e-12);
+  fdc_sim_close(s);
+}
+
 /* The first API on the model under a handle, and on its own. */
 static void test_model_calls(void **state) {
   (void)state;
@@ -703,6 +724,7 @@ int main(void) {
       cmocka_unit_test(test_plan),
       cmocka_unit_test(test_advance_get_reset),
       cmocka_unit_test(test_advance_stop),
+      cmocka_unit_test(test_sampled),
       cmocka_unit_test(test_model_calls),
       cmocka_unit_test(test_run),
       cmocka_unit_test(test_set),
