@@ -9,9 +9,10 @@
  *   fdc_open_options opt = {.sets = sets, .nsets = 1};
  *   fdc_sim *s = fdc_sim_open("diagrams/beaver.xml", &opt, &status, err, sizeof err);
  *   if (!s) { fprintf(stderr, "%s\n", err); return status; }
- *   fdc_sim_set(s, "uaero.y.de", "-0.12");          // an input, a parameter, a data
- * entry fdc_sim_advance(s, 1.5);                       // integrate to t = 1.5 s double
- * V; fdc_sim_get(s, "beaver.x.V", &V, 1, NULL);     // any signal or element by name
+ *   fdc_sim_set(s, "uaero.y.de", "-0.12");       // input, parameter, data entry
+ *   fdc_sim_advance(s, 1.5);                    // integrate to t = 1.5 s
+ *   double V;
+ *   fdc_sim_get(s, "beaver.x.V", &V, 1, NULL);  // any signal or element by name
  *   fdc_sim_close(s);
  *
  * Trim and linearise (docs/trim-lin.md): fdc_sim_trim, fdc_sim_lin. The
@@ -175,7 +176,7 @@ int fdc_sim_set_values(fdc_sim *s, const char *name, const double *values, int r
  * The experiment, as fdcrun's options: key "start", "stop", "dt-out" [s],
  * "rtol", "atol", "step" (fixed step [s]), or "method" (erk,
  * implicit, an ARKODE table name); value as text. Checked as fdcrun checks
- * them (FDC_ERR_USAGE).
+ * them (FDC_ERR_USAGE); the model is rebuilt with them, as by fdc_sim_set.
  */
 int fdc_sim_set_experiment(fdc_sim *s, const char *key, const char *value);
 /* The experiment's start, stop and output interval. */
