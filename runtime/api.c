@@ -29,7 +29,6 @@
 #include "loader.h"
 #include "netlist_xml.h"
 #include "oppoint.h"
-#include "opvars.h"
 #include "solver.h"
 #include "suggest.h"
 #include "trim.h"
@@ -964,7 +963,7 @@ int fdc_sim_apply_oppoint(fdc_sim *s, const char *path) {
 
 int fdc_sim_write_oppoint(fdc_sim *s, const char *path) {
   const char *notes[] = {"made_by", "fdc_sim_write_oppoint", NULL};
-  if (fdc_trim_write(s->m, path, s->m->diagram_path, NULL, notes) != 0)
+  if (fdc_oppoint_write(s->m, path, s->m->diagram_path, NULL, notes) != 0)
     return fail(s, FDC_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
   return ok(s);
 }
