@@ -7,6 +7,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -112,15 +113,20 @@ static int read_limited(const char *path, char **buf, size_t *len, fdc_diag *dia
   return 0;
 }
 
+static xmlSchemaPtr the_schema;
+
+static void parse_schema(void) {
+  xmlSchemaParserCtxtPtr pc =
+      xmlSchemaNewMemParserCtxt(fdc_schema_text, (int)strlen(fdc_schema_text));
+  the_schema = xmlSchemaParse(pc);
+  xmlSchemaFreeParserCtxt(pc);
+}
+
+/* Parsed once, whichever thread asks first (batch workers load too). */
 static xmlSchemaPtr shared_schema(void) {
-  static xmlSchemaPtr schema;
-  if (!schema) {
-    xmlSchemaParserCtxtPtr pc =
-        xmlSchemaNewMemParserCtxt(fdc_schema_text, (int)strlen(fdc_schema_text));
-    schema = xmlSchemaParse(pc);
-    xmlSchemaFreeParserCtxt(pc);
-  }
-  return schema;
+  static pthread_once_t once = PTHREAD_ONCE_INIT;
+  pthread_once(&once, parse_schema);
+  return the_schema;
 }
 
 static int root_is(const xmlNode *root, const char *const *names) {
@@ -554,15 +560,27 @@ static int load_file(fdc_loader *l, const char *path, const xmlNode *from,
   return rc;
 }
 
+static char env_copy[4096];
+static const char *env_dirs[64];
+static int nenv_dirs;
+
+static void split_lib_path(void) {
+  const char *env = getenv("FDC_LIB_PATH");
+  if (!env || !*env || strlen(env) >= sizeof env_copy) return;
+  memcpy(env_copy, env, strlen(env) + 1);
+  char *save = NULL;
+  for (char *tok = strtok_r(env_copy, ":", &save); tok && nenv_dirs < 64;
+       tok = strtok_r(NULL, ":", &save))
+    env_dirs[nenv_dirs++] = tok;
+}
+
 int fdc_default_lib_dirs(const char **dirs, int max) {
   int n = 0;
-  const char *env = getenv("FDC_LIB_PATH");
-  static char env_copy[4096];
-  if (env && *env && strlen(env) < sizeof env_copy) {
-    memcpy(env_copy, env, strlen(env) + 1);
-    for (char *tok = strtok(env_copy, ":"); tok && n < max; tok = strtok(NULL, ":"))
-      dirs[n++] = tok;
-  }
+  /* FDC_LIB_PATH is split once, whichever thread asks first. */
+  static pthread_once_t once = PTHREAD_ONCE_INIT;
+  pthread_once(&once, split_lib_path);
+  for (int i = 0; i < nenv_dirs && n < max; i++)
+    dirs[n++] = env_dirs[i];
 #ifdef FDC_LIBDIR_INSTALLED
   if (n < max && file_exists(FDC_LIBDIR_INSTALLED)) dirs[n++] = FDC_LIBDIR_INSTALLED;
 #endif

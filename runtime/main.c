@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "analysis.h"
+#include "batch.h"
 #include "build.h"
 #include "cli.h"
 #include "csvout.h"
@@ -37,6 +38,8 @@ static const char usage[] =
     "       fdcrun check DIAGRAM.xml [-I DIR]  validate; print the evaluation order\n"
     "       fdcrun trim DIAGRAM.xml [options]  find a steady state (fdcrun trim --help)\n"
     "       fdcrun lin DIAGRAM.xml [options]   linear model and modes (fdcrun lin "
+    "--help)\n"
+    "       fdcrun batch PLAN.xml [options]    many cases on every core (fdcrun batch "
     "--help)\n"
     "       fdcrun blocks                      list the block types\n"
     "       fdcrun help TYPE                   describe a block type (or: help trim, "
@@ -187,6 +190,7 @@ int main(int argc, char **argv) {
   if (strcmp(cmd, "help") == 0) return cmd_help(argc, argv);
   if (strcmp(cmd, "trim") == 0) return fdc_cmd_trim(argc - 1, argv + 1);
   if (strcmp(cmd, "lin") == 0) return fdc_cmd_lin(argc - 1, argv + 1);
+  if (strcmp(cmd, "batch") == 0) return fdc_cmd_batch(argc - 1, argv + 1);
 
   fdc_cli cli;
   int check = strcmp(cmd, "check") == 0;

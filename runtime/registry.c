@@ -4,6 +4,7 @@
  */
 #include "fdc/registry.h"
 
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -36,20 +37,22 @@ const fdc_block_type *fdc_find_block_type(const char *name) {
 /* The table pairs each type with its help text, so the list of types alone
    is made once, on the first call, as large as the table. NULL (and a
    count of 0) only when that allocation fails. */
+static const fdc_block_type **type_list;
+
+static void make_type_list(void) {
+  const fdc_block_type **l = malloc(((size_t)fdc_registry_count + 1) * sizeof *l);
+  if (!l) return;
+  for (int i = 0; i < fdc_registry_count; i++)
+    l[i] = fdc_registry_table[i].type;
+  type_list = l;
+}
+
 const fdc_block_type *const *fdc_block_types(int *count) {
-  static const fdc_block_type **list;
-  if (!list) {
-    const fdc_block_type **l = malloc(((size_t)fdc_registry_count + 1) * sizeof *l);
-    if (!l) {
-      *count = 0;
-      return NULL;
-    }
-    for (int i = 0; i < fdc_registry_count; i++)
-      l[i] = fdc_registry_table[i].type;
-    list = l;
-  }
-  *count = fdc_registry_count;
-  return list;
+  /* Once, whichever thread asks first (the builder asks, in batch workers too). */
+  static pthread_once_t once = PTHREAD_ONCE_INIT;
+  pthread_once(&once, make_type_list);
+  *count = type_list ? fdc_registry_count : 0;
+  return type_list;
 }
 
 static const char *type_name_at(int i, const void *ctx) {

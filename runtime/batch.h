@@ -1,0 +1,20 @@
+/*
+ * batch.h: `fdcrun batch`, a study of many cases on every core, and
+ * `fdcrun batch merge`, which joins the parts of a study run in shards
+ * (docs/batch.md, docs/cluster.md).
+ *
+ * The results table is CSV: a first line naming the plan (a hash of its
+ * bytes), the seed and the number of cases (and the shard, in a part),
+ * the column names, then one row per case in case order: its index, the
+ * values of the plan's variables, its status and message, its metrics.
+ * Rows are written as the cases finish, through a reorder buffer of a
+ * few rows per thread, so memory does not grow with the number of cases;
+ * the file is written under a temporary name and renamed when complete.
+ */
+#ifndef FDC_BATCH_H
+#define FDC_BATCH_H
+
+/* argv[0] is "batch". Returns fdcrun's exit code. */
+int fdc_cmd_batch(int argc, char **argv);
+
+#endif

@@ -1,0 +1,332 @@
+/*
+ * test_batch.c: `fdcrun batch` and its plan: the draws' distributions
+ * against their closed forms, reproducibility across threads and shards
+ * (byte for byte), a case against the same flight run by `fdcrun --set`,
+ * a failing case among good ones, and bad plans refused with located
+ * errors and no results file.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include "harness.h"
+#include "rt_support.h"
+
+#include <math.h>
+
+#include "batch_plan.h"
+
+static char dir[512];
+
+static void write_plan(const char *name, const char *text) {
+  char path[1024];
+  snprintf(path, sizeof path, "%s/%s", dir, name);
+  rt_write_file(path, text);
+}
+
+static rt_run_result batch(const char *args) {
+  char cmd[4096];
+  snprintf(cmd, sizeof cmd, "batch %s", args);
+  return rt_fdcrun(dir, cmd);
+}
+
+static char *result(const char *name) {
+  char path[1024];
+  snprintf(path, sizeof path, "%s/%s", dir, name);
+  return rt_read_file(path);
+}
+
+/* Field k (0-based) of CSV line text, unquoted fields only. */
+static double field(const char *line, int k) {
+  for (int i = 0; i < k; i++) {
+    line = strchr(line, ',');
+    assert_non_null(line);
+    line++;
+  }
+  return strtod(line, NULL);
+}
+
+static fdc_batch_plan load_plan(const char *name, const char *text) {
+  write_plan(name, text);
+  char path[1024];
+  snprintf(path, sizeof path, "%s/%s", dir, name);
+  fdc_diag d;
+  fdc_diag_init(&d, stderr);
+  fdc_batch_plan p;
+  assert_int_equal(fdc_batch_plan_load(&p, path, &d), 0);
+  return p;
+}
+
+/* Sample means of the draws against the distributions' closed-form means;
+   20000 draws give a standard error below 1 % of the spread. */
+static void test_draws(void **state) {
+  (void)state;
+  fdc_batch_plan p = load_plan(
+      "draws.xml", "<batch diagram='x.xml' seed='7'><random draws='20000'>"
+                   "<uniform name='u' target='a' lo='2' hi='4'/>"
+                   "<normal name='n' target='b' mean='0' sd='1' lo='0'/>"
+                   "<normal name='t' target='c' mean='10' sd='2' lo='9' hi='11'/>"
+                   "<lognormal name='l' target='d' mu='0' sigma='0.5'/>"
+                   "<seed name='s' target='e'/></random></batch>");
+  assert_int_equal(p.ncases, 20000);
+  double sum[5] = {0}, v[5];
+  for (long long i = 0; i < p.ncases; i++) {
+    fdc_batch_case_values(&p, i, v);
+    assert_true(v[0] > 2 && v[0] < 4);
+    assert_true(v[1] >= 0);
+    assert_true(v[2] >= 9 && v[2] <= 11);
+    assert_true(v[3] > 0);
+    assert_true(v[4] >= 1 && v[4] <= 2147483647 && v[4] == floor(v[4]));
+    for (int k = 0; k < 5; k++)
+      sum[k] += v[k];
+  }
+  /* uniform: (2 + 4) / 2 = 3, sd 0.577 -> se 0.004 */
+  assert_true(fabs(sum[0] / 20000 - 3) < 0.02);
+  /* half-normal: phi(0) / (1 - Phi(0)) = 0.39894 / 0.5 = 0.79788, se 0.0043 */
+  assert_true(fabs(sum[1] / 20000 - 0.79788) < 0.02);
+  /* symmetric truncation about the mean: the mean stays 10 */
+  assert_true(fabs(sum[2] / 20000 - 10) < 0.02);
+  /* log-normal: exp(mu + sigma^2 / 2) = exp(0.125) = 1.13315, sd 0.604 -> se 0.0043 */
+  assert_true(fabs(sum[3] / 20000 - 1.13315) < 0.02);
+  /* A case's values depend on its index alone: draw case 12345 again. */
+  double again[5], first[5];
+  fdc_batch_case_values(&p, 12345, first);
+  fdc_batch_case_values(&p, 3, again);
+  fdc_batch_case_values(&p, 12345, again);
+  assert_memory_equal(first, again, sizeof first);
+  fdc_batch_plan_free(&p);
+}
+
+/* The grid: the last variable fastest, times the draws. */
+static void test_grid_order(void **state) {
+  (void)state;
+  fdc_batch_plan p = load_plan(
+      "grid.xml", "<batch diagram='x.xml'><grid>"
+                  "<values name='a' target='a' list='1 2'/>"
+                  "<range name='b' target='b' from='0' to='1' count='3'/>"
+                  "</grid><random draws='2'><seed target='s'/></random></batch>");
+  assert_int_equal(p.ncases, 12);
+  double v[3];
+  fdc_batch_case_values(&p, 0, v);
+  assert_true(v[0] == 1 && v[1] == 0);
+  fdc_batch_case_values(&p, 3, v); /* point 1: a = 1, b = 0.5 */
+  assert_true(v[0] == 1 && v[1] == 0.5);
+  fdc_batch_case_values(&p, 11, v); /* point 5: a = 2, b = 1 */
+  assert_true(v[0] == 2 && v[1] == 1);
+  fdc_batch_plan_free(&p);
+}
+
+/* The grid of level trims: at 35 m/s and 2000 ft it finds FDC 1.4's
+   published trim (beaver-model.md: de = -0.108711003, pz = 21.3996401,
+   alpha = 0.218893146). */
+static void test_level_trims(void **state) {
+  (void)state;
+  char args[1500];
+  snprintf(args, sizeof args,
+           "diagrams/studies/level_trims.xml --threads 2 -o '%s/lt.csv'", dir);
+  rt_run_result r = batch(args);
+  assert_int_equal(r.status, 0);
+  char *t = result("lt.csv");
+  assert_non_null(t);
+  char line[2000];
+  int found = 0;
+  for (int k = 2; rt_line(t, k, line, sizeof line) == 0; k++) {
+    if (field(line, 1) == 35 && field(line, 2) == 609.6) {
+      found = 1;
+      assert_true(strstr(line, ",ok,") != NULL);
+      assert_true(fabs(field(line, 5) - 0.218893146) < 1e-7);
+      assert_true(fabs(field(line, 6) - -0.108711003) < 1e-7);
+      assert_true(fabs(field(line, 7) - 21.3996401) < 1e-5);
+    }
+  }
+  assert_true(found);
+  assert_int_equal(rt_count_lines(t), 2 + 20);
+  free(t);
+  rt_run_free(&r);
+}
+
+static const char small_plan[] =
+    "<batch diagram='%s/diagrams/examples/elevator_step.xml' seed='99' stop='2'>"
+    "<grid><values name='de' target='de_step.final[1]' list='-0.01 -0.03'/></grid>"
+    "<random draws='5'>"
+    "<normal name='mass' target='aircraft.GM1[10]' mean='2288' sd='80' lo='2000' "
+    "hi='2500'/>"
+    "<uniform name='V0' target='beaver.x.V' lo='33' hi='37'/></random>"
+    "<metric name='H' of='final' signal='beaver.x.H'/>"
+    "<metric name='qmax' of='max' signal='beaver.x.q'/>"
+    "<metric name='qrms' of='rms' signal='beaver.x.q'/></batch>";
+
+/* One table whatever the threads or shards. */
+static void test_threads_and_shards(void **state) {
+  (void)state;
+  char plan[2000], args[4000];
+  snprintf(plan, sizeof plan, small_plan, FDC_SOURCE_DIR);
+  write_plan("small.xml", plan);
+  const char *runs[] = {"--threads 1 -o '%s/t1.csv'", "--threads 2 -o '%s/t2.csv'",
+                        "--threads 2 --shard 1/3 -o '%s/p1.csv'",
+                        "--threads 1 --shard 2/3 -o '%s/p2.csv'",
+                        "--threads 2 --shard 3/3 -o '%s/p3.csv'"};
+  for (int i = 0; i < 5; i++) {
+    char opts[1500];
+    snprintf(opts, sizeof opts, runs[i], dir);
+    snprintf(args, sizeof args, "'%s/small.xml' %s", dir, opts);
+    rt_run_result r = batch(args);
+    assert_int_equal(r.status, 0);
+    rt_run_free(&r);
+  }
+  snprintf(args, sizeof args, "merge -o '%s/m.csv' '%s/p2.csv' '%s/p3.csv' '%s/p1.csv'",
+           dir, dir, dir, dir);
+  rt_run_result r = batch(args);
+  assert_int_equal(r.status, 0);
+  rt_run_free(&r);
+  char *t1 = result("t1.csv"), *t2 = result("t2.csv"), *m = result("m.csv");
+  assert_non_null(t1);
+  assert_int_equal(rt_count_lines(t1), 2 + 10);
+  assert_string_equal(t1, t2);
+  assert_string_equal(t1, m);
+  free(t1);
+  free(t2);
+  free(m);
+}
+
+/* A case of the table is the flight `fdcrun --set` makes with the same
+   values: the final height agrees to every printed digit. */
+static void test_case_is_the_single_run(void **state) {
+  (void)state;
+  char args[3000], line[2000];
+  char *t = result("t1.csv");
+  assert_non_null(t);
+  assert_int_equal(rt_line(t, 2 + 7, line, sizeof line), 0); /* case 7: de -0.03 */
+  char mass[64], v0[64];
+  double de = field(line, 1);
+  assert_true(de == -0.03);
+  const char *c = strchr(strchr(line, ',') + 1, ',') + 1;
+  snprintf(mass, sizeof mass, "%.*s", (int)strcspn(c, ","), c);
+  c = strchr(c, ',') + 1;
+  snprintf(v0, sizeof v0, "%.*s", (int)strcspn(c, ","), c);
+  /* mass through the data entry, V0 as the first element of x0 */
+  snprintf(
+      args, sizeof args,
+      "diagrams/examples/elevator_step.xml --stop 2 --log beaver.x.H "
+      "--set 'de_step.final=-0.03 0 0 0' "
+      "--set 'beaver.GM1=1.5875 14.63 23.23 5368.39 6928.93 11158.75 0 117.64 0 %s' "
+      "--set 'beaver.x0=%s 0.218893146 -0.0225956102 0 0 0 0 0.218893146 0 0 0 609.6'",
+      mass, v0);
+  rt_run_result r = rt_fdcrun(dir, args);
+  assert_int_equal(r.status, 0);
+  char last[200];
+  assert_int_equal(rt_line(r.out, rt_count_lines(r.out) - 1, last, sizeof last), 0);
+  const char *H = strchr(last, ',') + 1;
+  char want[100];
+  snprintf(want, sizeof want, ",%.*s,", (int)strcspn(H, "\n"), H);
+  assert_non_null(strstr(line, want));
+  free(t);
+  rt_run_free(&r);
+}
+
+/* A case without a trim is a row with its status; the others go on. */
+static void test_failing_case(void **state) {
+  (void)state;
+  char plan[2000], args[2000];
+  snprintf(plan, sizeof plan,
+           "<batch diagram='%s/diagrams/beaver.xml'><grid>"
+           "<values target='trim.V' list='35 8 40'/></grid>"
+           "<trim free='de,da,dr,pz' fly='false'/>"
+           "<metric name='de' of='trim' var='de'/></batch>",
+           FDC_SOURCE_DIR);
+  write_plan("fail.xml", plan);
+  snprintf(args, sizeof args, "'%s/fail.xml' -o '%s/f.csv'", dir, dir);
+  rt_run_result r = batch(args);
+  assert_int_equal(r.status, 4);
+  assert_non_null(strstr(r.err, "1 of 3 cases failed"));
+  char *t = result("f.csv");
+  char line[2000];
+  assert_int_equal(rt_line(t, 3, line, sizeof line), 0);
+  assert_true(strncmp(line, "1,8,no-trim,\"", 13) == 0);
+  assert_int_equal(rt_line(t, 4, line, sizeof line), 0);
+  assert_true(strncmp(line, "2,40,ok,,", 9) == 0);
+  free(t);
+  rt_run_free(&r);
+}
+
+static void refused(const char *plan_body, const char *extra, int status,
+                    const char *message) {
+  char plan[3000], args[2000], out[1100];
+  snprintf(plan, sizeof plan, "<batch diagram='%s/diagrams/beaver.xml'>\n%s\n</batch>\n",
+           FDC_SOURCE_DIR, plan_body);
+  write_plan("bad.xml", plan);
+  snprintf(out, sizeof out, "%s/bad.csv", dir);
+  snprintf(args, sizeof args, "'%s/bad.xml' %s -o '%s'", dir, extra, out);
+  rt_run_result r = batch(args);
+  assert_int_equal(r.status, status);
+  if (!strstr(r.err, message)) fail_msg("expected '%s' in: %s", message, r.err);
+  assert_false(rt_exists(out));
+  rt_run_free(&r);
+}
+
+static void test_bad_plans(void **state) {
+  (void)state;
+  refused(
+      "<grid><values target='beaver.nosuch' list='1'/></grid>", "", 3,
+      "bad.xml:2: error: 'beaver.nosuch' is no block parameter, data entry, input, state "
+      "or trim setting");
+  refused("<random draws='3'><uniform target='beaver.x.V' lo='5' hi='5'/></random>", "",
+          3, "bad.xml:2: error: 'beaver.x.V': lo 5 must be below hi 5");
+  refused(
+      "<random draws='3'><normal target='beaver.x.V' mean='0' sd='1' lo='50' hi='60'/>"
+      "</random>",
+      "", 3, "bad.xml:2: error: 'beaver.x.V': the bounds hold no probability");
+  refused("<random draws='3'><lognormal target='beaver.x.V' mu='0' sigma='1' hi='-1'/>"
+          "</random>",
+          "", 3, "bad.xml:2: error: 'beaver.x.V': a log-normal value is positive");
+  refused("<grid><values target='aircraft.GM1[11]' list='1'/></grid>", "", 3,
+          "bad.xml:2: error: 'aircraft.GM1[11]': the value is 1x10; there is no such "
+          "element");
+  refused("<metric of='max' signal='beaver.x.nosuch'/>", "", 3, "bad.xml:2: error:");
+  refused("<grid><values target='beaver.x.V' list='35'/></grid>", "--shard 3/2", 2,
+          "--shard '3/2': write K/N with 1 <= K <= N");
+  refused("<grid><values target='beaver.x.V' list='35'/></grid>", "--shard 0/2", 2,
+          "--shard '0/2'");
+}
+
+/* Parts of different studies (here: seeds) are not merged. */
+static void test_merge_refuses_mixed_parts(void **state) {
+  (void)state;
+  char plan[2000], args[3000];
+  for (int seed = 1; seed <= 2; seed++) {
+    snprintf(plan, sizeof plan,
+             "<batch diagram='%s/diagrams/beaver.xml' seed='%d' stop='0.5'>"
+             "<random draws='4'><uniform target='beaver.x.V' lo='34' hi='36'/></random>"
+             "<metric of='final' signal='beaver.x.V'/></batch>",
+             FDC_SOURCE_DIR, seed);
+    write_plan("mix.xml", plan);
+    snprintf(args, sizeof args, "'%s/mix.xml' --shard %d/2 -o '%s/mix%d.csv'", dir, seed,
+             dir, seed);
+    rt_run_result r = batch(args);
+    assert_int_equal(r.status, 0);
+    rt_run_free(&r);
+  }
+  snprintf(args, sizeof args, "merge -o '%s/mixed.csv' '%s/mix1.csv' '%s/mix2.csv'", dir,
+           dir, dir);
+  rt_run_result r = batch(args);
+  assert_int_equal(r.status, 2);
+  assert_non_null(strstr(r.err, "mix2.csv:1: error: a part of another study"));
+  char out[1100];
+  snprintf(out, sizeof out, "%s/mixed.csv", dir);
+  assert_false(rt_exists(out));
+  rt_run_free(&r);
+}
+
+int main(void) {
+  rt_tmpdir("batch", dir, sizeof dir);
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_draws),
+      cmocka_unit_test(test_grid_order),
+      cmocka_unit_test(test_level_trims),
+      cmocka_unit_test(test_threads_and_shards),
+      cmocka_unit_test(test_case_is_the_single_run),
+      cmocka_unit_test(test_failing_case),
+      cmocka_unit_test(test_bad_plans),
+      cmocka_unit_test(test_merge_refuses_mixed_parts),
+  };
+  int failed = cmocka_run_group_tests(tests, NULL, NULL);
+  if (!failed) rt_rm_rf(dir);
+  return failed;
+}
