@@ -41,3 +41,10 @@ if(FDC_CLANG_FORMAT)
     COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${FDC_CLANG_FORMAT}
             -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/tools/check_format.cmake)
 endif()
+
+# A one-node Slurm cluster started by the test itself (as root; otherwise
+# skipped): a batch study as a job array and a dependent merge job.
+add_test(NAME cluster/slurm
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cluster/test_slurm.sh $<TARGET_FILE:fdcrun>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster/slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
