@@ -11,3 +11,11 @@ add_executable(bench_build bench_build.c)
 target_include_directories(bench_build PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(bench_build PRIVATE fdc)
 target_compile_options(bench_build PRIVATE ${FDC_WARNINGS})
+
+add_executable(bench_batch bench_batch.c)
+target_include_directories(bench_batch PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
+target_link_libraries(bench_batch PRIVATE fdc)
+target_compile_options(bench_batch PRIVATE ${FDC_WARNINGS})
+target_compile_definitions(bench_batch PRIVATE FDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FDCRUN="$<TARGET_FILE:fdcrun>")
+add_dependencies(bench_batch fdcrun)
