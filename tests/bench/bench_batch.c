@@ -17,6 +17,9 @@
 
 #include "analysis.h"
 #include "batch.h"
+#include "build.h"
+#include "oppoint.h"
+#include "solver.h"
 
 static double seconds(void) {
   struct timespec ts;
@@ -33,6 +36,39 @@ static double cpu_seconds(void) {
 /* CPU time of the last run_batch: on a shared machine wall time tells
    more about the neighbours than about fdc. */
 static double last_cpu;
+
+static int no_begin(void *ctx, const fdc_model *m) {
+  (void)ctx, (void)m;
+  return 0;
+}
+
+static int no_row(void *ctx, const fdc_model *m, double t) {
+  (void)ctx, (void)m, (void)t;
+  return 0;
+}
+
+/* CPU ms of one such flight by fdc_simulate alone on one model (output
+   evaluated at the same 601 rows, nothing kept): what a case costs
+   before the batch adds anything. */
+static double plain_flight_ms(const char *op, int n) {
+  fdc_diag d;
+  fdc_diag_init(&d, stderr);
+  fdc_model *m = fdc_model_load(FDC_SOURCE_DIR "/diagrams/beaver.xml", NULL, 0, NULL, &d);
+  if (!m || fdc_oppoint_apply(m, op, &d) != 0) exit(1);
+  double *slot;
+  char err[300];
+  if (fdc_input_slot(m, "uaero.y.de", &slot, err, sizeof err) != 0) exit(1);
+  fdc_sink sink = {no_begin, no_row, NULL};
+  fdc_run_result res;
+  double c0 = cpu_seconds();
+  for (int i = 0; i < n; i++) {
+    *slot = -0.115 + 0.015 * (i + 0.5) / n;
+    fdc_simulate(m, NULL, &sink, NULL, &res);
+  }
+  double ms = 1e3 * (cpu_seconds() - c0) / n;
+  fdc_model_free(m);
+  return ms;
+}
 
 static char dir[] = "/tmp/fdc-bench-batch-XXXXXX";
 
@@ -120,7 +156,9 @@ int main(int argc, char **argv) {
     if (system(cmd) != 0) return 1;
   double tp = (seconds() - p0) / nproc;
 
+  double plain = plain_flight_ms(op, 200);
   FILE *o = stdout;
+  fprintf(o, "the same 60 s flight by fdc_simulate alone: %.2f ms CPU\n", plain);
   fprintf(o,
           "60 s Beaver flights from a stored operating point, summary metrics only:\n");
   fprintf(o, "  1 thread : %ld cases in %.2f s = %.0f cases/s (%.2f ms CPU a case)\n",
