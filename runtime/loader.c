@@ -4,6 +4,8 @@
 #define _DEFAULT_SOURCE
 #include "loader.h"
 
+#include "install_dir.h"
+
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
@@ -319,12 +321,16 @@ static char *resolve(fdc_loader *l, const xmlNode *el) {
     }
     if (oom)
       fdc_error_at(l->diag, fdc_node_file(el), fdc_node_line(el), "out of memory");
-    else if (!path)
+    else if (!path) {
       fdc_error_at(
           l->diag, fdc_node_file(el), fdc_node_line(el),
           "%s lib='%s': not found on the library path (%d director%s; add one with "
           "-I DIR)",
           what, lib, l->nlib_dirs, l->nlib_dirs == 1 ? "y" : "ies");
+      for (int i = 0; i < l->nlib_dirs; i++)
+        fdc_note_at(l->diag, fdc_node_file(el), fdc_node_line(el), "searched %s",
+                    l->lib_dirs[i]);
+    }
   }
   if (path) {
     char real[PATH_MAX];
@@ -563,8 +569,10 @@ static int load_file(fdc_loader *l, const char *path, const xmlNode *from,
 static char env_copy[4096];
 static const char *env_dirs[64];
 static int nenv_dirs;
+static const char *installed_dir;
 
 static void split_lib_path(void) {
+  installed_dir = fdc_installed_lib_dir();
   const char *env = getenv("FDC_LIB_PATH");
   if (!env || !*env || strlen(env) >= sizeof env_copy) return;
   memcpy(env_copy, env, strlen(env) + 1);
@@ -576,16 +584,24 @@ static void split_lib_path(void) {
 
 int fdc_default_lib_dirs(const char **dirs, int max) {
   int n = 0;
-  /* FDC_LIB_PATH is split once, whichever thread asks first. */
+  /* FDC_LIB_PATH is split and the installed library found once,
+     whichever thread asks first. */
   static pthread_once_t once = PTHREAD_ONCE_INIT;
   pthread_once(&once, split_lib_path);
   for (int i = 0; i < nenv_dirs && n < max; i++)
     dirs[n++] = env_dirs[i];
+  const char *installed = installed_dir;
+  if (n < max && installed) dirs[n++] = installed;
 #ifdef FDC_LIBDIR_INSTALLED
-  if (n < max && file_exists(FDC_LIBDIR_INSTALLED)) dirs[n++] = FDC_LIBDIR_INSTALLED;
+  if (n < max && file_exists(FDC_LIBDIR_INSTALLED) &&
+      (!installed || strcmp(installed, FDC_LIBDIR_INSTALLED) != 0))
+    dirs[n++] = FDC_LIBDIR_INSTALLED;
 #endif
 #ifdef FDC_LIBDIR_SOURCE
-  if (n < max && file_exists(FDC_LIBDIR_SOURCE)) dirs[n++] = FDC_LIBDIR_SOURCE;
+  /* The source tree's library serves the build tree only: an installed
+     fdc uses its own copy, even where the source tree is still there. */
+  if (n < max && !installed && file_exists(FDC_LIBDIR_SOURCE))
+    dirs[n++] = FDC_LIBDIR_SOURCE;
 #endif
   return n;
 }

@@ -42,6 +42,11 @@ if(FDC_CLANG_FORMAT)
             -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/tools/check_format.cmake)
 endif()
 
+# Installing: a temporary prefix, used by pkg-config, find_package and the
+# installed fdcrun, then moved (tests/install/run.sh).
+add_test(NAME install/prefix
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+
 # A one-node Slurm cluster started by the test itself (as root; otherwise
 # skipped): a batch study as a job array and a dependent merge job.
 add_test(NAME cluster/slurm
