@@ -34,8 +34,10 @@ if(FDC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The block registry: every blocks/<Name>.c, its leading comment as help.
-file(GLOB FDC_BLOCK_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/blocks/*.c)
+# The block registry: every blocks/core/<Name>.c (generic blocks) and
+# blocks/fdc/<Name>.c (FDC's aircraft blocks), its leading comment as help.
+file(GLOB FDC_BLOCK_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/blocks/core/*.c
+     ${PROJECT_SOURCE_DIR}/blocks/fdc/*.c)
 set(FDC_REGISTRY_C ${PROJECT_BINARY_DIR}/generated/registry_generated.c)
 string(REPLACE ";" "|" FDC_BLOCK_SOURCE_LIST "${FDC_BLOCK_SOURCES}")
 add_custom_command(
@@ -98,7 +100,8 @@ foreach(lib IN ITEMS fdc fdc_shared)
   endif()
   target_include_directories(${lib}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-    PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${PROJECT_SOURCE_DIR}/blocks)
+    PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${PROJECT_SOURCE_DIR}/blocks/core
+            ${PROJECT_SOURCE_DIR}/blocks/fdc)
   target_compile_options(${lib} PRIVATE ${FDC_WARNINGS})
   target_compile_definitions(${lib} PRIVATE ${FDC_LIBRARY_DEFINITIONS})
 endforeach()
@@ -139,6 +142,23 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/fdcConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/fdcConfig.cmake ${PROJECT_BINARY_DIR}/fdcConfigVersion.cmake
   DESTINATION ${FDC_CMAKE_DIR})
+
+# Python: the package fdc (python/fdc) over libfdc.so, in a
+# site-packages-style directory under the prefix; PYTHONPATH=<prefix>/
+# FDC_PYTHON_DIR makes it importable. _install.py tells it where the
+# library is, relative to itself, so the prefix can move.
+set(FDC_PYTHON_DIR "lib/python3/dist-packages" CACHE STRING
+    "Where the Python package fdc is installed, relative to the prefix")
+file(RELATIVE_PATH FDC_PY_TO_LIBDIR ${CMAKE_INSTALL_PREFIX}/${FDC_PYTHON_DIR}/fdc
+     ${CMAKE_INSTALL_FULL_LIBDIR})
+file(WRITE ${PROJECT_BINARY_DIR}/python/_install.py
+     "# Written by cmake: the library directory, relative to this package.\n"
+     "LIBDIR_FROM_PACKAGE = \"${FDC_PY_TO_LIBDIR}\"\n")
+install(FILES python/fdc/__init__.py python/fdc/_capi.py
+              ${PROJECT_BINARY_DIR}/python/_install.py
+        DESTINATION ${FDC_PYTHON_DIR}/fdc)
+install(FILES python/examples/beaver_elevator_step.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/fdc/examples)
 
 if(FDC_TESTS)
   enable_testing()

@@ -392,6 +392,23 @@ static void restore_base(fdc_batch_runner *r) {
              (size_t)m->blocks[b].values[0].count * sizeof(double));
 }
 
+/* A model from this runner's parsed documents, with overrides; NULL after
+   reporting. */
+static fdc_model *build_model(fdc_batch_runner *r, fdc_override *overrides, int n,
+                              fdc_diag *diag) {
+  fdc_netlist nl;
+  memset(&nl, 0, sizeof nl);
+  fdc_build_options opt;
+  memset(&opt, 0, sizeof opt);
+  opt.overrides = overrides;
+  opt.noverrides = n;
+  fdc_model *m = NULL;
+  if (fdc_netlist_from_xml(&nl, &r->loader, overrides, n, diag) == 0)
+    m = fdc_build(&nl, &opt, diag);
+  fdc_netlist_free(&nl);
+  return m;
+}
+
 fdc_batch_runner *fdc_batch_runner_new(const fdc_batch_plan *plan,
                                        const char *const *lib_dirs, int nlib_dirs,
                                        fdc_diag *diag) {
@@ -403,7 +420,7 @@ fdc_batch_runner *fdc_batch_runner_new(const fdc_batch_plan *plan,
   r->plan = plan;
   int rc = fdc_loader_load(&r->loader, plan->diagram, lib_dirs, nlib_dirs, diag);
   if (rc == 0) {
-    r->base = fdc_build(&r->loader, NULL, diag);
+    r->base = build_model(r, NULL, 0, diag);
     rc = r->base ? 0 : -1;
   }
   if (rc == 0) rc = read_op(r, diag);
@@ -468,10 +485,9 @@ static fdc_model *rebuild(fdc_batch_runner *r, const double *values,
       r->overrides[nover++].used = 0;
     }
   }
-  fdc_build_options opt = {r->overrides, nover, NULL, 0};
   fdc_diag diag;
   fdc_diag_init(&diag, NULL);
-  fdc_model *m = fdc_build(&r->loader, &opt, &diag);
+  fdc_model *m = build_model(r, r->overrides, nover, &diag);
   for (int s = 0; s < r->nslots; s++)
     if (r->slots[s].node)
       xmlNodeSetContent(r->slots[s].node, (const xmlChar *)r->slots[s].original);
