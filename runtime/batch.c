@@ -307,9 +307,11 @@ static long long run_study(study *s, int nthreads, long long first, FILE *out) {
   return failed;
 }
 
-static int cmd_run(const options *o) {
+/* Runs the study; messages go to err. catch_signals: Ctrl-C and SIGTERM
+   end it cleanly (the command; a library caller keeps its own handlers). */
+static int run_plan(const options *o, FILE *err, int catch_signals) {
   fdc_diag diag;
-  fdc_diag_init(&diag, stderr);
+  fdc_diag_init(&diag, err);
   fdc_batch_plan plan;
   if (fdc_batch_plan_load(&plan, o->plan, &diag) != 0) {
     fdc_batch_plan_free(&plan);
@@ -344,26 +346,28 @@ static int cmd_run(const options *o) {
   fdc_batch_file out;
   if (rc == FDC_OK && fdc_batch_file_open(&out, o->output) != 0) rc = FDC_ERR_IO;
   if (rc == FDC_OK) {
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    if (catch_signals) {
+      struct sigaction sa;
+      memset(&sa, 0, sizeof sa);
+      sa.sa_handler = on_signal;
+      sigaction(SIGINT, &sa, NULL);
+      sigaction(SIGTERM, &sa, NULL);
+    }
     write_header(out.f, &plan, o);
     long long failed = run_study(&s, nthreads, first, out.f);
     if (failed < 0) {
-      fprintf(stderr, "fdcrun: batch: out of memory; no results file written\n");
+      fprintf(err, "fdcrun: batch: out of memory; no results file written\n");
       fdc_batch_file_abandon(&out);
       rc = FDC_ERR_MEMORY;
     } else if (interrupted) {
-      fprintf(stderr, "fdcrun: batch: interrupted; no results file written\n");
+      fprintf(err, "fdcrun: batch: interrupted; no results file written\n");
       fdc_batch_file_abandon(&out);
       rc = FDC_ERR_INTERRUPT;
     } else if (fdc_batch_file_commit(&out) != 0) {
       rc = FDC_ERR_IO;
     } else {
       if (failed > 0)
-        fprintf(stderr, "fdcrun: batch: %lld of %lld case%s failed (see their rows)\n",
+        fprintf(err, "fdcrun: batch: %lld of %lld case%s failed (see their rows)\n",
                 failed, end - first, end - first == 1 ? "" : "s");
       rc = failed > 0 ? FDC_ERR_SOLVER : FDC_OK;
     }
@@ -385,7 +389,36 @@ int fdc_cmd_batch(int argc, char **argv) {
     free(o.lib_dirs);
     return rc > 0 ? FDC_OK : FDC_ERR_USAGE;
   }
-  rc = cmd_run(&o);
+  rc = run_plan(&o, stderr, 1);
   free(o.lib_dirs);
+  return rc;
+}
+
+int fdc_batch_run(const char *plan, const char *output, int threads, int shard,
+                  int nshards, char *message, size_t len) {
+  options o;
+  memset(&o, 0, sizeof o);
+  o.plan = plan;
+  o.output = output;
+  o.threads = threads;
+  if (message && len) message[0] = '\0';
+  if (!plan || !output || threads < 0 || nshards < 0 ||
+      (nshards > 0 && (shard < 1 || shard > nshards))) {
+    if (message)
+      snprintf(message, len, "fdc_batch_run: a plan, an output and 1 <= K <= N");
+    return FDC_ERR_USAGE;
+  }
+  o.shard = shard;
+  o.nshards = nshards;
+  char *text = NULL;
+  size_t size = 0;
+  FILE *err = open_memstream(&text, &size);
+  if (!err) return FDC_ERR_MEMORY;
+  int rc = run_plan(&o, err, 0);
+  fclose(err);
+  /* The first line is the first error (or the count of failed cases). */
+  if (message && len && text)
+    snprintf(message, len, "%.*s", (int)strcspn(text, "\n"), text);
+  free(text);
   return rc;
 }

@@ -14,7 +14,19 @@
 #ifndef FDC_BATCH_H
 #define FDC_BATCH_H
 
+#include <stddef.h>
+
 /* argv[0] is "batch". Returns fdcrun's exit code. */
 int fdc_cmd_batch(int argc, char **argv);
+
+/*
+ * The same for a program (the Python package's fdc.batch): runs plan into
+ * output with threads workers (0: the cores) and, when nshards > 0, only
+ * shard K of N. Installs no signal handler. Returns the exit code fdcrun
+ * would (0, or 4 when some case failed: the table is written either way);
+ * message gets the first line of what fdcrun would print.
+ */
+int fdc_batch_run(const char *plan, const char *output, int threads, int shard,
+                  int nshards, char *message, size_t len);
 
 #endif

@@ -566,7 +566,9 @@ int fdc_batch_runner_run(fdc_batch_runner *r, long long index, const double *val
   if (p->trim.enabled) {
     fdc_trim_result tr;
     int st = fdc_trim(m, &spec, &tr);
-    fdc_batch_summary_trim(&r->summary, &tr, out->metrics);
+    /* A failed trim's closest point is in its message, not among the
+       metrics, where it would pass for a steady state. */
+    if (st == FDC_OK) fdc_batch_summary_trim(&r->summary, &tr, out->metrics);
     if (st != FDC_OK) snprintf(out->message, sizeof out->message, "%s", tr.message);
     fdc_trim_result_free(&tr);
     if (st != FDC_OK) return fail_case(out, st, out->message);

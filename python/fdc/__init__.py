@@ -460,3 +460,9 @@ class Model:
         out = ctypes.POINTER(_capi.LinearModelC)()
         self._check(_capi.lin(self._s, ctypes.byref(r), ctypes.byref(out)))
         return Linear(out)
+
+
+# Batch studies (python/fdc/batch.py, docs/batch.md).
+from .batch import BatchResult, batch, read_table  # noqa: E402
+
+__all__ += ["batch", "BatchResult", "read_table"]

@@ -240,6 +240,8 @@ static void test_failing_case(void **state) {
   char line[2000];
   assert_int_equal(rt_line(t, 3, line, sizeof line), 0);
   assert_true(strncmp(line, "1,8,no-trim,\"", 13) == 0);
+  /* no metric for the case without a trim: the line ends in "," */
+  assert_int_equal(line[strlen(line) - 1], ',');
   assert_int_equal(rt_line(t, 4, line, sizeof line), 0);
   assert_true(strncmp(line, "2,40,ok,,", 9) == 0);
   free(t);

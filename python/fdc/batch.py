@@ -1,0 +1,107 @@
+"""Batch studies from Python: run a plan (docs/batch.md) on every core and
+get its results table as numpy arrays.
+
+    import fdc
+    r = fdc.batch("diagrams/studies/level_trims.xml", threads=2)
+    r["V"], r["de"], r.status              # a column each, one entry per case
+    r.failed                               # cases whose status is not "ok"
+    r.to_pandas()                          # the table as a DataFrame
+
+The study runs in libfdc (fdc_batch_run, the engine of `fdcrun batch`),
+on worker threads, into a table that is the file `fdcrun batch` writes
+(``output=`` keeps it). A failing case is a row, not an exception; an
+invalid plan raises FdcError with the located message.
+"""
+
+import csv
+import ctypes
+import os
+import tempfile
+
+import numpy as np
+
+from . import _capi
+
+_run = _capi._fn("fdc_batch_run", ctypes.c_int, ctypes.c_char_p, ctypes.c_char_p,
+                 ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_char_p,
+                 ctypes.c_size_t)
+
+_TEXT_COLUMNS = ("status", "message")
+
+
+class BatchResult:
+    """A study's results table: .columns (names in order), one numpy array
+    per column by name (``case`` whole numbers, ``status`` and ``message``
+    text, every other column float with NaN where the table has no value),
+    and .identity, the table's first line (plan hash, seed, cases)."""
+
+    def __init__(self, identity, names, rows):
+        self.identity = identity
+        self.columns = list(names)
+        self._data = {}
+        for k, name in enumerate(names):
+            cells = [row[k] for row in rows]
+            if name == "case":
+                self._data[name] = np.array([int(c) for c in cells], dtype=np.int64)
+            elif name in _TEXT_COLUMNS:
+                self._data[name] = np.array(cells, dtype=str)
+            else:
+                self._data[name] = np.array(
+                    [float(c) if c != "" else np.nan for c in cells], dtype=float)
+
+    def __getitem__(self, name):
+        return self._data[name]
+
+    def __contains__(self, name):
+        return name in self._data
+
+    def __len__(self):
+        return len(self._data["case"])
+
+    @property
+    def status(self):
+        return self._data["status"]
+
+    @property
+    def failed(self):
+        """A boolean array: True for each case that did not succeed."""
+        return self._data["status"] != "ok"
+
+    def to_pandas(self):
+        import pandas as pd
+        return pd.DataFrame({name: self._data[name] for name in self.columns})
+
+
+def read_table(path):
+    """Reads a results table written by `fdcrun batch` (or merge)."""
+    with open(path, newline="") as f:
+        identity = f.readline().rstrip("\n")
+        reader = csv.reader(f)
+        names = next(reader)
+        rows = [row for row in reader]
+    return BatchResult(identity, names, rows)
+
+
+def batch(plan, threads=None, shard=None, output=None):
+    """Runs the batch plan at path ``plan`` and returns its BatchResult.
+
+    threads: worker threads (default: the cores); shard: (K, N) runs only the
+    K-th of N parts, as ``--shard K/N``; output: also keep the table there
+    (otherwise it is written to a temporary file and removed).
+    """
+    from . import FdcError
+    k, n = (0, 0) if shard is None else (int(shard[0]), int(shard[1]))
+    keep = output is not None
+    if not keep:
+        fd, output = tempfile.mkstemp(prefix="fdc-batch-", suffix=".csv")
+        os.close(fd)
+    message = ctypes.create_string_buffer(2048)
+    try:
+        status = _run(str(plan).encode(), str(output).encode(), int(threads or 0), k, n,
+                      message, len(message))
+        if status not in (0, 4):
+            raise FdcError(status, message.value.decode(errors="replace"))
+        return read_table(output)
+    finally:
+        if not keep and os.path.exists(output):
+            os.remove(output)
