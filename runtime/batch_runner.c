@@ -321,25 +321,11 @@ static int trim_setup(fdc_batch_runner *r, fdc_diag *diag) {
   fdc_trim_spec *s = &r->spec;
   fdc_trim_spec_init(s);
   if (!pt->enabled) return 0;
-  static const struct {
-    const char *name;
-    fdc_trim_kind kind;
-  } kinds[] = {{"level", FDC_TRIM_LEVEL}, {"climb", FDC_TRIM_LEVEL},
-               {"turn", FDC_TRIM_TURN},   {"pullup", FDC_TRIM_PULLUP},
-               {"roll", FDC_TRIM_ROLL},   {"steady", FDC_TRIM_STEADY}};
-  if (pt->kind) {
-    int found = 0;
-    for (size_t i = 0; i < sizeof kinds / sizeof *kinds; i++)
-      if (strcmp(pt->kind, kinds[i].name) == 0) {
-        s->kind = kinds[i].kind;
-        found = 1;
-      }
-    if (!found) {
-      fdc_error_at(diag, r->plan->path, pt->line,
-                   "trim kind '%s': use level, climb, turn, pullup, roll or steady",
-                   pt->kind);
-      return -1;
-    }
+  if (pt->kind && fdc_trim_kind_parse(pt->kind, &s->kind) != 0) {
+    fdc_error_at(diag, r->plan->path, pt->line,
+                 "trim kind '%s': use level, climb, turn, pullup, roll or steady",
+                 pt->kind);
+    return -1;
   }
   s->states_prefix = pt->states;
   s->V = pt->V, s->has_V = pt->has_V;

@@ -979,3 +979,19 @@ int fdc_trim_write(fdc_model *m, const char *path, const char *diagram,
   if (fclose(f) != 0 || bad) return -1;
   return 0;
 }
+
+int fdc_trim_kind_parse(const char *name, fdc_trim_kind *kind) {
+  static const struct {
+    const char *name;
+    fdc_trim_kind kind;
+  } kinds[] = {{"level", FDC_TRIM_LEVEL},       {"climb", FDC_TRIM_LEVEL},
+               {"wings-level", FDC_TRIM_LEVEL}, {"turn", FDC_TRIM_TURN},
+               {"pullup", FDC_TRIM_PULLUP},     {"pull-up", FDC_TRIM_PULLUP},
+               {"roll", FDC_TRIM_ROLL},         {"steady", FDC_TRIM_STEADY}};
+  for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
+    if (strcmp(name, kinds[i].name) == 0) {
+      *kind = kinds[i].kind;
+      return 0;
+    }
+  return -1;
+}

@@ -73,6 +73,11 @@ typedef struct fdc_trim_spec {
   int max_iter;
 } fdc_trim_spec;
 
+/* The kind a name stands for: level, climb (level with a flight-path
+   angle), wings-level, turn, pullup, pull-up, roll, steady. 0, or -1 for
+   another name. */
+int fdc_trim_kind_parse(const char *name, fdc_trim_kind *kind);
+
 /* kind default, g0 = 9.80665, tol = 1e-12, max_iter = 200. */
 void fdc_trim_spec_init(fdc_trim_spec *spec);
 
