@@ -221,6 +221,63 @@ static void test_case_is_the_single_run(void **state) {
   rt_run_free(&r);
 }
 
+/* Cases that change only inputs run on one model, put back between them:
+   the third case (the first's value again, after a trim and a flight with
+   another) gives the first's row, and both are the flight `fdcrun --set`
+   makes afresh. */
+static void test_model_reset_between_cases(void **state) {
+  (void)state;
+  char plan[2000], args[3000], line[2000], first[2000];
+  snprintf(plan, sizeof plan,
+           "<batch diagram='%s/diagrams/beaver.xml' stop='3'><grid>"
+           "<values name='de' target='uaero.y.de' list='-0.1 -0.12 -0.1'/></grid>"
+           "<metric name='q' of='final' signal='beaver.x.q'/>"
+           "<metric name='H' of='min' signal='beaver.x.H'/></batch>",
+           FDC_SOURCE_DIR);
+  write_plan("reset.xml", plan);
+  snprintf(args, sizeof args, "'%s/reset.xml' --threads 1 -o '%s/reset.csv'", dir, dir);
+  rt_run_result r = batch(args);
+  assert_int_equal(r.status, 0);
+  rt_run_free(&r);
+  char *t = result("reset.csv");
+  assert_int_equal(rt_line(t, 2, first, sizeof first), 0);
+  assert_int_equal(rt_line(t, 4, line, sizeof line), 0);
+  assert_string_equal(strchr(first, ','), strchr(line, ','));
+  assert_int_equal(rt_line(t, 3, line, sizeof line), 0);
+  /* the second case's metrics differ */
+  assert_non_null(strstr(line, ",ok,,"));
+  assert_string_not_equal(strstr(first, ",ok,,"), strstr(line, ",ok,,"));
+  rt_run_result f = rt_fdcrun(dir, "diagrams/beaver.xml --stop 3 --log beaver.x.q "
+                                   "--set 'uaero.value=-0.1 0.0080946660498036269 "
+                                   "-0.06458331425498709 0'");
+  assert_int_equal(f.status, 0);
+  char last[200], want[220];
+  assert_int_equal(rt_line(f.out, rt_count_lines(f.out) - 1, last, sizeof last), 0);
+  snprintf(want, sizeof want, ",ok,,%s,", strchr(last, ',') + 1);
+  assert_non_null(strstr(first, want));
+  free(t);
+  rt_run_free(&f);
+  /* With a trim per case (which writes the initial states and the inputs):
+     the third case starts where the first did, not where the second ended. */
+  snprintf(plan, sizeof plan,
+           "<batch diagram='%s/diagrams/beaver.xml' stop='3'><grid>"
+           "<values name='V' target='trim.V' list='35 45 35'/></grid>"
+           "<trim free='de,da,dr,pz'/>"
+           "<metric name='de' of='trim' var='de'/>"
+           "<metric name='q' of='max' signal='beaver.x.q'/></batch>",
+           FDC_SOURCE_DIR);
+  write_plan("reset2.xml", plan);
+  snprintf(args, sizeof args, "'%s/reset2.xml' --threads 1 -o '%s/reset2.csv'", dir, dir);
+  r = batch(args);
+  assert_int_equal(r.status, 0);
+  rt_run_free(&r);
+  t = result("reset2.csv");
+  assert_int_equal(rt_line(t, 2, first, sizeof first), 0);
+  assert_int_equal(rt_line(t, 4, line, sizeof line), 0);
+  assert_string_equal(strchr(first, ','), strchr(line, ','));
+  free(t);
+}
+
 /* A case without a trim is a row with its status; the others go on. */
 static void test_failing_case(void **state) {
   (void)state;
@@ -324,6 +381,7 @@ int main(void) {
       cmocka_unit_test(test_level_trims),
       cmocka_unit_test(test_threads_and_shards),
       cmocka_unit_test(test_case_is_the_single_run),
+      cmocka_unit_test(test_model_reset_between_cases),
       cmocka_unit_test(test_failing_case),
       cmocka_unit_test(test_bad_plans),
       cmocka_unit_test(test_merge_refuses_mixed_parts),
