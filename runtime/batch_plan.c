@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "loader.h"
 
@@ -340,6 +341,9 @@ static char *path_attr(const xmlNode *n, const char *plan, const char *name) {
   return s;
 }
 
+/* FAIL for the top-level reader. */
+#define FAIL_AT(n, ...) (fdc_error_at(diag, path, fdc_node_line(n), __VA_ARGS__), -1)
+
 int fdc_batch_plan_load(fdc_batch_plan *p, const char *path, fdc_diag *diag) {
   memset(p, 0, sizeof *p);
   p->path = strdup(path);
@@ -380,6 +384,9 @@ int fdc_batch_plan_load(fdc_batch_plan *p, const char *path, fdc_diag *diag) {
       rc = read_metric(&r, n);
     } else if (is_el(n, "case-log")) {
       p->case_log_dir = path_attr(n, path, "dir");
+      struct stat st;
+      if (p->case_log_dir && (stat(p->case_log_dir, &st) != 0 || !S_ISDIR(st.st_mode)))
+        rc = FAIL_AT(n, "case-log: '%s' is not a directory", p->case_log_dir);
     }
   }
   p->ncases = p->draws;

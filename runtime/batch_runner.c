@@ -537,9 +537,13 @@ int fdc_batch_runner_run(fdc_batch_runner *r, long long index, const double *val
     case T_TRIM_PHI:
       spec.phi = v * DEG, spec.has_phi = 1;
       break;
-    case T_STATE:
-      m->x0[fdc_model_find_state(m, t->name)] = v;
+    case T_STATE: {
+      /* A model built again for the case has its own state list. */
+      int i = fdc_model_find_state(m, t->name);
+      if (i < 0) return fail_case(out, FDC_ERR_DIAGRAM, "the case's model lacks a state");
+      m->x0[i] = v;
       break;
+    }
     case T_INPUT:
       if (fdc_input_slot(m, t->name, &slot, err, sizeof err) != 0)
         return fail_case(out, FDC_ERR_DIAGRAM, err);

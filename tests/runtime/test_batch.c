@@ -339,6 +339,7 @@ static void test_bad_plans(void **state) {
           "bad.xml:2: error: 'aircraft.GM1[11]': the value is 1x10; there is no such "
           "element");
   refused("<metric of='max' signal='beaver.x.nosuch'/>", "", 3, "bad.xml:2: error:");
+  refused("<case-log dir='no/such/dir'/>", "", 3, "bad.xml:2: error: case-log: '");
   refused("<grid><values target='beaver.x.V' list='35'/></grid>", "--shard 3/2", 2,
           "--shard '3/2': write K/N with 1 <= K <= N");
   refused("<grid><values target='beaver.x.V' list='35'/></grid>", "--shard 0/2", 2,
