@@ -25,6 +25,9 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 pkg_check_modules(GRAPHVIZ REQUIRED IMPORTED_TARGET libgvc libcgraph)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+set(THREADS_PREFER_PTHREAD_FLAG ON)
+find_package(Threads REQUIRED)
 
 set(FDC_WARNINGS -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
                  -Wno-unused-parameter)
@@ -61,9 +64,10 @@ add_custom_command(
 
 # The runtime, one folder per stage (docs/architecture.md): load (files,
 # values, the netlist from XML), build (netlist -> model -> plan), solve,
-# analyse (trim, lin), output (CSV), cli (fdcrun); shared pieces at the top.
+# analyse (trim, lin), output (CSV, plots, MAT), batch (studies), cli
+# (fdcrun); shared pieces at the top.
 set(FDC_RUNTIME_INCLUDES ${PROJECT_SOURCE_DIR}/runtime)
-foreach(stage load build solve analyse output cli)
+foreach(stage load build solve analyse output batch cli)
   list(APPEND FDC_RUNTIME_INCLUDES ${PROJECT_SOURCE_DIR}/runtime/${stage})
 endforeach()
 file(GLOB_RECURSE FDC_RUNTIME_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/*.c)
@@ -90,7 +94,7 @@ set(FDC_LIBRARY_DEFINITIONS FDC_VERSION="${PROJECT_VERSION}"
   FDC_LIB_FROM_LIBDIR="${FDC_LIB_FROM_LIBDIR}" FDC_LIB_FROM_BINDIR="${FDC_LIB_FROM_BINDIR}")
 set(FDC_LIBRARY_DEPENDENCIES PkgConfig::LIBXML2 SUNDIALS::arkode SUNDIALS::kinsol
   SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
-  PkgConfig::LAPACKE PkgConfig::MUPARSER PkgConfig::PLPLOT PkgConfig::GRAPHVIZ ${CMAKE_DL_LIBS} m)
+  PkgConfig::LAPACKE PkgConfig::GSL Threads::Threads PkgConfig::MUPARSER PkgConfig::PLPLOT PkgConfig::GRAPHVIZ ${CMAKE_DL_LIBS} m)
 find_library(FDC_MATIO_LIBRARY matio HINTS ${MATIO_LIBRARY_DIRS} REQUIRED)
 get_filename_component(FDC_MATIO_REAL ${FDC_MATIO_LIBRARY} REALPATH)
 get_filename_component(FDC_MATIO_FILE ${FDC_MATIO_REAL} NAME)
@@ -172,7 +176,7 @@ file(RELATIVE_PATH FDC_PY_TO_LIBDIR ${CMAKE_INSTALL_PREFIX}/${FDC_PYTHON_DIR}/fd
 file(WRITE ${PROJECT_BINARY_DIR}/python/_install.py
      "# Written by cmake: the library directory, relative to this package.\n"
      "LIBDIR_FROM_PACKAGE = \"${FDC_PY_TO_LIBDIR}\"\n")
-install(FILES python/fdc/__init__.py python/fdc/_capi.py
+install(FILES python/fdc/__init__.py python/fdc/_capi.py python/fdc/batch.py
               ${PROJECT_BINARY_DIR}/python/_install.py
         DESTINATION ${FDC_PYTHON_DIR}/fdc)
 install(FILES python/examples/beaver_elevator_step.py

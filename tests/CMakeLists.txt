@@ -100,3 +100,10 @@ find_program(FDC_CPPCHECK cppcheck)
 if(FDC_CPPCHECK)
   add_test(NAME style/cppcheck COMMAND ${PROJECT_SOURCE_DIR}/tools/cppcheck.sh)
 endif()
+
+# A one-node Slurm cluster started by the test itself (as root; otherwise
+# skipped): a batch study as a job array and a dependent merge job.
+add_test(NAME cluster/slurm
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cluster/test_slurm.sh $<TARGET_FILE:fdcrun>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster/slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)

@@ -5,6 +5,7 @@
  */
 #include "fdc/registry.h"
 
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -52,11 +53,17 @@ static int by_name(const void *a, const void *b) {
 static const fdc_block_type **list;
 static int list_count = -1;
 
+/* Threads building models at once (batch workers, API users) may ask
+   together: the list is made under a lock. */
+static pthread_mutex_t list_lock = PTHREAD_MUTEX_INITIALIZER;
+
 const fdc_block_type *const *fdc_block_types(int *count) {
+  pthread_mutex_lock(&list_lock);
   int n = fdc_registry_count + nregistered;
   if (list_count != n) {
     const fdc_block_type **l = malloc(((size_t)n + 1) * sizeof *l);
     if (!l) {
+      pthread_mutex_unlock(&list_lock);
       *count = 0;
       return NULL;
     }
@@ -69,8 +76,10 @@ const fdc_block_type *const *fdc_block_types(int *count) {
     list = l;
     list_count = n;
   }
+  const fdc_block_type *const *result = list;
+  pthread_mutex_unlock(&list_lock);
   *count = n;
-  return list;
+  return result;
 }
 
 int fdc_register_block_type(const fdc_block_type *type, char *err, size_t errlen) {

@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "analysis.h"
+#include "batch.h"
 #include "build.h"
 #include "cli.h"
 #include "csvout.h"
@@ -42,6 +43,8 @@ static const char usage[] =
     "       fdcrun plot RUN.csv... -o FILE     plot runs (fdcrun plot --help)\n"
     "       fdcrun draw DIAGRAM.xml -o FILE    a picture of the diagram (draw --help)\n"
     "       fdcrun signals DIAGRAM.xml         every signal that can be logged\n"
+    "       fdcrun batch PLAN.xml [options]    many cases on every core (fdcrun batch "
+    "--help)\n"
     "       fdcrun blocks                      list the block types\n"
     "       fdcrun help TYPE                   describe a block type (or: help trim, "
     "help lin)\n"
@@ -212,6 +215,7 @@ int main(int argc, char **argv) {
   if (strcmp(cmd, "plot") == 0) return fdc_cmd_plot(argc - 1, argv + 1);
   if (strcmp(cmd, "draw") == 0) return fdc_cmd_draw(argc - 1, argv + 1);
   if (strcmp(cmd, "signals") == 0) return fdc_cmd_signals(argc - 1, argv + 1);
+  if (strcmp(cmd, "batch") == 0) return fdc_cmd_batch(argc - 1, argv + 1);
 
   fdc_cli cli;
   int check = strcmp(cmd, "check") == 0;

@@ -85,7 +85,8 @@ xmlNode *fdc_loader_find_data(const fdc_loader *l, const char *name);
 char *fdc_loader_file_path(const fdc_loader *l, const char *base_file, const char *name,
                            char *err, size_t errlen);
 
-/* The built-in library directories (installed and source tree). */
+/* The built-in library directories ($FDC_LIB_PATH as it was on the first
+   call, installed, source tree); safe from any thread. */
 int fdc_default_lib_dirs(const char **dirs, int max);
 
 #endif

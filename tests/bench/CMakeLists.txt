@@ -17,3 +17,11 @@ target_include_directories(bench_f16 PRIVATE ${FDC_RUNTIME_INCLUDES})
 target_link_libraries(bench_f16 PRIVATE fdc m)
 target_compile_options(bench_f16 PRIVATE ${FDC_WARNINGS})
 target_compile_definitions(bench_f16 PRIVATE FDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_batch bench_batch.c)
+target_include_directories(bench_batch PRIVATE ${FDC_RUNTIME_INCLUDES})
+target_link_libraries(bench_batch PRIVATE fdc)
+target_compile_options(bench_batch PRIVATE ${FDC_WARNINGS})
+target_compile_definitions(bench_batch PRIVATE FDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FDCRUN="$<TARGET_FILE:fdcrun>")
+add_dependencies(bench_batch fdcrun)
