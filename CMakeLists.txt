@@ -19,6 +19,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS arkode kinsol nvecserial sunlinsoldense sunmatrixdense)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 
 set(FDC_WARNINGS -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
                  -Wno-unused-parameter)
@@ -64,7 +65,7 @@ target_compile_definitions(fdc PRIVATE FDC_VERSION="${PROJECT_VERSION}"
   FDC_LIBDIR_SOURCE="${PROJECT_SOURCE_DIR}/lib")
 target_link_libraries(fdc PUBLIC PkgConfig::LIBXML2 SUNDIALS::arkode SUNDIALS::kinsol
   SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
-  PkgConfig::LAPACKE m)
+  PkgConfig::LAPACKE PkgConfig::GSL m)
 set_target_properties(fdc PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 add_executable(fdcrun runtime/main.c)
