@@ -30,7 +30,7 @@ typedef struct dryden_case {
   double V, L, sigma;
 } dryden_case;
 
-static fdc_test_block *dryden_new(const dryden_case *c) {
+static inline fdc_test_block *dryden_new(const dryden_case *c) {
   char V[32], L[32], s[32];
   snprintf(V, sizeof V, "%.17g", c->V);
   snprintf(L, sizeof L, "%.17g", c->L);
@@ -45,12 +45,12 @@ static fdc_test_block *dryden_new(const dryden_case *c) {
   return tb;
 }
 
-/* One RK4 step of length h with the noise input held at w. */
-static void dryden_step(fdc_test_block *tb, double w, double h) {
+/* One RK4 step of length h of any block of up to 8 states, its inputs
+   held. */
+static inline void rk4_step(fdc_test_block *tb, double h) {
   int n = tb->b.nx;
-  double x0[2], k[4][2];
+  double x0[8], k[4][8];
   double *x = tb_x(tb);
-  tb_in(tb, 0)[0] = w;
   for (int i = 0; i < n; i++)
     x0[i] = x[i];
   static const double c[4] = {0.0, 0.5, 0.5, 1.0};
@@ -65,6 +65,12 @@ static void dryden_step(fdc_test_block *tb, double w, double h) {
     x[i] = x0[i] + h / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
 }
 
+/* One step with the noise input held at w. */
+static inline void dryden_step(fdc_test_block *tb, double w, double h) {
+  tb_in(tb, 0)[0] = w;
+  rk4_step(tb, h);
+}
+
 /*
  * Unit-step response of H and its rate at t >= 0, from the issue's
  * transfer functions with k = V/L:
@@ -73,8 +79,8 @@ static void dryden_step(fdc_test_block *tb, double w, double h) {
  *     1/(s+k)^2 steps to (1 - e^{-kt}(1 + kt))/k^2, with rate t e^{-kt};
  *     s/(s+k)^2 steps to t e^{-kt}, with rate (1 - kt) e^{-kt}.
  */
-static void dryden_step_response(const dryden_case *c, double t, double *y,
-                                 double *ydot) {
+static inline void dryden_step_response(const dryden_case *c, double t, double *y,
+                                        double *ydot) {
   double V = c->V, L = c->L, sg = c->sigma, k = V / L;
   if (c->order == 1) {
     double K = sg * sqrt(2.0 * L / V), tau = L / V;
@@ -87,7 +93,7 @@ static void dryden_step_response(const dryden_case *c, double t, double *y,
   *ydot = b0 * t * e + b1 * (1.0 - k * t) * e;
 }
 
-static double dryden_H2(const dryden_case *c, double f) {
+static inline double dryden_H2(const dryden_case *c, double f) {
   double V = c->V, L = c->L, sg = c->sigma, k = V / L;
   double complex s = I * TWO_PI * f, H;
   if (c->order == 1) {
@@ -102,7 +108,7 @@ static double dryden_H2(const dryden_case *c, double f) {
 /* The staircase w = 1, -2, 0.5, 3, 0, ... over intervals of 0.5 s from
    rest: y(t) = sum_j (w_j - w_{j-1}) step(t - t_j), checked every 0.25 s
    for 6 s (the filter's time constant L/V is 1 to 3 s in the cases). */
-static void dryden_check_staircase(const dryden_case *c) {
+static inline void dryden_check_staircase(const dryden_case *c) {
   static const double w[] = {1.0, -2.0, 0.5, 3.0, 0.0};
   const int nw = (int)(sizeof w / sizeof w[0]);
   const double seg = 0.5, h = 1e-3;
@@ -145,7 +151,7 @@ static void dryden_check_staircase(const dryden_case *c) {
  * standard deviation), compared with |H|^2 averaged over the same bins;
  * the bound is 12%.
  */
-static void dryden_check_statistics(const dryden_case *c, unsigned long seed) {
+static inline void dryden_check_statistics(const dryden_case *c, unsigned long seed) {
   enum { N = 1000000, SEG = 4096, NF = 5, HALF = 2 };
   const double Ts = 0.01;
   static const double fcheck[NF] = {0.1, 0.25, 0.5, 1.0, 2.0}; /* Hz */
@@ -205,15 +211,15 @@ static void dryden_check_statistics(const dryden_case *c, unsigned long seed) {
   tb_free(tb);
 }
 
-static void dryden_expect_refused(const char *type, const char *const *params,
-                                  const char *text) {
+static inline void dryden_expect_refused(const char *type, const char *const *params,
+                                         const char *text) {
   char err[300];
   fdc_test_block *tb = tb_try_new(type, params, err, sizeof err);
   assert_null(tb);
   if (!strstr(err, text)) fail_msg("message '%s' lacks '%s'", err, text);
 }
 
-static void dryden_check_refusals(const char *type, int V_input) {
+static inline void dryden_check_refusals(const char *type, int V_input) {
   dryden_expect_refused(type, (const char *[]){"L", "0", NULL},
                         "parameter 'L' is 0; L must be positive");
   dryden_expect_refused(type, (const char *[]){"sigma", "-1", NULL},
