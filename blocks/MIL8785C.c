@@ -37,6 +37,7 @@
 
 #include "fdc/block.h"
 #include "interval.h"
+#include "param.h"
 
 enum { IN_H };
 enum { OUT_SIGMA, OUT_L };
@@ -112,10 +113,7 @@ static int setup(fdc_block *b) {
   const char *level = b->p[P_LEVEL].text;
   if (level_index(level) == NLEVELS)
     return fdc_block_fail(b, "level '%s' is not light, moderate or severe", level);
-  if (!(b->p[P_W20].v[0] >= 0.0))
-    return fdc_block_fail(b, "parameter 'W20' is %g; a wind speed must not be negative",
-                          b->p[P_W20].v[0]);
-  return 0;
+  return param_require_nonnegative(b, P_W20);
 }
 
 static int init(fdc_block *b, double *x0) {

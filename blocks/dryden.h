@@ -52,9 +52,7 @@ static inline void dryden_vw_eval(double V, double L, double sigma, const double
    airspeed where it is a parameter, p_V >= 0). */
 static inline int dryden_check(fdc_block *b, int p_L, int p_sigma, int p_V) {
   if (param_require_above(b, p_L, 0.0)) return -1;
-  if (!(b->p[p_sigma].v[0] >= 0.0))
-    return fdc_block_fail(b, "parameter '%s' is %g; an intensity must not be negative",
-                          b->type->params[p_sigma].name, b->p[p_sigma].v[0]);
+  if (param_require_nonnegative(b, p_sigma)) return -1;
   if (p_V >= 0 && param_require_above(b, p_V, 0.0)) return -1;
   return 0;
 }

@@ -1,6 +1,7 @@
 /*
  * param.h: the check of a scalar parameter's lower bound, one wording for
- * every block that refuses a nonpositive width, g0, gas constant, ...
+ * every block that refuses a nonpositive width, g0, gas constant, ... (and
+ * of a nonnegative one: an intensity, a wind speed).
  */
 #ifndef FDC_BLOCKS_PARAM_H
 #define FDC_BLOCKS_PARAM_H
@@ -21,6 +22,16 @@ static inline int param_require_above(fdc_block *b, int k, double lo) {
     return fdc_block_fail(b, "parameter '%s' is %g; %s must be positive", name, v, name);
   return fdc_block_fail(b, "parameter '%s' is %g; %s must be greater than %g", name, v,
                         name, lo);
+}
+
+/* Refuses the block unless its scalar parameter k is >= 0 (NaN is not):
+   "parameter 'Vw' is -1; Vw must not be negative". */
+static inline int param_require_nonnegative(fdc_block *b, int k) {
+  const char *name = b->type->params[k].name;
+  double v = b->p[k].v[0];
+  if (v >= 0.0) return 0;
+  return fdc_block_fail(b, "parameter '%s' is %g; %s must not be negative", name, v,
+                        name);
 }
 
 #endif

@@ -223,7 +223,7 @@ static inline void dryden_check_refusals(const char *type, int V_input) {
   dryden_expect_refused(type, (const char *[]){"L", "0", NULL},
                         "parameter 'L' is 0; L must be positive");
   dryden_expect_refused(type, (const char *[]){"sigma", "-1", NULL},
-                        "parameter 'sigma' is -1; an intensity must not be negative");
+                        "parameter 'sigma' is -1; sigma must not be negative");
   if (!V_input)
     dryden_expect_refused(type, (const char *[]){"V", "-3", NULL},
                           "parameter 'V' is -3; V must be positive");

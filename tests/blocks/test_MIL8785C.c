@@ -96,8 +96,7 @@ static void test_refusals(void **state) {
   assert_non_null(strstr(err, "level 'strong' is not light, moderate or severe"));
   assert_null(
       tb_try_new("MIL8785C", (const char *[]){"W20", "-1", NULL}, err, sizeof err));
-  assert_non_null(
-      strstr(err, "parameter 'W20' is -1; a wind speed must not be negative"));
+  assert_non_null(strstr(err, "parameter 'W20' is -1; W20 must not be negative"));
 }
 
 int main(void) {
