@@ -11,15 +11,16 @@
   away: the classic wind-shear encounter. BodyWind gives uwind with the
   change of the wind along the flight path, which is what makes the shear
   felt. In still air (-\-set burst.lambda=0) the descent would reach the
-  ground after 300 / (40 sin 3 deg) = 143 s; through the microburst it does
-  so before 120 s, where the run stops.
+  ground after 300 / (40 sin 3 deg) = 143 s and be 91 m up at 100 s;
+  through the microburst it is down to about 10 m by then. The run stops at
+  100 s, or on reaching the ground.
     fdcrun diagrams/examples/microburst_approach.xml -o microburst.csv
 -->
 <diagram name="Beaver: approach through a microburst">
   <include lib="beaver.xml"/>
   <data lib="aircraft/beaver.xml" as="aircraft"/>
 
-  <experiment start="0" stop="120" method="erk" rtol="1e-8" atol="1e-10" dt-out="0.5"/>
+  <experiment start="0" stop="100" method="erk" rtol="1e-8" atol="1e-10" dt-out="0.5"/>
 
   <block type="Constant" name="uaero" doc="de da dr df [rad], still-air trim">
     <param name="value">-0.045207928324761268 0.0096784376731260738 -0.039528399567648059 0</param>
