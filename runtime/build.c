@@ -20,6 +20,7 @@
 #include "fdc/registry.h"
 #include "instance.h"
 #include "names.h"
+#include "seed.h"
 #include "solver.h"
 #include "suggest.h"
 #include "value.h"
@@ -1772,6 +1773,7 @@ static int read_experiment(builder *bd, const xmlNode *top) {
   x->atol = 1e-8;
   x->max_steps = 100000;
   x->dt_out = 0;
+  x->seed = FDC_DEFAULT_SEED;
   int rc = 0;
   const xmlNode *at = NULL; /* the last <experiment>: where its times are checked */
   for (const xmlNode *el = top->children; el; el = el->next) {
@@ -1798,6 +1800,12 @@ static int read_experiment(builder *bd, const xmlNode *top) {
       x->order = (int)order;
       x->max_steps = (long)max_steps;
     }
+    char *seed = fdc_attr(el, "seed");
+    if (seed && fdc_seed_parse(seed, &x->seed) != 0) {
+      ERR(el, "seed='%s' is not an integer from 0 to 18446744073709551615", seed);
+      rc = -1;
+    }
+    xmlFree(seed);
     char *method = fdc_attr(el, "method");
     if (method) {
       char err[300];

@@ -2,6 +2,7 @@
 #include "cli.h"
 
 #include "oppoint.h"
+#include "seed.h"
 #include "solver.h"
 
 #include <math.h>
@@ -125,6 +126,13 @@ int fdc_cli_parse_more(fdc_cli *cli, int argc, char **argv) {
       VALUE();
       if (positive(a, next, &cli->step) != 0) return -1;
       cli->has_step = 1;
+    } else if (strcmp(a, "--seed") == 0) {
+      VALUE();
+      if (fdc_seed_parse(next, &cli->seed) != 0) {
+        fprintf(stderr, "fdcrun: --seed '%s': not an integer from 0 to 2^64 - 1\n", next);
+        return -1;
+      }
+      cli->has_seed = 1;
     } else if (strcmp(a, "--set") == 0) {
       VALUE();
       if (add_set(cli, next) != 0) return -1;
@@ -171,6 +179,7 @@ fdc_model *fdc_cli_load(fdc_cli *cli, fdc_diag *diag) {
   if (cli->has_rtol) x->rtol = cli->rtol;
   if (cli->has_atol) x->atol = cli->atol;
   if (cli->has_step) x->step = cli->step;
+  if (cli->has_seed) x->seed = cli->seed;
   if (cli->has_dt_out) {
     x->dt_out = cli->dt_out;
     x->dt_out_given = 1;

@@ -23,6 +23,8 @@ struct fdc_cli {
   const char *method;
   double start, stop, dt_out, rtol, atol, step;
   int has_start, has_stop, has_dt_out, has_rtol, has_atol, has_step;
+  unsigned long long seed; /* --seed */
+  int has_seed;
   fdc_override *sets;
   int nsets;
   const char **logs;

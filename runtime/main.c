@@ -49,6 +49,7 @@ static const char usage[] =
     "  --dt-out H         output interval [s]\n"
     "  --method M         erk | implicit | an ARKODE table name\n"
     "  --rtol R --atol A  tolerances              --step H      fixed step [s]\n"
+    "  --seed N           random seed of the noise blocks (integer, default 0)\n"
     "  --set PATH.PARAM=VALUE   change a block or subsystem parameter (repeatable)\n"
     "  --log SIGNAL       log this signal instead of the diagram's log (repeatable)\n"
     "  --init FILE        start from an operating point written by fdcrun trim\n"

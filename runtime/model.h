@@ -51,6 +51,8 @@ typedef struct fdc_experiment {
      span, again for each new span. */
   double dt_out;
   int dt_out_given;
+  /* The random seed (seed.h): <experiment seed>, --seed. */
+  unsigned long long seed;
 } fdc_experiment;
 
 /* One logged quantity: a signal, or one element of it. */
