@@ -36,11 +36,7 @@ enum { P_PSI, P_GAMMA };
 #define BL_ABOVE    2.8658 /* m/s */
 
 static const fdc_port_spec inputs[] = {
-    [IN_X] = {.name = "x",
-              .width = X_WIDTH,
-              .elements = X_ELEMENTS,
-              .direct = 1,
-              .doc = "aircraft state (uses H)"},
+    [IN_X] = WIND_X_INPUT_SPEC("aircraft state (uses H)"),
 };
 
 static const fdc_port_spec outputs[] = {

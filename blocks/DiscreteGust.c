@@ -39,11 +39,7 @@ enum { OUT_WIND, OUT_GRAD };
 enum { P_START, P_PSI, P_D, P_VM, P_SHAPE };
 
 static const fdc_port_spec inputs[] = {
-    [IN_X] = {.name = "x",
-              .width = X_WIDTH,
-              .elements = X_ELEMENTS,
-              .direct = 1,
-              .doc = "aircraft state (uses xe, ye)"},
+    [IN_X] = WIND_X_INPUT_SPEC("aircraft state (uses xe, ye)"),
 };
 
 static const fdc_port_spec outputs[] = {

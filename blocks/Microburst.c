@@ -37,11 +37,7 @@ enum { OUT_WIND, OUT_GRAD };
 enum { P_CENTRE, P_R, P_ZSTAR, P_EPS, P_LAMBDA };
 
 static const fdc_port_spec inputs[] = {
-    [IN_X] = {.name = "x",
-              .width = X_WIDTH,
-              .elements = X_ELEMENTS,
-              .direct = 1,
-              .doc = "aircraft state (uses xe, ye, H)"},
+    [IN_X] = WIND_X_INPUT_SPEC("aircraft state (uses xe, ye, H)"),
 };
 
 static const fdc_port_spec outputs[] = {

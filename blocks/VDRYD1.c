@@ -25,12 +25,12 @@
  */
 #include "dryden.h"
 
-enum { IN_W };
-enum { OUT_G, OUT_GDOT };
+enum { IN_W = DRYDEN_IN_W };
+enum { OUT_G = DRYDEN_OUT_G, OUT_GDOT = DRYDEN_OUT_GDOT };
 enum { P_V, P_L, P_SIGMA };
 
 static const fdc_port_spec inputs[] = {
-    [IN_W] = {.name = "w", .width = 1, .direct = 1, .doc = "unit white noise"},
+    [IN_W] = DRYDEN_W_INPUT,
 };
 
 static const fdc_port_spec outputs[] = {
@@ -39,48 +39,10 @@ static const fdc_port_spec outputs[] = {
 };
 
 static const fdc_param_spec params[] = {
-    [P_V] = {.name = "V",
-             .kind = FDC_NUMBER,
-             .rows = 1,
-             .cols = 1,
-             .default_value = "45",
-             .unit = "m/s",
-             .doc = "airspeed"},
-    [P_L] = {.name = "L",
-             .kind = FDC_NUMBER,
-             .rows = 1,
-             .cols = 1,
-             .default_value = "300",
-             .unit = "m",
-             .doc = "scale length L_v"},
-    [P_SIGMA] = {.name = "sigma",
-                 .kind = FDC_NUMBER,
-                 .rows = 1,
-                 .cols = 1,
-                 .default_value = "1",
-                 .unit = "m/s",
-                 .doc = "RMS intensity sigma_v"},
+    [P_V] = DRYDEN_V_PARAM,
+    [P_L] = DRYDEN_L_PARAM("L_v"),
+    [P_SIGMA] = DRYDEN_SIGMA_PARAM("sigma_v"),
 };
-
-static int setup(fdc_block *b) { return dryden_check(b, P_L, P_SIGMA, P_V); }
-
-static void eval(fdc_block *b, double *g, double *gdot, double *dx2) {
-  dryden_vw_eval(b->p[P_V].v[0], b->p[P_L].v[0], b->p[P_SIGMA].v[0], b->x, b->u[IN_W][0],
-                 g, gdot, dx2);
-}
-
-static void output(fdc_block *b, double t) {
-  (void)t;
-  double dx2;
-  eval(b, b->y[OUT_G], b->y[OUT_GDOT], &dx2);
-}
-
-static void derivative(fdc_block *b, double t) {
-  (void)t;
-  double g, gdot;
-  eval(b, &g, &gdot, &b->dx[1]);
-  b->dx[0] = b->x[1];
-}
 
 const fdc_block_type fdc_block_VDRYD1 = {
     .name = "VDRYD1",
@@ -92,8 +54,8 @@ const fdc_block_type fdc_block_VDRYD1 = {
     .params = params,
     .nparams = sizeof params / sizeof params[0],
     .nstates = DRYDEN_VW_STATES,
-    .setup = setup,
+    .setup = dryden_setup,
     .init = dryden_zero_init,
-    .output = output,
-    .derivative = derivative,
+    .output = dryden_vw_output,
+    .derivative = dryden_vw_derivative,
 };

@@ -27,13 +27,13 @@
  */
 #include "dryden.h"
 
-enum { IN_W, IN_V };
-enum { OUT_G, OUT_GDOT };
+enum { IN_W = DRYDEN_IN_W, IN_V = DRYDEN_IN_V };
+enum { OUT_G = DRYDEN_OUT_G, OUT_GDOT = DRYDEN_OUT_GDOT };
 enum { P_L, P_SIGMA };
 
 static const fdc_port_spec inputs[] = {
-    [IN_W] = {.name = "w", .width = 1, .direct = 1, .doc = "unit white noise"},
-    [IN_V] = {.name = "V", .width = 1, .direct = 1, .doc = "airspeed"},
+    [IN_W] = DRYDEN_W_INPUT,
+    [IN_V] = DRYDEN_V_INPUT,
 };
 
 static const fdc_port_spec outputs[] = {
@@ -42,41 +42,9 @@ static const fdc_port_spec outputs[] = {
 };
 
 static const fdc_param_spec params[] = {
-    [P_L] = {.name = "L",
-             .kind = FDC_NUMBER,
-             .rows = 1,
-             .cols = 1,
-             .default_value = "300",
-             .unit = "m",
-             .doc = "scale length L_w"},
-    [P_SIGMA] = {.name = "sigma",
-                 .kind = FDC_NUMBER,
-                 .rows = 1,
-                 .cols = 1,
-                 .default_value = "1",
-                 .unit = "m/s",
-                 .doc = "RMS intensity sigma_w"},
+    [P_L] = DRYDEN_L_PARAM("L_w"),
+    [P_SIGMA] = DRYDEN_SIGMA_PARAM("sigma_w"),
 };
-
-static int setup(fdc_block *b) { return dryden_check(b, P_L, P_SIGMA, -1); }
-
-static void eval(fdc_block *b, double *g, double *gdot, double *dx2) {
-  dryden_vw_eval(b->u[IN_V][0], b->p[P_L].v[0], b->p[P_SIGMA].v[0], b->x, b->u[IN_W][0],
-                 g, gdot, dx2);
-}
-
-static void output(fdc_block *b, double t) {
-  (void)t;
-  double dx2;
-  eval(b, b->y[OUT_G], b->y[OUT_GDOT], &dx2);
-}
-
-static void derivative(fdc_block *b, double t) {
-  (void)t;
-  double g, gdot;
-  eval(b, &g, &gdot, &b->dx[1]);
-  b->dx[0] = b->x[1];
-}
 
 const fdc_block_type fdc_block_WDRYD2 = {
     .name = "WDRYD2",
@@ -88,8 +56,8 @@ const fdc_block_type fdc_block_WDRYD2 = {
     .params = params,
     .nparams = sizeof params / sizeof params[0],
     .nstates = DRYDEN_VW_STATES,
-    .setup = setup,
+    .setup = dryden_setup,
     .init = dryden_zero_init,
-    .output = output,
-    .derivative = derivative,
+    .output = dryden_vw_output,
+    .derivative = dryden_vw_derivative,
 };

@@ -48,13 +48,65 @@ static inline void dryden_vw_eval(double V, double L, double sigma, const double
   *gdot = b0 * x[1] + b1 * *dx2;
 }
 
-/* The checks every filter makes of its scale length and intensity (and
-   airspeed where it is a parameter, p_V >= 0). */
-static inline int dryden_check(fdc_block *b, int p_L, int p_sigma, int p_V) {
-  if (param_require_above(b, p_L, 0.0)) return -1;
-  if (param_require_nonnegative(b, p_sigma)) return -1;
-  if (p_V >= 0 && param_require_above(b, p_V, 0.0)) return -1;
+/*
+ * The six FDC blocks share their functions. Their parameters are [V, L,
+ * sigma] with a constant airspeed (UDRYD1, ...) and [L, sigma] with the
+ * airspeed as input 1 (UDRYD2, ...); input 0 is the noise w, output 0 the
+ * gust and output 1 its rate.
+ */
+enum { DRYDEN_IN_W, DRYDEN_IN_V };
+enum { DRYDEN_OUT_G, DRYDEN_OUT_GDOT };
+
+static inline int dryden_V_is_input(const fdc_block *b) { return b->type->ninputs == 2; }
+/* index of L; sigma follows it */
+static inline int dryden_p_L(const fdc_block *b) { return dryden_V_is_input(b) ? 0 : 1; }
+
+static inline double dryden_V(const fdc_block *b) {
+  return dryden_V_is_input(b) ? b->u[DRYDEN_IN_V][0] : b->p[0].v[0];
+}
+
+/* Refuses L <= 0, sigma < 0 and (as a parameter) V <= 0. */
+static inline int dryden_setup(fdc_block *b) {
+  int L = dryden_p_L(b);
+  if (param_require_above(b, L, 0.0) || param_require_nonnegative(b, L + 1)) return -1;
+  if (!dryden_V_is_input(b) && param_require_above(b, 0, 0.0)) return -1;
   return 0;
+}
+
+static inline void dryden_u_at(fdc_block *b, double *g, double *gdot) {
+  int L = dryden_p_L(b);
+  dryden_u_eval(dryden_V(b), b->p[L].v[0], b->p[L + 1].v[0], b->x, b->u[DRYDEN_IN_W][0],
+                g, gdot);
+}
+
+static inline void dryden_vw_at(fdc_block *b, double *g, double *gdot, double *dx2) {
+  int L = dryden_p_L(b);
+  dryden_vw_eval(dryden_V(b), b->p[L].v[0], b->p[L + 1].v[0], b->x, b->u[DRYDEN_IN_W][0],
+                 g, gdot, dx2);
+}
+
+static inline void dryden_u_output(fdc_block *b, double t) {
+  (void)t;
+  dryden_u_at(b, b->y[DRYDEN_OUT_G], b->y[DRYDEN_OUT_GDOT]);
+}
+
+static inline void dryden_u_derivative(fdc_block *b, double t) {
+  (void)t;
+  double g;
+  dryden_u_at(b, &g, &b->dx[0]);
+}
+
+static inline void dryden_vw_output(fdc_block *b, double t) {
+  (void)t;
+  double dx2;
+  dryden_vw_at(b, b->y[DRYDEN_OUT_G], b->y[DRYDEN_OUT_GDOT], &dx2);
+}
+
+static inline void dryden_vw_derivative(fdc_block *b, double t) {
+  (void)t;
+  double g, gdot;
+  dryden_vw_at(b, &g, &gdot, &b->dx[1]);
+  b->dx[0] = b->x[1];
 }
 
 static inline int dryden_zero_init(fdc_block *b, double *x0) {
@@ -62,5 +114,26 @@ static inline int dryden_zero_init(fdc_block *b, double *x0) {
     x0[i] = 0.0;
   return 0;
 }
+
+/* The parameters' table entries; doc names the axis's L_u, sigma_u, ... */
+#define DRYDEN_V_PARAM                                                                   \
+  {                                                                                      \
+    .name = "V", .kind = FDC_NUMBER, .rows = 1, .cols = 1, .default_value = "45",        \
+    .unit = "m/s", .doc = "airspeed"                                                     \
+  }
+#define DRYDEN_L_PARAM(what)                                                             \
+  {                                                                                      \
+    .name = "L", .kind = FDC_NUMBER, .rows = 1, .cols = 1, .default_value = "300",       \
+    .unit = "m", .doc = "scale length " what                                             \
+  }
+#define DRYDEN_SIGMA_PARAM(what)                                                         \
+  {                                                                                      \
+    .name = "sigma", .kind = FDC_NUMBER, .rows = 1, .cols = 1, .default_value = "1",     \
+    .unit = "m/s", .doc = "RMS intensity " what                                          \
+  }
+#define DRYDEN_W_INPUT                                                                   \
+  { .name = "w", .width = 1, .direct = 1, .doc = "unit white noise" }
+#define DRYDEN_V_INPUT                                                                   \
+  { .name = "V", .width = 1, .direct = 1, .doc = "airspeed" }
 
 #endif

@@ -18,6 +18,7 @@
 #include <math.h>
 
 #include "fdc/block.h"
+#include "signals.h"
 
 #define WIND_ELEMENTS "wx wy wz"
 #define GRAD_ELEMENTS                                                                    \
@@ -27,6 +28,10 @@
 enum { WIND_WIDTH = 3 };
 /* Offsets of the four 3-vectors in grad. */
 enum { GRAD_XE = 0, GRAD_YE = 3, GRAD_H = 6, GRAD_T = 9, GRAD_WIDTH = 12 };
+
+/* A field's input: the aircraft state, of which it reads the position. */
+#define WIND_X_INPUT_SPEC(uses)                                                          \
+  { .name = "x", .width = X_WIDTH, .elements = X_ELEMENTS, .direct = 1, .doc = uses }
 
 #define WIND_OUTPUT_SPEC                                                                 \
   {                                                                                      \
