@@ -494,6 +494,7 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
   fdc_block_begin(&mb->b, type, mb->path);
   mb->b.p = mb->values;
   mb->b.t_segment = &bd->m->t_segment;
+  mb->b.seed = &bd->m->exp.seed;
   if (rc == 0 && fdc_block_setup(&mb->b) != 0) {
     ERR(el, "block '%s' (%s): %s", mb->path, type->name, mb->b.message);
     rc = -1;

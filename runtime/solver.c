@@ -28,11 +28,14 @@ typedef struct run {
   N_Vector y;
   SUNMatrix A;
   SUNLinearSolver LS;
-  int *root_info;    /* nstops flags: which stop condition ARKODE found */
-  int block_failed;  /* a block returned FDC_BLOCK_FAIL (m->failed) */
-  int block_retried; /* the last right-hand side met FDC_BLOCK_RETRY */
-  double block_t;    /* when */
-  double retry_t;    /* where the last retry restarted */
+  int *root_info;   /* nstops flags: which stop condition ARKODE found */
+  int block_failed; /* a block returned FDC_BLOCK_FAIL (m->failed) */
+  int block_retried;
+  int step_carried;
+  /* a sample hit set the first step (carry_step) */ /* the last right-hand side met
+                                                        FDC_BLOCK_RETRY */
+  double block_t;                                    /* when */
+  double retry_t;                                    /* where the last retry restarted */
 } run;
 
 /* A block's status other than OK in the right-hand side: a retry asks
@@ -209,6 +212,33 @@ static void unforce_step(run *r) {
     ARKStepSetInitStep(r->mem, 0.0);
   else
     ERKStepSetInitStep(r->mem, 0.0);
+}
+
+/*
+ * The first step after a restart. At a sample hit (noise sampled at 100 Hz
+ * restarts the solver 100 times a second) the step the solver was about to
+ * take is carried over, instead of ARKODE estimating a first step again
+ * (its estimate costs right-hand sides and starts small); the error test
+ * still shrinks it when the hit changed too much. At any other event the
+ * first step is estimated afresh.
+ */
+static void carry_step(run *r, int hit) {
+  double h = 0.0;
+  if (hit) {
+    if (r->implicit)
+      ARKStepGetCurrentStep(r->mem, &h);
+    else
+      ERKStepGetCurrentStep(r->mem, &h);
+  }
+  if (!(h > 0.0)) h = 0.0;
+  /* a diagram without sampled blocks never gets here with a step to
+     carry, and its runs stay exactly as they were */
+  if (h == 0.0 && !r->step_carried) return;
+  r->step_carried = h > 0.0;
+  if (r->implicit)
+    ARKStepSetInitStep(r->mem, h);
+  else
+    ERKStepSetInitStep(r->mem, h);
 }
 
 static void counters(run *r, fdc_run_result *res) {
@@ -388,7 +418,9 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
     if (t_out > x->stop || x->stop - t_out < 1e-12 * fabs(x->stop)) t_out = x->stop;
     double target = t_out < next_event ? t_out : next_event;
     /* A sample hit within rounding of the output time is taken there. */
-    if (m->nsampled > 0 && fdc_model_hit_due(m, t_out)) target = t_out;
+    if (m->nsampled > 0 &&
+        fabs(fdc_model_next_hit(m) - t_out) <= 1e-12 * fmax(1.0, fabs(t_out)))
+      target = t_out;
     set_stop(&r, target);
     double tret = t;
     int flag = advance(&r, target, &tret);
@@ -458,16 +490,17 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
       destroy(&r);
       return res->status;
     }
-    if (t >= next_event || (m->nsampled > 0 && fdc_model_hit_due(m, t))) {
+    int hit = m->nsampled > 0 && fdc_model_hit_due(m, t);
+    if (t >= next_event || hit) {
       /* Exactly at a discontinuity: the next segment starts here, fresh. */
       m->t_segment = t;
-      if (m->nsampled > 0 && fdc_model_hit_due(m, t) &&
-          fdc_model_sample(m, t, y) != FDC_BLOCK_OK) {
+      if (hit && fdc_model_sample(m, t, y) != FDC_BLOCK_OK) {
         counters(&r, res);
         block_failure(m, t, res);
         break;
       }
       restart(&r, t);
+      if (x->step <= 0) carry_step(&r, hit);
       next_event = fdc_model_next_event(m, t);
     }
     if (t >= t_out) {

@@ -201,6 +201,10 @@ struct fdc_block {
      and skip output(). */
   int output_is_input;
   const double *t_segment; /* start of the current integration segment */
+  /* The experiment's random seed (<experiment seed>, --seed), for noise
+     blocks: read it at run time (in output or update), not in setup or
+     init, which run before the command line's seed is known. */
+  const unsigned long long *seed;
 
   char message[256]; /* set by fdc_block_fail and fdc_block_retry */
 };

@@ -55,6 +55,7 @@ fdc_test_block *tb_try_new(const char *type_name, const char *const *params, cha
   fdc_block_begin(&tb->b, type, "test");
   tb->b.p = tb->values;
   tb->b.t_segment = &tb->t_segment;
+  tb->b.seed = &tb->seed;
   if (fdc_block_setup(&tb->b) != 0) {
     snprintf(err, errlen, "%s", tb->b.message);
     tb_free(tb);

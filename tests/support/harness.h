@@ -33,6 +33,7 @@ typedef struct fdc_test_block {
   double *dx;
   double *z;
   double t_segment;
+  unsigned long long seed; /* the experiment's seed the block sees (0) */
   int set_up;
   int started;
 } fdc_test_block;
