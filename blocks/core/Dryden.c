@@ -62,7 +62,21 @@ static void eval(fdc_block *b, double g[6], double dx[NX]) {
   dx[X_W] = b->x[X_W + 1];
 }
 
+/* A scale length that is not positive has no filter. */
+static fdc_block_status check_lengths(fdc_block *b) {
+  const double *L = b->u[IN_L];
+  for (int a = 0; a < 3; a++)
+    if (!(L[a] > 0.0))
+      return fdc_block_fail(b, "scale length %s is %g m; it must be positive",
+                            a == 0   ? "L_u"
+                            : a == 1 ? "L_v"
+                                     : "L_w",
+                            L[a]);
+  return FDC_BLOCK_OK;
+}
+
 static fdc_block_status output(fdc_block *b, double t) {
+  if (check_lengths(b) != FDC_BLOCK_OK) return FDC_BLOCK_FAIL;
   (void)t;
   double dx[NX];
   eval(b, b->y[OUT_GUST], dx);
@@ -70,6 +84,7 @@ static fdc_block_status output(fdc_block *b, double t) {
 }
 
 static fdc_block_status derivative(fdc_block *b, double t) {
+  if (check_lengths(b) != FDC_BLOCK_OK) return FDC_BLOCK_FAIL;
   (void)t;
   double g[6];
   eval(b, g, b->dx);

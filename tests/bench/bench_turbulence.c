@@ -100,16 +100,13 @@ int main(void) {
   show("moderate turbulence, noise at 10 Hz",
        flight(TURBULENCE, (const char *const[]){"noise.Ts", "0.1", NULL}, NULL), &still);
   printf("with other explicit methods (the still-air flight with the same method):\n");
-  static const char *const methods[] = {"ARKODE_BOGACKI_SHAMPINE_4_2_3",
-                                        "ARKODE_HEUN_EULER_2_1_2"};
-  for (int i = 0; i < 2; i++) {
+  static const char *const methods[] = {"ARKODE_BOGACKI_SHAMPINE_4_2_3"};
+  for (int i = 0; i < 1; i++) {
     figure base = flight(STILL, NULL, methods[i]);
     printf("  %s\n", methods[i]);
     show("  still air", base, NULL);
     show("  moderate turbulence, noise at 100 Hz", flight(TURBULENCE, NULL, methods[i]),
          &base);
-    show("  ... against the default method in still air",
-         flight(TURBULENCE, NULL, methods[i]), &still);
   }
   return 0;
 }

@@ -66,10 +66,27 @@ static void test_staircase(void **state) {
   tb_free(tb);
 }
 
+/* A scale length of 0 (MIL8785C never gives one) stops the run. */
+static void test_nonpositive_length_fails(void **state) {
+  (void)state;
+  fdc_test_block *tb = tb_new("Dryden", NULL);
+  tb_start(tb);
+  tb_in(tb, 1)[0] = 40.0;
+  for (int a = 0; a < 3; a++)
+    tb_in(tb, 2)[a] = 1.0, tb_in(tb, 3)[a] = 100.0;
+  assert_int_equal(tb_output(tb, 0.0), FDC_BLOCK_OK);
+  tb_in(tb, 3)[2] = 0.0;
+  assert_int_equal(tb_output(tb, 0.0), FDC_BLOCK_FAIL);
+  assert_non_null(strstr(tb->b.message, "scale length L_w is 0 m; it must be positive"));
+  assert_int_equal(tb_derivative(tb, 0.0), FDC_BLOCK_FAIL);
+  tb_free(tb);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_ports),
       cmocka_unit_test(test_staircase),
+      cmocka_unit_test(test_nonpositive_length_fails),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
