@@ -74,6 +74,7 @@ static int take_blocks(builder *bd) {
     mb->line = nb->line;
     mb->values = nb->values;
     mb->b.t_segment = &m->t_segment;
+    mb->b.seed = &m->run.seed;
     mb->signal0 = nsig;
     nsig += mb->b.nout;
     nb->path = nb->file = NULL;

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "seed.h"
 #include "solver.h"
 
 /* One <experiment> element over c. 0, or -1 after reporting. */
@@ -34,6 +35,12 @@ static int read_element(fdc_run_config *c, const fdc_net_setting *el, fdc_diag *
     c->order = (int)order;
     c->max_steps = (long)max_steps;
   }
+  const char *seed = fdc_net_setting_get(el, "seed");
+  if (seed && fdc_seed_parse(seed, &c->seed) != 0) {
+    fdc_error_at(diag, el->at.file, el->at.line,
+                 "seed='%s' is not an integer from 0 to 18446744073709551615", seed);
+    rc = -1;
+  }
   const char *method = fdc_net_setting_get(el, "method");
   char err[300];
   if (method && fdc_method_parse(method, c, err, sizeof err) != 0) {
@@ -50,6 +57,7 @@ static int merge(fdc_run_config *c, const fdc_run_overrides *o, fdc_diag *diag) 
   if (o->has_rtol) c->rtol = o->rtol;
   if (o->has_atol) c->atol = o->atol;
   if (o->has_step) c->step = o->step;
+  if (o->has_seed) c->seed = o->seed;
   if (o->has_dt_out) {
     c->dt_out = o->dt_out;
     c->dt_out_given = 1;
@@ -92,7 +100,11 @@ int fdc_run_config_make(fdc_run_config *c, const fdc_netlist *nl,
                         const fdc_run_overrides *cli, fdc_diag *diag) {
   static const fdc_run_overrides none = {0};
   const fdc_run_overrides *o = cli ? cli : &none;
-  *c = (fdc_run_config){.stop = 10, .rtol = 1e-6, .atol = 1e-8, .max_steps = 100000};
+  *c = (fdc_run_config){.stop = 10,
+                        .rtol = 1e-6,
+                        .atol = 1e-8,
+                        .max_steps = 100000,
+                        .seed = FDC_DEFAULT_SEED};
   int rc = 0;
   for (int k = 0; k < nl->nexperiments; k++)
     rc |= read_element(c, &nl->experiments[k], diag);

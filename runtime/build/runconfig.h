@@ -31,6 +31,8 @@ typedef struct fdc_run_config {
   double dt_out;
   int dt_out_given;
   const char *output; /* where the CSV goes (NULL or "-": standard output) */
+  /* The random seed of the noise blocks (seed.h): <experiment seed>, --seed. */
+  unsigned long long seed;
 } fdc_run_config;
 
 /* The command line's settings: each used only when its has_ flag is set
@@ -38,6 +40,8 @@ typedef struct fdc_run_config {
 typedef struct fdc_run_overrides {
   double start, stop, dt_out, rtol, atol, step;
   int has_start, has_stop, has_dt_out, has_rtol, has_atol, has_step;
+  unsigned long long seed;
+  int has_seed;
   const char *method;
   const char *output;
 } fdc_run_overrides;

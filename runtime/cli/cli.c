@@ -2,6 +2,7 @@
 #include "cli.h"
 
 #include "oppoint.h"
+#include "seed.h"
 #include "solver.h"
 
 #include <math.h>
@@ -140,6 +141,13 @@ int fdc_cli_parse_more(fdc_cli *cli, int argc, char **argv) {
       VALUE();
       if (positive(a, next, &cli->run.step) != 0) return -1;
       cli->run.has_step = 1;
+    } else if (strcmp(a, "--seed") == 0) {
+      VALUE();
+      if (fdc_seed_parse(next, &cli->run.seed) != 0) {
+        fprintf(stderr, "fdcrun: --seed '%s': not an integer from 0 to 2^64 - 1\n", next);
+        return -1;
+      }
+      cli->run.has_seed = 1;
     } else if (strcmp(a, "--set") == 0) {
       VALUE();
       if (add_set(cli, next) != 0) return -1;

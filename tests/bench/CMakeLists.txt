@@ -25,3 +25,9 @@ target_compile_options(bench_batch PRIVATE ${FDC_WARNINGS})
 target_compile_definitions(bench_batch PRIVATE FDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FDCRUN="$<TARGET_FILE:fdcrun>")
 add_dependencies(bench_batch fdcrun)
+
+add_executable(bench_turbulence bench_turbulence.c)
+target_include_directories(bench_turbulence PRIVATE ${FDC_RUNTIME_INCLUDES})
+target_link_libraries(bench_turbulence PRIVATE fdc)
+target_compile_options(bench_turbulence PRIVATE ${FDC_WARNINGS})
+target_compile_definitions(bench_turbulence PRIVATE FDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
