@@ -11,24 +11,58 @@ void fdc_diag_init(fdc_diag *d, FILE *stream) {
   d->stream = stream;
 }
 
+/* Length of the well-formed UTF-8 sequence at s (2..4), or 0. */
+static int utf8_length(const unsigned char *s) {
+  int n = s[0] >= 0xf0 && s[0] <= 0xf4 ? 4 : s[0] >= 0xe0 ? 3 : s[0] >= 0xc2 ? 2 : 0;
+  if (s[0] > 0xf4) return 0;
+  for (int i = 1; i < n; i++)
+    if ((s[i] & 0xc0) != 0x80) return 0;
+  return n;
+}
+
+void fdc_diag_sanitize(char *text) {
+  /* One line per diagnostic: newlines in user text would break that, and
+     control characters quoted from a file (a CSV cell holding an escape
+     sequence, say) must not reach the terminal: C0, DEL, and C1 (U+0080 to
+     U+009F, which UTF-8 writes as C2 80..C2 9F and an 8-bit terminal reads
+     as raw bytes 80..9F, so a byte that is not part of a well-formed UTF-8
+     sequence goes too). Each becomes one '?'. */
+  unsigned char *in = (unsigned char *)text, *out = in;
+  while (*in) {
+    if (*in == '\n' || *in == '\r' || *in == '\t') {
+      *out++ = ' ';
+      in++;
+    } else if (*in < 0x20 || *in == 0x7f) {
+      *out++ = '?';
+      in++;
+    } else if (*in < 0x80) {
+      *out++ = *in++;
+    } else {
+      int n = utf8_length(in);
+      if (n == 0 || (n == 2 && in[0] == 0xc2 && in[1] < 0xa0)) {
+        *out++ = '?';
+        in += n ? n : 1;
+      } else {
+        for (int i = 0; i < n; i++)
+          *out++ = *in++;
+      }
+    }
+  }
+  *out = 0;
+}
+
 static void emit(fdc_diag *d, const char *kind, const char *file, long line,
                  const char *fmt, va_list ap) {
   char msg[900];
   vsnprintf(msg, sizeof msg, fmt, ap);
-  /* One line per diagnostic: newlines in user text would break that, and
-     control characters quoted from a file (a CSV cell holding an escape
-     sequence, say) must not reach the terminal. */
-  for (char *c = msg; *c; c++)
-    if (*c == '\n' || *c == '\r' || *c == '\t')
-      *c = ' ';
-    else if ((unsigned char)*c < 0x20 || *c == 0x7f)
-      *c = '?';
   if (file && line > 0)
     snprintf(d->last, sizeof d->last, "%s:%ld: %s: %s", file, line, kind, msg);
   else if (file)
     snprintf(d->last, sizeof d->last, "%s: %s: %s", file, kind, msg);
   else
     snprintf(d->last, sizeof d->last, "fdcrun: %s: %s", kind, msg);
+  /* The file name is the user's, but it may have come from an include. */
+  fdc_diag_sanitize(d->last);
   if (d->stream && d->errors <= FDC_DIAG_SHOWN) fprintf(d->stream, "%s\n", d->last);
 }
 

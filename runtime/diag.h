@@ -20,6 +20,11 @@ typedef struct fdc_diag {
 
 void fdc_diag_init(fdc_diag *d, FILE *stream);
 
+/* Makes text safe to print on one terminal line, in place: newline, CR and
+   tab become a space; every other control character (C0, DEL, C1 U+0080 to
+   U+009F) and every byte outside a well-formed UTF-8 sequence becomes '?'. */
+void fdc_diag_sanitize(char *text);
+
 /* Reports an error at file:line (line <= 0 leaves the line out, file NULL
    leaves the location out). */
 void fdc_error_at(fdc_diag *d, const char *file, long line, const char *fmt, ...)

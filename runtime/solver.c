@@ -15,6 +15,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "diag.h"
 #include "fdc/status.h"
 
 typedef struct run {
@@ -240,8 +241,8 @@ static int simulate_algebraic(fdc_model *m, const fdc_sink *sink,
   return FDC_OK;
 }
 
-int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
-                 volatile sig_atomic_t *interrupt, fdc_run_result *res) {
+static int simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
+                    volatile sig_atomic_t *interrupt, fdc_run_result *res) {
   memset(res, 0, sizeof *res);
   res->stop_fired = -1;
   const fdc_experiment *x = &m->exp;
@@ -367,6 +368,14 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
   counters(&r, res);
   destroy(&r);
   return res->status;
+}
+
+int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
+                 volatile sig_atomic_t *interrupt, fdc_run_result *res) {
+  int status = simulate(m, x0, sink, interrupt, res);
+  /* The message may quote a block's words about a value from a file. */
+  fdc_diag_sanitize(res->message);
+  return status;
 }
 
 /* ---- method names -------------------------------------------------------- */

@@ -25,6 +25,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "diag.h"
 #include "fdc/status.h"
 #include "opvars.h"
 
@@ -384,6 +385,7 @@ fail(fdc_trim_result *res, int status, const char *fmt, ...) {
   va_start(ap, fmt);
   vsnprintf(res->message, sizeof res->message, fmt, ap);
   va_end(ap);
+  fdc_diag_sanitize(res->message);
   res->status = status;
   return status;
 }

@@ -256,6 +256,77 @@ static void test_control_characters_not_echoed(void **state) {
   rt_rm_rf(dir);
 }
 
+/* No byte of a C1 control (U+0080..U+009F: UTF-8 C2 80..C2 9F) nor a byte
+   an 8-bit terminal would read as one (a lone 80..9F) is left in text. */
+static void assert_no_c1(const char *text) {
+  const unsigned char *c = (const unsigned char *)text;
+  for (; *c; c++) {
+    assert_true(*c >= 0x20 && *c != 0x7f);
+    if (*c == 0xc2) assert_true(c[1] >= 0xa0);
+    if (*c >= 0x80 && *c < 0xa0)
+      assert_true(c > (const unsigned char *)text && c[-1] >= 0x80 && c[-1] != 0xc2);
+  }
+}
+
+static void test_c1_controls_not_echoed(void **state) {
+  (void)state;
+  char dir[256];
+  rt_tmpdir("c1", dir, sizeof dir);
+  /* A CSV cell with CSI (U+009B) and NEL (U+0085) in UTF-8, and a raw 0x9B
+     byte; each control becomes one '?', a plain e-acute (C3 A9) stays. */
+  hs_write(dir, "c1.csv",
+           "time,a\n0,\xc2\x9b"
+           "2J\xc2\x85x\x9b"
+           "1m\xc3\xa9\n");
+  hs_write(dir, "main.xml",
+           "<diagram>\n  <block type=\"FromFile\" name=\"w\">"
+           "<param name=\"file\">c1.csv</param></block>\n</diagram>\n");
+  fdc_diag d;
+  assert_null(hs_load(dir, "main.xml", NULL, 0, &d));
+  if (!strstr(d.first, "'?2J?x?1m\xc3\xa9'")) fail_msg("got: %s", d.first);
+  assert_no_c1(d.first);
+  /* A parameter holding U+009B, written in XML as a character reference. */
+  hs_write(dir, "param.xml",
+           "<diagram>\n  <block type=\"Gain\" name=\"g\">"
+           "<param name=\"K\">1&#x9b;2J</param></block>\n</diagram>\n");
+  assert_null(hs_load(dir, "param.xml", NULL, 0, &d));
+  if (!strstr(d.first, "?2J")) fail_msg("got: %s", d.first);
+  assert_no_c1(d.first);
+  rt_rm_rf(dir);
+}
+
+static void test_sanitize_every_control(void **state) {
+  (void)state;
+  /* Every C0 control, DEL and every C1 control (both as UTF-8 and as a
+     raw byte), one at a time between two letters. */
+  for (unsigned code = 1; code < 0xa0; code++) {
+    if (code >= 0x20 && code < 0x7f) continue;
+    char text[8], raw[8];
+    if (code < 0x80) {
+      snprintf(text, sizeof text, "a%cb", (char)code);
+      snprintf(raw, sizeof raw, "a%cb", (char)code);
+    } else {
+      snprintf(text, sizeof text, "a%c%cb", (char)0xc2, (char)code);
+      snprintf(raw, sizeof raw, "a%cb", (char)code);
+    }
+    const char *want = code == '\n' || code == '\r' || code == '\t' ? "a b" : "a?b";
+    fdc_diag_sanitize(text);
+    fdc_diag_sanitize(raw);
+    assert_string_equal(text, want);
+    assert_string_equal(raw, want);
+  }
+  /* Printable text beyond ASCII is kept: U+00A0, U+00E9, U+20AC, U+1F600. */
+  char keep[] = "\xc2\xa0\xc3\xa9\xe2\x82\xac\xf0\x9f\x98\x80";
+  char copy[sizeof keep];
+  memcpy(copy, keep, sizeof keep);
+  fdc_diag_sanitize(copy);
+  assert_string_equal(copy, keep);
+  /* A sequence cut short or an invalid lead byte is not passed on. */
+  char cut[] = "x\xe2\x82y\xffz";
+  fdc_diag_sanitize(cut);
+  assert_string_equal(cut, "x??y?z");
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_dtd_forms_and_schema_hint),
@@ -266,6 +337,8 @@ int main(void) {
       cmocka_unit_test(test_huge_files_refused_by_size),
       cmocka_unit_test(test_fifo_is_not_waited_on),
       cmocka_unit_test(test_control_characters_not_echoed),
+      cmocka_unit_test(test_c1_controls_not_echoed),
+      cmocka_unit_test(test_sanitize_every_control),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
