@@ -20,6 +20,8 @@
 #include "fdc/registry.h"
 #include "instance.h"
 #include "names.h"
+#include "number.h"
+#include "settings_check.h"
 #include "solver.h"
 #include "suggest.h"
 #include "value.h"
@@ -1725,17 +1727,9 @@ static int allocate(builder *bd) {
 static int number_attr(builder *bd, const xmlNode *el, const char *name, double *out) {
   char *v = fdc_attr(el, name);
   if (!v) return 0;
-  char *end;
-  double d = strtod(v, &end);
-  int rc = 0;
-  while (*end == ' ')
-    end++;
-  if (end == v || *end || !isfinite(d)) {
-    ERR(el, "%s='%s' is not a finite number", name, v);
-    rc = -1;
-  } else {
-    *out = d;
-  }
+  char err[300];
+  int rc = fdc_number_parse(v, out, err, sizeof err);
+  if (rc != 0) ERR(el, "%s=%s", name, err);
   xmlFree(v);
   return rc;
 }
@@ -1758,6 +1752,11 @@ int fdc_experiment_check(fdc_experiment *x, fdc_diag *diag, const char *file, lo
     /* A run that could never finish writing is refused up front. */
     fdc_error_at(diag, file, line, "dt-out='%g' asks for %.3g output rows; at most 1e8",
                  x->dt_out, span / x->dt_out);
+    return -1;
+  }
+  char err[400];
+  if (fdc_settings_check(x, err, sizeof err) != 0) {
+    fdc_error_at(diag, file, line, "%s", err);
     return -1;
   }
   return 0;
@@ -1909,8 +1908,8 @@ static int read_stops(builder *bd, const xmlNode *top) {
     } else if (isnan(below) == isnan(above)) {
       ERR(el, "stop: give exactly one of below= or above=");
       rc = -1;
-    } else if (code > 255) {
-      ERR(el, "stop: exit code %g is above 255", code);
+    } else if (fdc_settings_check_stop_exit(code, err, sizeof err) != 0) {
+      ERR(el, "stop: %s", err);
       rc = -1;
     } else {
       fdc_stop_condition *stops =

@@ -1,6 +1,7 @@
 /* cli.c: shared command-line options of fdcrun (see cli.h). */
 #include "cli.h"
 
+#include "number.h"
 #include "oppoint.h"
 #include "solver.h"
 
@@ -10,13 +11,11 @@
 #include <string.h>
 
 int fdc_cli_number(const char *opt, const char *text, double *out) {
-  char *end;
-  double d = strtod(text, &end);
-  if (end == text || *end || !isfinite(d)) {
-    fprintf(stderr, "fdcrun: %s '%s': not a finite number\n", opt, text);
+  char err[300];
+  if (fdc_number_parse(text, out, err, sizeof err) != 0) {
+    fprintf(stderr, "fdcrun: %s: %s\n", opt, err);
     return -1;
   }
-  *out = d;
   return 0;
 }
 

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "loader.h"
+#include "number.h"
 #include "opvars.h"
 
 int fdc_input_slot(fdc_model *m, const char *name, double **value, char *err,
@@ -46,12 +47,10 @@ int fdc_oppoint_apply(fdc_model *m, const char *path, fdc_diag *diag) {
     if (diag->errors > 50) break;
     char *name = fdc_attr(n, "name");
     char *text = fdc_attr(n, "value");
-    char *end;
-    double v = strtod(text, &end);
+    double v = 0;
     char err[600];
-    if (end == text || *end || !isfinite(v)) {
-      fdc_error_at(diag, path, fdc_node_line(n),
-                   "'%s': value '%s' is not a finite number", name, text);
+    if (fdc_number_parse(text ? text : "", &v, err, sizeof err) != 0) {
+      fdc_error_at(diag, path, fdc_node_line(n), "'%s': value %s", name, err);
       rc = -1;
     } else if (is_state) {
       int k = fdc_model_find_state(m, name);

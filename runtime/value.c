@@ -4,9 +4,9 @@
 #define _POSIX_C_SOURCE 200809L /* strdup */
 #include "value.h"
 
+#include "number.h"
+
 #include <ctype.h>
-#include <errno.h>
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,8 +35,17 @@ int fdc_value_parse(const char *text, fdc_param_kind kind, fdc_value *out, char 
     return -1;
   }
   for (;;) {
+    /* A comma separates two numbers: one with no number on a side ("1,,2",
+       "1,;2", ",1") is an empty field, an error rather than nothing. */
+    int commas = 0;
     while (*s && is_separator(*s))
-      s++;
+      commas += *s++ == ',';
+    if (commas > 1 || (commas == 1 && (in_row == 0 || *s == ';' || *s == '\0'))) {
+      snprintf(err, errlen, "an empty field between commas (row %d, after value %d)",
+               rows + 1, in_row);
+      free(values);
+      return -1;
+    }
     if (*s == ';' || *s == '\0') {
       if (in_row > 0) {
         if (cols >= 0 && in_row != cols) {
@@ -63,21 +72,16 @@ int fdc_value_parse(const char *text, fdc_param_kind kind, fdc_value *out, char 
       s++;
       continue;
     }
-    char *end;
-    errno = 0;
-    double d = strtod(s, &end);
-    if (end == s || (*end && !is_separator(*end) && *end != ';')) {
+    const char *end;
+    double d = 0;
+    fdc_number_status st = fdc_number_scan(s, &end, &d);
+    if (st == FDC_NUMBER_OK && *end && !is_separator(*end) && *end != ';')
+      st = FDC_NUMBER_SYNTAX;
+    if (st != FDC_NUMBER_OK) {
       const char *stop = s;
       while (*stop && !is_separator(*stop) && *stop != ';')
         stop++;
-      snprintf(err, errlen, "'%.*s' is not a number",
-               (int)(stop - s > 40 ? 40 : stop - s), s);
-      free(values);
-      return -1;
-    }
-    if (!isfinite(d)) {
-      snprintf(err, errlen, "'%.*s' is not a finite number",
-               (int)(end - s > 40 ? 40 : end - s), s);
+      fdc_number_explain(st, s, (size_t)(stop - s), err, errlen);
       free(values);
       return -1;
     }

@@ -333,7 +333,7 @@ static void test_stop_above(void **state) {
   fdc_run_result res;
   assert_int_equal(run(m, &r, &res), FDC_OK);
   assert_int_equal(res.stop_fired, 0);
-  assert_int_equal(res.exit_code, 9);
+  assert_int_equal(res.exit_code, 19);
   assert_near(res.t_end, 1.5, 1e-9);
   /* Rows at 0, 0.4, 0.8, 1.2, then the stop row. */
   assert_int_equal(r.rows, 5);
@@ -353,7 +353,7 @@ static void test_stop_exit_code_through_fdcrun(void **state) {
   snprintf(csv, sizeof csv, "%s/ramp.csv", dir);
   snprintf(args, sizeof args, "'%s' -o '%s'", DIAGRAMS "ramp_stop.xml", csv);
   rt_run_result r = rt_fdcrun(dir, args);
-  assert_int_equal(r.status, 9);
+  assert_int_equal(r.status, 19);
   assert_non_null(strstr(r.err, "stop condition 'x.y above 4' reached at t = 1.5"));
   rt_run_free(&r);
   char *text = rt_read_file(csv);
@@ -398,7 +398,7 @@ static void test_stop_below(void **state) {
 }
 
 /* many_stops.xml: 65 conditions, only the last fires (x = 1 + 2 t above 4
-   at t = 1.5, exit 7), with either method. */
+   at t = 1.5, exit 17), with either method. */
 static void test_last_of_many_stops(void **state) {
   (void)state;
   for (int implicit = 0; implicit < 2; implicit++) {
@@ -409,7 +409,7 @@ static void test_last_of_many_stops(void **state) {
     fdc_run_result res;
     assert_int_equal(run(m, &r, &res), FDC_OK);
     assert_int_equal(res.stop_fired, 64);
-    assert_int_equal(res.exit_code, 7);
+    assert_int_equal(res.exit_code, 17);
     assert_near(res.t_end, 1.5, 1e-8);
     assert_non_null(
         strstr(res.message, "stop condition 'x.y above 4' reached at t = 1.5"));
@@ -420,7 +420,7 @@ static void test_last_of_many_stops(void **state) {
   rt_tmpdir("numerics_many_stops", dir, sizeof dir);
   snprintf(args, sizeof args, "'%s' -o /dev/null", DIAGRAMS "many_stops.xml");
   rt_run_result r = rt_fdcrun(dir, args);
-  assert_int_equal(r.status, 7);
+  assert_int_equal(r.status, 17);
   assert_non_null(strstr(r.err, "stop condition 'x.y above 4' reached at t = 1.5"));
   rt_run_free(&r);
   rt_rm_rf(dir);
@@ -436,7 +436,7 @@ static void test_stop_at_start(void **state) {
   rt_record r;
   fdc_run_result res;
   assert_int_equal(run(m, &r, &res), FDC_OK);
-  assert_int_equal(res.exit_code, 9);
+  assert_int_equal(res.exit_code, 19);
   assert_int_equal(r.rows, 1);
   assert_near(res.t_end, 0.0, 0.0);
   rt_record_free(&r);

@@ -227,6 +227,8 @@ static void test_operating_point_numbers(void **state) {
       {"<input name=\"u.y[99999999999999999999]\" value=\"1\"/>",
        "signal has 2 elements"},
       {"<state name=\"Hy\" value=\"1\"/>", "the diagram has no state 'Hy'"},
+      {"<state name=\"H.y\" value=\"1e-400\"/>",
+       "'H.y': value '1e-400' is too small for a double"},
   };
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
     char text[600], want[700];
@@ -263,11 +265,67 @@ static void test_command_line_numbers(void **state) {
   assert_non_null(strstr(r.err, "--set g.K: no value given"));
   r = hs_fdcrun((const char *[]){path, "--stop", "inf", NULL}, 0);
   assert_int_equal(r.status, 2);
-  assert_non_null(strstr(r.err, "--stop 'inf': not a finite number"));
+  assert_non_null(strstr(r.err, "--stop: 'inf' is not a finite number"));
   r = hs_fdcrun((const char *[]){path, "--dt-out", "-1", NULL}, 0);
   assert_int_equal(r.status, 2);
   assert_non_null(strstr(r.err, "--dt-out must be positive"));
   rt_rm_rf(dir);
+}
+
+/* The number reader: decimal only, no empty fields, no silent zeros. */
+static void test_numbers_read_strictly(void **state) {
+  (void)state;
+  static const struct {
+    const char *text, *message;
+  } refused[] = {
+      {"1,,2", "an empty field between commas (row 1, after value 1)"},
+      {"1, ,2", "an empty field between commas"},
+      {",1", "an empty field between commas (row 1, after value 0)"},
+      {"1 2,", "an empty field between commas (row 1, after value 2)"},
+      {"1,;2", "an empty field between commas"},
+      {"1e-999",
+       "'1e-999' is too small for a double (below about 4.9e-324) and would read "
+       "as 0; write 0 if 0 is meant"},
+      {"-0.0001e-320", "is too small for a double"},
+      {"0x1p3", "'0x1p3' is not a decimal number"},
+      {"-0X10", "'-0X10' is not a decimal number"},
+      {"1 0x8", "'0x8' is not a decimal number"},
+      {"infinity", "'infinity' is not a finite number"},
+      {"1e999", "'1e999' is not a finite number: it is beyond the largest"},
+      {"1e", "'1e' is not a number"},
+      {".", "'.' is not a number"},
+      {"e5", "'e5' is not a number"},
+  };
+  for (size_t i = 0; i < sizeof refused / sizeof refused[0]; i++) {
+    fdc_value v;
+    char err[300] = "";
+    if (fdc_value_parse(refused[i].text, FDC_NUMBER, &v, err, sizeof err) == 0 ||
+        !strstr(err, refused[i].message))
+      fail_msg("'%s': expected '%s', got '%s'", refused[i].text, refused[i].message, err);
+  }
+  /* Zeros written in any decimal form are zeros; 4.9e-324 is the smallest
+     double above 0 (2^-1074) and is kept; 1,2 ; 3,4 is a 2x2 matrix. */
+  static const struct {
+    const char *text;
+    int rows, cols;
+    double first, last;
+  } accepted[] = {
+      {"0 -0 0.000 0e-999 .0", 1, 5, 0, 0},
+      {"4.9e-324", 1, 1, 4.9406564584124654e-324, 4.9406564584124654e-324},
+      {"1,2 ; 3,4", 2, 2, 1, 4},
+      {"+.5, 3.", 1, 2, 0.5, 3},
+  };
+  for (size_t i = 0; i < sizeof accepted / sizeof accepted[0]; i++) {
+    fdc_value v;
+    char err[300] = "";
+    if (fdc_value_parse(accepted[i].text, FDC_NUMBER, &v, err, sizeof err) != 0)
+      fail_msg("'%s' refused: %s", accepted[i].text, err);
+    assert_int_equal(v.rows, accepted[i].rows);
+    assert_int_equal(v.cols, accepted[i].cols);
+    assert_true(v.v[0] == accepted[i].first);
+    assert_true(v.v[v.count - 1] == accepted[i].last);
+    fdc_value_free(&v);
+  }
 }
 
 int main(void) {
@@ -276,6 +334,7 @@ int main(void) {
       cmocka_unit_test(test_large_diagrams_build),
       cmocka_unit_test(test_operating_point_numbers),
       cmocka_unit_test(test_command_line_numbers),
+      cmocka_unit_test(test_numbers_read_strictly),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

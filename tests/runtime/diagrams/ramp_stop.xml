@@ -8,5 +8,5 @@
   <block type="Constant" name="rate"><param name="value">2</param></block>
   <block type="Integrator" name="x"><param name="x0">1</param></block>
   <connect from="rate.y" to="x.u"/>
-  <stop signal="x.y" above="4" exit="9" doc="threshold reached"/>
+  <stop signal="x.y" above="4" exit="19" doc="threshold reached"/>
 </diagram>
