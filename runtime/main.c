@@ -23,14 +23,8 @@
 #include "csvout.h"
 #include "fdc/registry.h"
 #include "fdc/status.h"
+#include "signals.h"
 #include "solver.h"
-
-static volatile sig_atomic_t interrupted;
-
-static void on_signal(int sig) {
-  (void)sig;
-  interrupted = 1;
-}
 
 static const char usage[] =
     "usage: fdcrun DIAGRAM.xml [options]      run a diagram, write its signals as CSV\n"
@@ -131,18 +125,13 @@ static int cmd_run(fdc_cli *cli) {
       return FDC_ERR_IO;
     }
   }
-  struct sigaction sa;
-  memset(&sa, 0, sizeof sa);
-  sa.sa_handler = on_signal;
-  sa.sa_flags = SA_RESTART; /* a write under way is finished, not cut short */
-  sigaction(SIGINT, &sa, NULL);
-  sigaction(SIGTERM, &sa, NULL);
+  fdc_signals_catch();
 
   fdc_csv csv;
   fdc_csv_init(&csv, out);
   fdc_sink sink = {fdc_csv_begin, fdc_csv_row, &csv};
   fdc_run_result res;
-  fdc_simulate(m, NULL, &sink, &interrupted, &res);
+  fdc_simulate(m, NULL, &sink, &fdc_signal_caught, &res);
   int failed = fdc_csv_finish(&csv);
   if ((out != stdout ? fclose(out) : fflush(out)) != 0 && !failed) {
     csv.err = errno;
@@ -183,6 +172,7 @@ int main(int argc, char **argv) {
     printf("fdcrun (fdc) %s\n", FDC_VERSION);
     return FDC_OK;
   }
+  fdc_signals_file_limit();
   if (strcmp(cmd, "blocks") == 0) return cmd_blocks();
   if (strcmp(cmd, "help") == 0) return cmd_help(argc, argv);
   if (strcmp(cmd, "trim") == 0) return fdc_cmd_trim(argc - 1, argv + 1);

@@ -16,6 +16,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "diag.h"
+#include "signals.h"
 #include "fdc/status.h"
 
 typedef struct run {
@@ -207,6 +208,20 @@ static int initial_stop(const fdc_model *m) {
   return -1;
 }
 
+/* The run was asked to stop (by a signal, when the flag holds its number). */
+static void interrupted(int flag, double t, fdc_run_result *res) {
+  res->status = res->exit_code = FDC_ERR_INTERRUPT;
+  int n = snprintf(res->message, sizeof res->message, "interrupted at t = %.10g", t);
+  const char *name = fdc_signal_name(flag);
+  if (name && n > 0 && (size_t)n < sizeof res->message)
+    snprintf(res->message + n, sizeof res->message - (size_t)n, " (%s)", name);
+  if (res->rows > 0 && res->t_end < t) {
+    n = (int)strlen(res->message);
+    snprintf(res->message + n, sizeof res->message - (size_t)n,
+             "; output kept up to t = %.10g", res->t_end);
+  }
+}
+
 static void fired(fdc_model *m, int which, double t, fdc_run_result *res) {
   const fdc_stop_condition *c = &m->stops[which];
   res->stop_fired = which;
@@ -232,8 +247,7 @@ static int simulate_algebraic(fdc_model *m, const fdc_sink *sink,
       return res->status;
     }
     if (interrupt && *interrupt) {
-      res->status = res->exit_code = FDC_ERR_INTERRUPT;
-      snprintf(res->message, sizeof res->message, "interrupted at t = %.10g", t);
+      interrupted(*interrupt, t, res);
       return res->status;
     }
     if (t >= x->stop) break;
@@ -297,11 +311,7 @@ static int simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
     if (flag < 0) {
       counters(&r, res);
       if (interrupt && *interrupt) {
-        res->status = res->exit_code = FDC_ERR_INTERRUPT;
-        snprintf(res->message, sizeof res->message,
-                 "interrupted at t = %.10g; output kept up to "
-                 "t = %.10g",
-                 tret, res->t_end);
+        interrupted(*interrupt, tret, res);
       } else if (r.nonfinite) {
         char what[400] = "a value is not finite";
         const fdc_model_block *b =
@@ -360,8 +370,7 @@ static int simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
       if (t >= x->stop) break;
     }
     if (interrupt && *interrupt) {
-      res->status = res->exit_code = FDC_ERR_INTERRUPT;
-      snprintf(res->message, sizeof res->message, "interrupted at t = %.10g", t);
+      interrupted(*interrupt, t, res);
       break;
     }
   }

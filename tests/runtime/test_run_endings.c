@@ -3,7 +3,9 @@
  * reason is given (docs/untrusted-diagrams.md). Through the real fdcrun:
  *   a solver failure (x' = x^2 leaves every number at t = 1)   exit 4
  *   stop conditions, found exactly by root finding              exit 0 or exit=
- *   Ctrl-C (SIGINT) during a long run                           exit 7
+ *   Ctrl-C (SIGINT) during a long run, or SIGTERM, SIGHUP,
+ *   SIGALRM, SIGUSR1, SIGUSR2                                   exit 7
+ *   a file size limit (ulimit -f) with SIGXFSZ at its default   exit 5
  *   a full disk at the first write (/dev/full), or part way     exit 5
  * and in every case the CSV holds complete, parseable rows only.
  */
@@ -114,11 +116,12 @@ static void test_stop_above_with_exit_code(void **state) {
   check_stop("stop-above", pitching, 42, "alpha.y above 0.4", 2.0, 0.4);
 }
 
-static void test_interrupt_keeps_the_rows(void **state) {
-  (void)state;
+/* A run of 10^7 rows, written as they come (at least every 0.1 s), ended
+   by sig once rows arrive: exit 7, the signal named, every row whole and
+   none missing. */
+static void signal_keeps_the_rows(int sig, const char *name) {
   char dir[256], diagram[512], csv[512], errpath[512];
-  rt_tmpdir("sigint", dir, sizeof dir);
-  /* A long run: 10^7 rows, written as they come (at least every 0.1 s). */
+  rt_tmpdir("signal", dir, sizeof dir);
   hs_write(
       dir, "d.xml",
       "<diagram name=\"an oscillator for a long time\">\n"
@@ -138,6 +141,7 @@ static void test_interrupt_keeps_the_rows(void **state) {
   if (pid == 0) {
     int e = open(errpath, O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(e, 2);
+    signal(sig, SIG_DFL); /* as a shell would leave it */
     execl(FDCRUN, FDCRUN, diagram, "-o", csv, (char *)NULL);
     _exit(127);
   }
@@ -153,7 +157,7 @@ static void test_interrupt_keeps_the_rows(void **state) {
     waitpid(pid, NULL, 0);
     fail_msg("no rows from fdcrun within 20 s");
   }
-  assert_int_equal(kill(pid, SIGINT), 0);
+  assert_int_equal(kill(pid, sig), 0);
   int status = 0;
   pid_t done = 0;
   for (int i = 0; i < 2000 && (done = waitpid(pid, &status, WNOHANG)) == 0; i++)
@@ -161,19 +165,74 @@ static void test_interrupt_keeps_the_rows(void **state) {
   if (done == 0) {
     kill(pid, SIGKILL);
     waitpid(pid, &status, 0);
-    fail_msg("fdcrun did not stop within 20 s of SIGINT");
+    fail_msg("fdcrun did not stop within 20 s of %s", name);
   }
-  assert_true(WIFEXITED(status));
+  if (!WIFEXITED(status)) fail_msg("%s killed fdcrun instead of stopping it", name);
   assert_int_equal(WEXITSTATUS(status), 7);
   char *err = rt_read_file(errpath);
   assert_non_null(err);
+  char said[64];
+  snprintf(said, sizeof said, " (%s)", name);
   assert_non_null(strstr(err, "fdcrun: interrupted at t = "));
+  if (!strstr(err, said)) fail_msg("%s not named: %s", name, err);
   free(err);
   double t_last = NAN;
   long rows = hs_check_csv(csv, 0, &t_last, NULL);
   assert_true(rows > 10);
   /* Rows every 0.01 s from 0, none missing. */
   assert_true(fabs(t_last - 0.01 * (double)(rows - 1)) < 1e-9);
+  rt_rm_rf(dir);
+}
+
+static void test_interrupt_keeps_the_rows(void **state) {
+  (void)state;
+  signal_keeps_the_rows(SIGINT, "SIGINT");
+}
+
+/* A closed terminal, a timer, a user signal: like Ctrl-C, not a kill. */
+static void test_other_signals_keep_the_rows(void **state) {
+  (void)state;
+  signal_keeps_the_rows(SIGTERM, "SIGTERM");
+  signal_keeps_the_rows(SIGHUP, "SIGHUP");
+  signal_keeps_the_rows(SIGALRM, "SIGALRM");
+  signal_keeps_the_rows(SIGUSR1, "SIGUSR1");
+  signal_keeps_the_rows(SIGUSR2, "SIGUSR2");
+}
+
+/* ulimit -f with SIGXFSZ at its default (which kills): fdcrun says so and
+   exits 5, its file cut back to whole rows. */
+static void test_file_size_limit(void **state) {
+  (void)state;
+  char dir[256], diagram[512], csv[512], errpath[512];
+  rt_tmpdir("xfsz", dir, sizeof dir);
+  hs_write(dir, "d.xml", falling);
+  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
+  snprintf(csv, sizeof csv, "%s/out.csv", dir);
+  snprintf(errpath, sizeof errpath, "%s/err.txt", dir);
+  pid_t pid = fork();
+  assert_true(pid >= 0);
+  if (pid == 0) {
+    int e = open(errpath, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(e, 2);
+    signal(SIGXFSZ, SIG_DFL);
+    struct rlimit rl = {3000, 3000};
+    setrlimit(RLIMIT_FSIZE, &rl);
+    execl(FDCRUN, FDCRUN, diagram, "-o", csv, "--dt-out", "0.001", (char *)NULL);
+    _exit(127);
+  }
+  int status = 0;
+  assert_int_equal(waitpid(pid, &status, 0), pid);
+  if (!WIFEXITED(status)) fail_msg("fdcrun died of signal %d", WTERMSIG(status));
+  assert_int_equal(WEXITSTATUS(status), 5);
+  char *err = rt_read_file(errpath);
+  assert_non_null(err);
+  const char *s = strstr(err, "out.csv: write failed: File too large; ");
+  if (!s) fail_msg("got: %s", err);
+  long said = strtol(s + strlen("out.csv: write failed: File too large; "), NULL, 10);
+  free(err);
+  /* 3000 bytes hold more than 10 rows of "t,H" and not all 5001. */
+  assert_true(said > 10 && said < 5001);
+  assert_int_equal(hs_check_csv(csv, 0, NULL, NULL), said);
   rt_rm_rf(dir);
 }
 
@@ -214,6 +273,8 @@ int main(void) {
       cmocka_unit_test(test_stop_below_found_exactly),
       cmocka_unit_test(test_stop_above_with_exit_code),
       cmocka_unit_test(test_interrupt_keeps_the_rows),
+      cmocka_unit_test(test_other_signals_keep_the_rows),
+      cmocka_unit_test(test_file_size_limit),
       cmocka_unit_test(test_full_disk),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
