@@ -370,8 +370,15 @@ char *fdc_loader_file_path(const fdc_loader *l, const char *base_file, const cha
   } else if (st.st_size > FDC_MAX_FILE_BYTES) {
     snprintf(err, errlen, "file '%s' is %lld bytes; at most %ld are read", name,
              (long long)st.st_size, FDC_MAX_FILE_BYTES);
+  } else if (*l->tally + st.st_size > FDC_MAX_TOTAL_BYTES) {
+    snprintf(err, errlen,
+             "file '%s' (%lld bytes) would bring what the diagram reads to more than %ld "
+             "MiB (each block that names a file reads it)",
+             name, (long long)st.st_size, FDC_MAX_TOTAL_BYTES >> 20);
   } else if (!(out = strdup(real))) {
     snprintf(err, errlen, "out of memory");
+  } else {
+    *l->tally += st.st_size;
   }
   free(path);
   return out;
@@ -576,6 +583,7 @@ int fdc_loader_load(fdc_loader *l, const char *diagram_path,
                     const char *const *extra_lib_dirs, int nextra, fdc_diag *diag) {
   memset(l, 0, sizeof *l);
   l->diag = diag;
+  l->tally = &l->bytes;
   l->stack = calloc(FDC_MAX_INCLUDE_DEPTH + 1, sizeof *l->stack);
   const char *defaults[16];
   int ndefault = fdc_default_lib_dirs(defaults, 16);

@@ -47,6 +47,9 @@ typedef struct fdc_loader {
   int ndata;
   xmlNode *top; /* the <diagram> element */
   long bytes;   /* read so far, against FDC_MAX_TOTAL_BYTES */
+  /* &bytes: the tally that each use of a file parameter adds to, through a
+     loader that is otherwise read-only once loaded. */
+  long *tally;
   fdc_name_index def_ix, data_ix;
 } fdc_loader;
 
@@ -78,7 +81,10 @@ xmlNode *fdc_loader_find_data(const fdc_loader *l, const char *name);
  * The real path of a file a parameter names (a block's FDC_FILE parameter):
  * name is relative to the directory of base_file, the file its text was
  * written in, and must lie under an allowed root, be a regular file and
- * within FDC_MAX_FILE_BYTES. base_file NULL means the user's own command
+ * within FDC_MAX_FILE_BYTES. Each use counts its size toward
+ * FDC_MAX_TOTAL_BYTES (every block that names a file reads it, so a data
+ * file used by 256 instances of a subsystem counts 256 times). base_file
+ * NULL means the user's own command
  * line: relative to the current directory, any directory. Returns a fresh
  * string, or NULL with a message in err.
  */

@@ -327,6 +327,60 @@ static void test_sanitize_every_control(void **state) {
   assert_string_equal(cut, "x??y?z");
 }
 
+/* A data file counts toward the 64 MiB total each time a block names it:
+   a 2 MiB CSV in a subsystem used 40 times is 80 MiB read, refused at the
+   use that passes 64 MiB. */
+static void test_file_parameters_count_toward_the_total(void **state) {
+  (void)state;
+  char dir[256], path[512];
+  rt_tmpdir("amplify", dir, sizeof dir);
+  snprintf(path, sizeof path, "%s/big.csv", dir);
+  FILE *f = fopen(path, "w");
+  assert_non_null(f);
+  fputs("time,a\n", f);
+  for (long k = 0; k < 200000; k++)
+    fprintf(f, "%ld,1\n", k);
+  long csv_bytes = ftell(f);
+  fclose(f);
+  assert_true(csv_bytes > (1L << 20) && csv_bytes < (4L << 20));
+  static const char *const fmt =
+      "<diagram>\n"
+      "  <subsystem type=\"Wind\">\n"
+      "    <block type=\"FromFile\" name=\"w\"><param name=\"file\">%s</param></block>\n"
+      "  </subsystem>\n";
+  char text[8192];
+  for (int big = 0; big < 2; big++) {
+    int n = snprintf(text, sizeof text, fmt, big ? "big.csv" : "small.csv");
+    for (int i = 0; i < 40; i++)
+      n += snprintf(text + n, sizeof text - (size_t)n,
+                    "  <block type=\"Wind\" name=\"s%d\"/>\n", i);
+    n += snprintf(text + n, sizeof text - (size_t)n, "</diagram>\n");
+    hs_write(dir, "main.xml", text);
+    if (!big) {
+      /* 40 uses of a 16-byte file are well within the limit. */
+      hs_write(dir, "small.csv", "time,a\n0,1\n1,2\n");
+      fdc_diag d;
+      fdc_model *m = hs_load(dir, "main.xml", NULL, 0, &d);
+      if (!m) fail_msg("%s", d.first);
+      fdc_model_free(m);
+    } else {
+      /* The diagram's n bytes, then csv_bytes per use: use k (from 0) is
+         refused when n + (k + 1) csv_bytes passes 64 MiB. */
+      long k = 0;
+      while (n + (k + 1) * csv_bytes <= 64L << 20)
+        k++;
+      assert_true(k < 40);
+      char want[400];
+      snprintf(want, sizeof want,
+               "block 's%ld.w': parameter 'file': file 'big.csv' (%ld bytes) would bring "
+               "what the diagram reads to more than 64 MiB",
+               k, csv_bytes);
+      hs_refused_at(dir, "main.xml", "main.xml", 3, want);
+    }
+  }
+  rt_rm_rf(dir);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_dtd_forms_and_schema_hint),
@@ -339,6 +393,7 @@ int main(void) {
       cmocka_unit_test(test_control_characters_not_echoed),
       cmocka_unit_test(test_c1_controls_not_echoed),
       cmocka_unit_test(test_sanitize_every_control),
+      cmocka_unit_test(test_file_parameters_count_toward_the_total),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
