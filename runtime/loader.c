@@ -16,6 +16,8 @@
 #include <libxml/parser.h>
 #include <libxml/xmlschemas.h>
 
+#include "shadow.h"
+
 extern const char fdc_schema_text[];
 
 const char *fdc_node_file(const xmlNode *n) {
@@ -473,6 +475,8 @@ static int register_contents(fdc_loader *l, xmlNode *root, const char *prefix) {
                      "subsystem type '%s' is defined twice", type);
         fdc_note_at(l->diag, fdc_node_file(before), fdc_node_line(before),
                     "first definition of '%s' is here", type);
+        rc = -1;
+      } else if (fdc_check_shadowing(n, l->diag) != 0) {
         rc = -1;
       } else if (add_named(&l->defs, &l->ndefs, &l->def_ix, type, n) != 0) {
         fdc_error_at(l->diag, fdc_node_file(n), fdc_node_line(n), "out of memory");

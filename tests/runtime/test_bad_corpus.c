@@ -22,7 +22,7 @@
 
 /* The number of cases the corpus had when this test was written; more
    may be added, none should disappear. */
-#define MIN_CASES 107
+#define MIN_CASES 110
 
 #define CORPUS "tests/bad"
 
