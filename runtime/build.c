@@ -1567,6 +1567,10 @@ static int output_not_called(const fdc_model *m, const fdc_model_block *mb) {
   return output_in_place(m, mb) || mb->b.output_is_input || states_copied_out(mb);
 }
 
+/* The most signal values (doubles, 400 MB) and states one model holds. */
+#define FDC_MAX_SIGNAL_VALUES 50000000L
+#define FDC_MAX_STATES        10000000L
+
 static int allocate(builder *bd) {
   fdc_model *m = bd->m;
   long nsig = 0, nx = 0;
@@ -1576,9 +1580,24 @@ static int allocate(builder *bd) {
     m->blocks[b].x_offset = (int)nx;
     nx += m->blocks[b].b.nx;
   }
-  if (nsig > 50000000L || nx > 10000000L) {
-    fdc_error_at(bd->diag, m->diagram_path, 0,
-                 "the diagram is too large (%ld signal values, %ld states)", nsig, nx);
+  if (nsig > FDC_MAX_SIGNAL_VALUES || nx > FDC_MAX_STATES) {
+    /* Located at the block that holds the most. */
+    int widest = 0;
+    long most = -1;
+    for (int b = 0; b < m->nblocks; b++) {
+      long held = nsig > FDC_MAX_SIGNAL_VALUES ? 0 : m->blocks[b].b.nx;
+      for (int o = 0; nsig > FDC_MAX_SIGNAL_VALUES && o < m->blocks[b].b.nout; o++)
+        held += m->signals[m->blocks[b].signal0 + o].width;
+      if (held > most) most = held, widest = b;
+    }
+    const fdc_model_block *w = &m->blocks[widest];
+    fdc_error_at(bd->diag, w->file, w->line,
+                 "the diagram is too large: %ld %s, more than the %ld fdcrun allows "
+                 "(block '%s' alone has %ld)",
+                 nsig > FDC_MAX_SIGNAL_VALUES ? nsig : nx,
+                 nsig > FDC_MAX_SIGNAL_VALUES ? "signal values" : "states",
+                 nsig > FDC_MAX_SIGNAL_VALUES ? FDC_MAX_SIGNAL_VALUES : FDC_MAX_STATES,
+                 w->path, most);
     return -1;
   }
   m->nsig = (int)nsig;

@@ -30,6 +30,24 @@ char *fdc_attr(const xmlNode *n, const char *name) {
   return (char *)xmlGetProp((xmlNode *)n, (const xmlChar *)name);
 }
 
+/* Why a path cannot be opened, in the user's terms. */
+static const char *path_problem(int err) {
+  switch (err) {
+  case ENOENT:
+    return "file not found";
+  case ELOOP:
+    return "its symbolic links form a loop (or are nested too deep)";
+  case ENOTDIR:
+    return "a part of the path is not a directory";
+  case EACCES:
+    return "permission denied";
+  case ENAMETOOLONG:
+    return "the path is too long";
+  default:
+    return strerror(err);
+  }
+}
+
 /* ---- libxml2 error capture ------------------------------------------- */
 
 typedef struct capture {
@@ -77,7 +95,7 @@ static int read_limited(const char *path, char **buf, size_t *len, fdc_diag *dia
   int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   FILE *f = fd >= 0 ? fdopen(fd, "rb") : NULL;
   if (!f) {
-    fdc_error_at(diag, path, 0, "cannot open: %s", strerror(errno));
+    fdc_error_at(diag, path, 0, "cannot open: %s", path_problem(errno));
     if (fd >= 0) close(fd);
     return -1;
   }
@@ -297,24 +315,29 @@ static char *resolve(fdc_loader *l, const xmlNode *el) {
     if (!path) {
       fdc_error_at(l->diag, fdc_node_file(el), fdc_node_line(el), "out of memory");
     } else if (!file_exists(path)) {
-      fdc_error_at(l->diag, fdc_node_file(el), fdc_node_line(el),
-                   "%s '%s': file not found", what, href);
+      fdc_error_at(l->diag, fdc_node_file(el), fdc_node_line(el), "%s '%s': %s", what,
+                   href, path_problem(errno));
       free(path);
       path = NULL;
     }
   } else {
-    int oom = 0;
+    int oom = 0, problem = ENOENT;
     for (int i = 0; i < l->nlib_dirs && !path && !oom; i++) {
       char *p = join(l->lib_dirs[i], lib);
-      if (!p)
+      if (!p) {
         oom = 1;
-      else if (file_exists(p))
+      } else if (file_exists(p)) {
         path = p;
-      else
+      } else {
+        if (errno != ENOENT) problem = errno;
         free(p);
+      }
     }
     if (oom)
       fdc_error_at(l->diag, fdc_node_file(el), fdc_node_line(el), "out of memory");
+    else if (!path && problem != ENOENT)
+      fdc_error_at(l->diag, fdc_node_file(el), fdc_node_line(el), "%s lib='%s': %s", what,
+                   lib, path_problem(problem));
     else if (!path)
       fdc_error_at(
           l->diag, fdc_node_file(el), fdc_node_line(el),
@@ -326,7 +349,7 @@ static char *resolve(fdc_loader *l, const xmlNode *el) {
     char real[PATH_MAX];
     if (!realpath(path, real)) {
       fdc_error_at(l->diag, fdc_node_file(el), fdc_node_line(el), "%s '%s': %s", what,
-                   path, strerror(errno));
+                   path, path_problem(errno));
       free(path);
       path = NULL;
     } else if (!allowed(l, real)) {
@@ -360,7 +383,7 @@ char *fdc_loader_file_path(const fdc_loader *l, const char *base_file, const cha
   if (!path) {
     snprintf(err, errlen, "out of memory");
   } else if (!realpath(path, real)) {
-    snprintf(err, errlen, "file '%s': %s", name, strerror(errno));
+    snprintf(err, errlen, "file '%s': %s", name, path_problem(errno));
   } else if (base_file && !allowed(l, real)) {
     snprintf(
         err, errlen,
@@ -511,7 +534,7 @@ static int load_file(fdc_loader *l, const char *path, const xmlNode *from,
                      const char *const *roots, const char *prefix) {
   char real[PATH_MAX];
   if (!realpath(path, real)) {
-    fdc_error_at(l->diag, path, 0, "cannot open: %s", strerror(errno));
+    fdc_error_at(l->diag, path, 0, "cannot open: %s", path_problem(errno));
     return -1;
   }
   for (int i = 0; i < l->depth; i++) {
@@ -615,7 +638,7 @@ int fdc_loader_load(fdc_loader *l, const char *diagram_path,
   if (ok == -2) return -1;
   if (ok != 0 || !file_exists(diagram_path)) {
     fdc_error_at(diag, diagram_path, 0, "cannot open: %s",
-                 strerror(errno ? errno : ENOENT));
+                 path_problem(errno ? errno : ENOENT));
     return -1;
   }
   static const char *const top_roots[] = {"diagram", NULL};

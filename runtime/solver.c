@@ -1,6 +1,7 @@
 /* solver.c: ARKODE time integration of a model (see solver.h). */
 #include "solver.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -24,6 +25,7 @@ typedef struct run {
   volatile sig_atomic_t *interrupt;
   int nonfinite; /* the right-hand side produced NaN or inf */
   double nonfinite_t;
+  double *nonfinite_x; /* the (stage) state it was given: nx values */
   void *mem;
   int implicit;
   SUNContext ctx;
@@ -40,7 +42,10 @@ static int rhs(realtype t, N_Vector y, N_Vector ydot, void *user) {
   fdc_model_derivatives(m, t, N_VGetArrayPointer(y), dx);
   for (int i = 0; i < m->nx; i++) {
     if (!isfinite(dx[i])) {
-      if (!r->nonfinite) r->nonfinite_t = t;
+      if (!r->nonfinite) {
+        r->nonfinite_t = t;
+        memcpy(r->nonfinite_x, N_VGetArrayPointer(y), (size_t)m->nx * sizeof(double));
+      }
       r->nonfinite = 1;
       return -1;
     }
@@ -96,6 +101,8 @@ static int init_roots(run *r) {
 
 static int create(run *r, double t0, const fdc_experiment *x) {
   fdc_model *m = r->m;
+  r->nonfinite_x = malloc((size_t)m->nx * sizeof *r->nonfinite_x);
+  if (!r->nonfinite_x) return -1;
   if (SUNContext_Create(NULL, &r->ctx) != 0) return -1;
   r->y = N_VNew_Serial(m->nx, r->ctx);
   if (!r->y) return -1;
@@ -155,6 +162,109 @@ static int restart(run *r, double t) {
   return r->implicit ? ARKStepReset(r->mem, t, r->y) : ERKStepReset(r->mem, t, r->y);
 }
 
+/* ARKODE's Evolve can return success with tret = tout when it took no
+   step at all (a first step sized 0 leaves it at t0, and its failed
+   interpolation to tout is only reported to the error handler): a row is
+   written only from a time the solver has really reached. */
+static int reached(run *r, double tret) {
+  double tcur = tret;
+  if (r->implicit)
+    ARKStepGetCurrentTime(r->mem, &tcur);
+  else
+    ERKStepGetCurrentTime(r->mem, &tcur);
+  return tcur >= tret - 4 * DBL_EPSILON * fmax(1.0, fabs(tret));
+}
+
+/* Why the solver could not move from t: the state whose derivative is
+   largest against the tolerances, in the user's terms. */
+static void not_reached(run *r, double t, const double *y, const fdc_experiment *x,
+                        fdc_run_result *res) {
+  fdc_model *m = r->m;
+  double *dx = malloc((size_t)m->nx * sizeof *dx);
+  int worst = 0;
+  double rate = 0;
+  if (dx) {
+    fdc_model_derivatives(m, t, y, dx);
+    for (int i = 0; i < m->nx; i++) {
+      double scaled = fabs(dx[i]) / (x->rtol * fabs(y[i]) + x->atol);
+      if (scaled > rate) {
+        rate = scaled;
+        worst = i;
+      }
+    }
+    rate = dx[worst];
+  }
+  res->status = res->exit_code = FDC_ERR_SOLVER;
+  snprintf(
+      res->message, sizeof res->message,
+      "simulation failed at t = %.10g: the derivatives are too large for the "
+      "tolerances: state '%s' changes at %.3g per unit time, and no step a double can "
+      "hold keeps its error within rtol %g, atol %g (scale the model's units or "
+      "loosen the tolerances); output kept up to t = %.10g",
+      t, dx ? m->state_names[worst] : "?", rate, x->rtol, x->atol, res->t_end);
+  free(dx);
+}
+
+/* An ARKODE failure in the user's terms: what happened and what to do. */
+static void failure_reason(int flag, const fdc_experiment *x, char *why, size_t len) {
+  switch (flag) {
+  case ARK_TOO_MUCH_WORK:
+    snprintf(why, len,
+             "the solver took max-steps=%ld steps without reaching the next output time "
+             "(raise max-steps, or loosen the tolerances if the model is stiff: method "
+             "implicit)",
+             x->max_steps);
+    break;
+  case ARK_TOO_MUCH_ACC:
+    snprintf(why, len,
+             "the tolerances (rtol %g, atol %g) are tighter than double arithmetic can "
+             "meet here: loosen them",
+             x->rtol, x->atol);
+    break;
+  case ARK_ERR_FAILURE:
+    snprintf(why, len,
+             "the step size shrank to nothing without meeting the tolerances (the model "
+             "may jump or be discontinuous here: declare the event, or loosen the "
+             "tolerances)");
+    break;
+  case ARK_CONV_FAILURE:
+  case ARK_NLS_SETUP_RECVR:
+    snprintf(why, len,
+             "the implicit method's Newton iteration did not converge, even with smaller "
+             "steps (try method erk, or smaller max-step)");
+    break;
+  case ARK_LSETUP_FAIL:
+  case ARK_LSOLVE_FAIL:
+    snprintf(why, len,
+             "the implicit method's linear solve failed (its Jacobian is singular here): "
+             "try method erk");
+    break;
+  case ARK_RHSFUNC_FAIL:
+  case ARK_FIRST_RHSFUNC_ERR:
+  case ARK_REPTD_RHSFUNC_ERR:
+  case ARK_UNREC_RHSFUNC_ERR:
+    snprintf(why, len, "the model's derivatives could not be evaluated");
+    break;
+  case ARK_RTFUNC_FAIL:
+    snprintf(why, len, "a stop condition could not be evaluated");
+    break;
+  case ARK_MEM_FAIL:
+    snprintf(why, len, "out of memory");
+    break;
+  case ARK_TOO_CLOSE:
+    snprintf(why, len,
+             "the next output time is too close to the current one for a double to tell "
+             "apart (use a larger dt-out or times nearer 0)");
+    break;
+  default:
+    snprintf(why, len,
+             "the solver stopped with an error fdc has no words for (ARKODE flag %d): "
+             "please report it with the diagram",
+             flag);
+    break;
+  }
+}
+
 static void counters(run *r, fdc_run_result *res) {
   long steps = 0, fe = 0, fi = 0;
   if (!r->mem) return;
@@ -182,6 +292,7 @@ static void destroy(run *r) {
   if (r->y) N_VDestroy(r->y);
   if (r->ctx) SUNContext_Free(&r->ctx);
   free(r->root_info);
+  free(r->nonfinite_x);
 }
 
 static int write_row(const fdc_sink *sink, fdc_model *m, double t, const double *x,
@@ -313,28 +424,48 @@ static int simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
       if (interrupt && *interrupt) {
         interrupted(*interrupt, tret, res);
       } else if (r.nonfinite) {
-        char what[400] = "a value is not finite";
+        /* The blocks again, at the state the solver tried: the first whose
+           state, output or derivative is not finite is named. */
+        char what[400] = "";
         const fdc_model_block *b =
-            fdc_model_find_nonfinite(m, r.nonfinite_t, y, what, sizeof what);
+            fdc_model_find_nonfinite(m, r.nonfinite_t, r.nonfinite_x, what, sizeof what);
         res->status = res->exit_code = FDC_ERR_SOLVER;
-        snprintf(
-            res->message, sizeof res->message,
-            "simulation failed at t = %.10g: block '%s': %s; output kept up to t = %.10g",
-            r.nonfinite_t, b ? b->path : "?", what, res->t_end);
+        if (b)
+          snprintf(res->message, sizeof res->message,
+                   "simulation failed at t = %.10g: block '%s' (%s): %s (the model "
+                   "diverges here, or the block divided by zero); output kept up to "
+                   "t = %.10g",
+                   r.nonfinite_t, b->path, b->b.type->name, what, res->t_end);
+        else
+          snprintf(res->message, sizeof res->message,
+                   "simulation failed at t = %.10g: a derivative was not a finite number "
+                   "(the model diverges here); output kept up to t = %.10g",
+                   r.nonfinite_t, res->t_end);
       } else {
-        const char *why =
-            flag == ARK_TOO_MUCH_WORK  ? "too much work (raise max-steps)"
-            : flag == ARK_TOO_MUCH_ACC ? "the tolerances asked for are too tight"
-            : flag == ARK_ERR_FAILURE  ? "error test failed repeatedly (step size "
-                                         "underflow)"
-            : flag == ARK_CONV_FAILURE ? "the nonlinear solver did not converge"
-                                       : "the solver failed";
+        char why[300];
+        failure_reason(flag, x, why, sizeof why);
         res->status = res->exit_code = FDC_ERR_SOLVER;
         snprintf(res->message, sizeof res->message,
-                 "simulation failed at t = %.10g: %s (ARKODE flag %d); output kept up to "
-                 "t = %.10g",
-                 tret, why, flag, res->t_end);
+                 "simulation failed at t = %.10g: %s; output kept up to t = %.10g", tret,
+                 why, res->t_end);
+        if (flag == ARK_MEM_FAIL) res->exit_code = FDC_ERR_MEMORY;
       }
+      destroy(&r);
+      return res->status;
+    }
+    if (!reached(&r, tret)) {
+      counters(&r, res);
+      double tcur = t;
+      if (r.implicit)
+        ARKStepGetCurrentTime(r.mem, &tcur);
+      else
+        ERKStepGetCurrentTime(r.mem, &tcur);
+      /* The state where the solver stands, tcur, into r.y. */
+      if (r.implicit)
+        ARKStepGetDky(r.mem, tcur, 0, r.y);
+      else
+        ERKStepGetDky(r.mem, tcur, 0, r.y);
+      not_reached(&r, tcur, N_VGetArrayPointer(r.y), x, res);
       destroy(&r);
       return res->status;
     }

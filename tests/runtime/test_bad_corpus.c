@@ -273,8 +273,7 @@ static void test_missing_file(void **state) {
   fdc_diag_init(&d, NULL);
   assert_null(fdc_model_load(CORPUS "/no_such_case.xml", NULL, 0, NULL, &d));
   assert_string_equal(d.first,
-                      CORPUS "/no_such_case.xml: error: cannot open: No such file or "
-                             "directory");
+                      CORPUS "/no_such_case.xml: error: cannot open: file not found");
 }
 
 int main(void) {

@@ -292,14 +292,16 @@ static void test_failure_through_fdcrun(void **state) {
   if (r.status != 4) fprintf(stderr, "stderr: %s\n", r.err);
   assert_int_equal(r.status, 4);
   assert_string_equal(r.out, "");
-  /* "fdcrun: simulation failed at t = T: block 'sq': output sq.y is inf;
-     output kept up to t = 2.5", T the first time the derivative was not
-     finite: after 2.5, within the step towards the next output at 3. */
+  /* "fdcrun: simulation failed at t = T: block 'sq' (Product): output sq.y
+     is inf (the model diverges here, ...); output kept up to t = 2.5", T
+     the first time the derivative was not finite: after 2.5, within the
+     step towards the next output at 3. */
   const char *msg = strstr(r.err, "simulation failed at t = ");
   assert_non_null(msg);
   double t_fail = strtod(msg + strlen("simulation failed at t = "), NULL);
   assert_true(t_fail > 2.5 && t_fail <= 3.0);
-  assert_non_null(strstr(msg, ": block 'sq': output sq.y is inf"));
+  assert_non_null(
+      strstr(msg, ": block 'sq' (Product): output sq.y is inf (the model diverges here"));
   assert_non_null(strstr(msg, "output kept up to t = 2.5\n"));
   rt_run_free(&r);
 

@@ -236,6 +236,89 @@ static void test_file_size_limit(void **state) {
   rt_rm_rf(dir);
 }
 
+/* x' = -1e305 from 0: x = -1e305 t is finite (-5e304 at t = 0.5), but no
+   first step a double can hold meets the tolerances. ARKODE returns
+   success at t = 0.5 without having moved; no row may come from that. */
+static void test_no_row_from_a_state_not_reached(void **state) {
+  (void)state;
+  char dir[256], diagram[512], csv[512];
+  rt_tmpdir("huge-rate", dir, sizeof dir);
+  hs_write(
+      dir, "d.xml",
+      "<diagram>\n"
+      "  <experiment stop=\"1\" dt-out=\"0.5\"/>\n"
+      "  <block type=\"Constant\" name=\"c\"><param name=\"value\">-1e305</param>"
+      "</block>\n"
+      "  <block type=\"Integrator\" name=\"x\"><param name=\"x0\">0</param></block>\n"
+      "  <connect from=\"c.y\" to=\"x.u\"/>\n"
+      "</diagram>\n");
+  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
+  snprintf(csv, sizeof csv, "%s/out.csv", dir);
+  hs_run r = hs_fdcrun((const char *[]){diagram, "-o", csv, NULL}, 0);
+  assert_int_equal(r.status, 4);
+  if (!strstr(r.err, "simulation failed at t = 0: the derivatives are too large for the "
+                     "tolerances: state 'x.y' changes at -1e+305 per unit time"))
+    fail_msg("got: %s", r.err);
+  assert_non_null(strstr(r.err, "output kept up to t = 0\n"));
+  assert_null(strstr(r.err, "ARKODE flag"));
+  double t_last = NAN, x_last = NAN;
+  assert_int_equal(hs_check_csv(csv, 1, &t_last, &x_last), 1);
+  assert_true(t_last == 0 && x_last == 0);
+  rt_rm_rf(dir);
+}
+
+/* x' = 1e10 x from 1e290 overflows within the first step, in a stage of
+   the method: the message names the block whose output overflowed, the
+   Gain, not '?'. */
+static void test_overflow_names_the_block(void **state) {
+  (void)state;
+  char dir[256], diagram[512];
+  rt_tmpdir("overflow", dir, sizeof dir);
+  hs_write(dir, "d.xml",
+           "<diagram>\n"
+           "  <experiment stop=\"2\" dt-out=\"0.05\"/>\n"
+           "  <block type=\"Integrator\" name=\"x\"><param name=\"x0\">1e290</param>"
+           "</block>\n"
+           "  <block type=\"Gain\" name=\"fast\"><param name=\"K\">1e10</param></block>\n"
+           "  <connect from=\"x.y\" to=\"fast.u\"/>\n"
+           "  <connect from=\"fast.y\" to=\"x.u\"/>\n"
+           "</diagram>\n");
+  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
+  hs_run r = hs_fdcrun((const char *[]){diagram, NULL}, 0);
+  assert_int_equal(r.status, 4);
+  if (!strstr(r.err, ": block 'fast' (Gain): output fast.y is inf (the model diverges"))
+    fail_msg("got: %s", r.err);
+  assert_null(strstr(r.err, "'?'"));
+  rt_rm_rf(dir);
+}
+
+/* ARKODE's flags in words: 5 steps cannot cover an oscillation to t = 100
+   at rtol 1e-10 (ARK_TOO_MUCH_WORK). */
+static void test_solver_failure_in_words(void **state) {
+  (void)state;
+  char dir[256], diagram[512];
+  rt_tmpdir("words", dir, sizeof dir);
+  hs_write(
+      dir, "d.xml",
+      "<diagram>\n"
+      "  <experiment stop=\"100\" dt-out=\"50\" rtol=\"1e-10\" max-steps=\"5\"/>\n"
+      "  <block type=\"Integrator\" name=\"v\"><param name=\"x0\">0</param></block>\n"
+      "  <block type=\"Integrator\" name=\"x\"><param name=\"x0\">1</param></block>\n"
+      "  <block type=\"Gain\" name=\"k\"><param name=\"K\">-1</param></block>\n"
+      "  <connect from=\"v.y\" to=\"x.u\"/>\n"
+      "  <connect from=\"x.y\" to=\"k.u\"/>\n"
+      "  <connect from=\"k.y\" to=\"v.u\"/>\n"
+      "</diagram>\n");
+  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
+  hs_run r = hs_fdcrun((const char *[]){diagram, NULL}, 0);
+  assert_int_equal(r.status, 4);
+  if (!strstr(r.err, "the solver took max-steps=5 steps without reaching the next output "
+                     "time (raise max-steps"))
+    fail_msg("got: %s", r.err);
+  assert_null(strstr(r.err, "ARKODE flag"));
+  rt_rm_rf(dir);
+}
+
 static void test_full_disk(void **state) {
   (void)state;
   char dir[256], diagram[512], csv[512];
@@ -275,6 +358,9 @@ int main(void) {
       cmocka_unit_test(test_interrupt_keeps_the_rows),
       cmocka_unit_test(test_other_signals_keep_the_rows),
       cmocka_unit_test(test_file_size_limit),
+      cmocka_unit_test(test_no_row_from_a_state_not_reached),
+      cmocka_unit_test(test_overflow_names_the_block),
+      cmocka_unit_test(test_solver_failure_in_words),
       cmocka_unit_test(test_full_disk),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

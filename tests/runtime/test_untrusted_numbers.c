@@ -80,6 +80,32 @@ static void test_huge_vectors(void **state) {
   assert_non_null(strstr(d.first,
                          "reuse.xml:11: error: the parameter values of all block "
                          "instances add up to more than 64 MiB of text"));
+  /* 100000 values fanned out to 8^3 = 512 Gains: 512 x 10^5 + 10^5 =
+     51.3 million signal values, above the 50 million a model holds. The
+     refusal is located at the first block holding the most (the
+     Constant, line 2, 10^5 values, as many as each Gain). */
+  t.n = 0;
+  put(&t, "<diagram>\n  <block type=\"Constant\" name=\"c\"><param name=\"value\">");
+  for (int i = 0; i < 100000; i++)
+    put(&t, "1 ");
+  put(&t, "</param></block>\n");
+  put(&t, "  <subsystem type=\"W1\"><inport name=\"u\"/>"
+          "<block type=\"Gain\" name=\"g\"><param name=\"K\">2</param></block>"
+          "<connect from=\"u\" to=\"g.u\"/></subsystem>\n");
+  for (int level = 8; level <= 512; level *= 8) {
+    put(&t, "  <subsystem type=\"W%d\"><inport name=\"u\"/>", level);
+    for (int k = 0; k < 8; k++)
+      put(&t, "<block type=\"W%d\" name=\"b%d\"/><connect from=\"u\" to=\"b%d.u\"/>",
+          level / 8, k, k);
+    put(&t, "</subsystem>\n");
+  }
+  put(&t, "  <block type=\"W512\" name=\"w\"/>\n  <connect from=\"c.y\" to=\"w.u\"/>\n"
+          "</diagram>\n");
+  hs_write(dir, "values.xml", t.s);
+  hs_refused_at(
+      dir, "values.xml", "values.xml", 2,
+      "the diagram is too large: 51300000 signal values, more than the 50000000 "
+      "fdcrun allows (block 'c' alone has 100000)");
   free(t.s);
   rt_rm_rf(dir);
 }

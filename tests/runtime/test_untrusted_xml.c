@@ -381,6 +381,29 @@ static void test_file_parameters_count_toward_the_total(void **state) {
   rt_rm_rf(dir);
 }
 
+/* A loop of symbolic links is named as one, not as a missing file, for
+   an include, a data file, FromFile's file and the diagram itself. */
+static void test_symlink_loop_named(void **state) {
+  (void)state;
+  char dir[256], a[512], b[512];
+  rt_tmpdir("symloop", dir, sizeof dir);
+  snprintf(a, sizeof a, "%s/a.xml", dir);
+  snprintf(b, sizeof b, "%s/b.xml", dir);
+  assert_int_equal(symlink("b.xml", a), 0);
+  assert_int_equal(symlink("a.xml", b), 0);
+  static const char *const loop = "its symbolic links form a loop";
+  hs_write(dir, "inc.xml", "<diagram>\n  <include href=\"a.xml\"/>\n</diagram>\n");
+  hs_refused_at(dir, "inc.xml", "inc.xml", 2, loop);
+  hs_write(dir, "data.xml", "<diagram>\n  <data href=\"b.xml\" as=\"d\"/>\n</diagram>\n");
+  hs_refused_at(dir, "data.xml", "data.xml", 2, loop);
+  hs_write(dir, "ff.xml",
+           "<diagram>\n  <block type=\"FromFile\" name=\"w\">"
+           "<param name=\"file\">a.xml</param></block>\n</diagram>\n");
+  hs_refused_at(dir, "ff.xml", "ff.xml", 2, loop);
+  hs_refused_at(dir, "a.xml", "a.xml", 0, loop);
+  rt_rm_rf(dir);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_dtd_forms_and_schema_hint),
@@ -394,6 +417,7 @@ int main(void) {
       cmocka_unit_test(test_c1_controls_not_echoed),
       cmocka_unit_test(test_sanitize_every_control),
       cmocka_unit_test(test_file_parameters_count_toward_the_total),
+      cmocka_unit_test(test_symlink_loop_named),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
