@@ -2,6 +2,8 @@
 #define _POSIX_C_SOURCE 200809L /* strdup */
 #include "lin.h"
 
+#include "wholefile.h"
+
 #include <errno.h>
 #include <float.h>
 #include <math.h>
@@ -382,8 +384,9 @@ static void octave_matrix(FILE *f, const char *var, const double *a, int rows, i
 }
 
 int fdc_lin_write_octave(const fdc_linear *lin, const char *path, const char *what) {
-  FILE *f = fopen(path, "w");
-  if (!f) return -1;
+  fdc_wholefile w;
+  if (fdc_wholefile_open(&w, path) != 0) return -1;
+  FILE *f = w.f;
   fprintf(f, "%% %s\n", what);
   fputs("% Linear model written by fdcrun lin, for deviations from the operating point:\n"
         "%   d/dt (x - x0) = A (x - x0) + B (u - u0),  y - y0 = C (x - x0) + D (u - u0)\n"
@@ -401,9 +404,7 @@ int fdc_lin_write_octave(const fdc_linear *lin, const char *path, const char *wh
   octave_matrix(f, "B", lin->B, lin->nx, lin->nu);
   octave_matrix(f, "C", lin->C, lin->ny, lin->nx);
   octave_matrix(f, "D", lin->D, lin->ny, lin->nu);
-  int bad = ferror(f);
-  if (fclose(f) != 0 || bad) return -1;
-  return 0;
+  return fdc_wholefile_close(&w, 1);
 }
 
 static void txt_names(FILE *f, const char *label, char **names, int n) {
@@ -431,8 +432,9 @@ int fdc_lin_write_txt(const fdc_linear *lin, const char *prefix, const char *wha
   };
   for (int k = 0; k < 4; k++) {
     snprintf(failed, len, "%s_%s.txt", prefix, mats[k].m);
-    FILE *f = fopen(failed, "w");
-    if (!f) return -1;
+    fdc_wholefile w;
+    if (fdc_wholefile_open(&w, failed) != 0) return -1;
+    FILE *f = w.f;
     fprintf(f, "# %s: %s (%d x %d), written by fdcrun lin\n", mats[k].m, what,
             mats[k].rows, mats[k].cols);
     fputs("# numpy: numpy.loadtxt(FILE, ndmin=2)\n", f);
@@ -444,8 +446,7 @@ int fdc_lin_write_txt(const fdc_linear *lin, const char *prefix, const char *wha
                 mats[k].a[(size_t)i * (size_t)mats[k].cols + (size_t)j]);
       fputc('\n', f);
     }
-    int bad = ferror(f);
-    if (fclose(f) != 0 || bad) return -1;
+    if (fdc_wholefile_close(&w, 1) != 0) return -1;
   }
   return 0;
 }

@@ -28,6 +28,7 @@
 #include "diag.h"
 #include "fdc/status.h"
 #include "opvars.h"
+#include "wholefile.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
 
@@ -942,13 +943,14 @@ int fdc_trim_write(fdc_model *m, const char *path, const char *diagram,
     errno = ENOMEM;
     return -1;
   }
-  FILE *f = fopen(path, "w");
-  if (!f) {
+  fdc_wholefile w;
+  if (fdc_wholefile_open(&w, path) != 0) {
     int e = errno;
     fdc_input_list_free(&in);
     errno = e;
     return -1;
   }
+  FILE *f = w.f;
   fputs("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<operating-point", f);
   if (diagram) {
     fputs(" diagram=\"", f);
@@ -977,7 +979,5 @@ int fdc_trim_write(fdc_model *m, const char *path, const char *diagram,
   }
   fputs("</operating-point>\n", f);
   fdc_input_list_free(&in);
-  int bad = ferror(f);
-  if (fclose(f) != 0 || bad) return -1;
-  return 0;
+  return fdc_wholefile_close(&w, 1);
 }

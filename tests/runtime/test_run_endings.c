@@ -11,6 +11,8 @@
  */
 #include "hard_support.h"
 
+#include <dirent.h>
+
 /* The number after "at t = " in fdcrun's last message. */
 static double time_in(const char *err, const char *after) {
   const char *s = strstr(err, after);
@@ -350,6 +352,86 @@ static void test_full_disk(void **state) {
   rt_rm_rf(dir);
 }
 
+/* No file in dir whose name starts with prefix (a temporary left behind). */
+static void assert_no_file_starting(const char *dir, const char *prefix) {
+  DIR *d = opendir(dir);
+  assert_non_null(d);
+  struct dirent *e;
+  while ((e = readdir(d)))
+    if (strncmp(e->d_name, prefix, strlen(prefix)) == 0)
+      fail_msg("%s/%s was left behind", dir, e->d_name);
+  closedir(d);
+}
+
+/* trim -o and lin -o under a file size limit (a disk that fills): exit 5,
+   and the file is whole or absent: not there if it was not, the old one
+   untouched if it was; no temporary file stays. */
+static void test_trim_and_lin_files_whole_or_absent(void **state) {
+  (void)state;
+  char dir[256], diagram[512], op[512], script[512];
+  rt_tmpdir("whole", dir, sizeof dir);
+  /* x' = 1 - x: at rest at x = 1. */
+  hs_write(
+      dir, "d.xml",
+      "<diagram>\n"
+      "  <block type=\"Constant\" name=\"one\"><param name=\"value\">1</param>"
+      "</block>\n"
+      "  <block type=\"Integrator\" name=\"x\"><param name=\"x0\">0</param></block>\n"
+      "  <block type=\"Gain\" name=\"k\"><param name=\"K\">-1</param></block>\n"
+      "  <block type=\"Sum\" name=\"s\"/>\n"
+      "  <connect from=\"one.y\" to=\"s.u1\"/>\n"
+      "  <connect from=\"k.y\" to=\"s.u2\"/>\n"
+      "  <connect from=\"s.y\" to=\"x.u\"/>\n"
+      "  <connect from=\"x.y\" to=\"k.u\"/>\n"
+      "</diagram>\n");
+  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
+  snprintf(op, sizeof op, "%s/op.xml", dir);
+  snprintf(script, sizeof script, "%s/lin.m", dir);
+  for (int existed = 0; existed < 2; existed++) {
+    if (existed) {
+      hs_write(dir, "op.xml", "old\n");
+      hs_write(dir, "lin.m", "old\n");
+    }
+    hs_run r = hs_fdcrun((const char *[]){"trim", diagram, "-o", op, NULL}, 200);
+    if (r.status != 5) fail_msg("trim: exit %d: %s", r.status, r.err);
+    if (!strstr(r.err, "op.xml: cannot write: File too large"))
+      fail_msg("got: %s", r.err);
+    r = hs_fdcrun((const char *[]){"lin", diagram, "-o", script, NULL}, 200);
+    if (r.status != 5) fail_msg("lin: exit %d: %s", r.status, r.err);
+    assert_non_null(strstr(r.err, "lin.m: cannot write: File too large"));
+    for (int k = 0; k < 2; k++) {
+      char *text = rt_read_file(k ? script : op);
+      if (existed)
+        assert_string_equal(text, "old\n");
+      else
+        assert_null(text);
+      free(text);
+    }
+    assert_no_file_starting(dir, ".op.xml.");
+    assert_no_file_starting(dir, ".lin.m.");
+  }
+  /* Without the limit both are written whole: the point is x = 1. */
+  hs_run r = hs_fdcrun((const char *[]){"trim", diagram, "-o", op, NULL}, 0);
+  assert_int_equal(r.status, 0);
+  char *text = rt_read_file(op);
+  assert_non_null(strstr(text, "<state name=\"x.y\" value=\"1\"/>"));
+  assert_non_null(strstr(text, "</operating-point>\n"));
+  free(text);
+  r = hs_fdcrun((const char *[]){"lin", diagram, "--init", op, "-o", script, NULL}, 0);
+  assert_int_equal(r.status, 0);
+  text = rt_read_file(script);
+  assert_non_null(strstr(text, "A = ["));
+  free(text);
+  struct stat st;
+  assert_int_equal(stat(op, &st), 0);
+  /* The mode fopen would have given (0666 less the umask), not mkstemp's
+     0600. */
+  mode_t mask = umask(0);
+  umask(mask);
+  assert_int_equal(st.st_mode & 0777, 0666 & ~mask);
+  rt_rm_rf(dir);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_solver_failure_keeps_the_rows),
@@ -362,6 +444,7 @@ int main(void) {
       cmocka_unit_test(test_overflow_names_the_block),
       cmocka_unit_test(test_solver_failure_in_words),
       cmocka_unit_test(test_full_disk),
+      cmocka_unit_test(test_trim_and_lin_files_whole_or_absent),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
