@@ -3,6 +3,7 @@
 
 #include "number.h"
 #include "oppoint.h"
+#include "settings_check.h"
 #include "solver.h"
 
 #include <math.h>
@@ -183,6 +184,11 @@ fdc_model *fdc_cli_load(fdc_cli *cli, fdc_diag *diag) {
   /* The diagram's times were checked as it was built; with the command
      line's in place they are checked again, the same way. */
   if (fdc_experiment_check(x, diag, NULL, 0) != 0) {
+    fdc_model_free(m);
+    return NULL;
+  }
+  if (fdc_settings_check_model(m, err, sizeof err) != 0) {
+    fdc_error_at(diag, m->diagram_path, 0, "%s", err);
     fdc_model_free(m);
     return NULL;
   }

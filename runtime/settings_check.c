@@ -1,6 +1,8 @@
 /* settings_check.c: the run settings fdcrun refuses (see settings_check.h). */
 #include "settings_check.h"
 
+#include "solver.h"
+
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -82,6 +84,19 @@ int fdc_settings_check(const fdc_experiment *x, char *err, size_t len) {
   if (fdc_settings_check_tolerances(x, err, len) != 0) return -1;
   if (fdc_settings_check_order(x, err, len) != 0) return -1;
   return fdc_settings_check_resolution(x, err, len);
+}
+
+int fdc_settings_check_model(const fdc_model *m, char *err, size_t len) {
+  /* nx^2 doubles: a diagram with 10^5 states would ask for 80 GB. */
+  if (m->exp.method == FDC_METHOD_IMPLICIT && m->nx > FDC_MAX_DENSE_STATES) {
+    snprintf(
+        err, len,
+        "the implicit method handles at most %d states (its Newton matrix is dense); "
+        "this diagram has %d: use method erk",
+        FDC_MAX_DENSE_STATES, m->nx);
+    return -1;
+  }
+  return 0;
 }
 
 int fdc_settings_check_stop_exit(double code, char *err, size_t len) {

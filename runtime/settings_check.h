@@ -32,6 +32,10 @@ int fdc_settings_check_resolution(const fdc_experiment *x, char *err, size_t len
 /* All of the above, in that order. */
 int fdc_settings_check(const fdc_experiment *x, char *err, size_t len);
 
+/* Settings against the built model: the implicit method's dense Newton
+   matrix for at most FDC_MAX_DENSE_STATES states. */
+int fdc_settings_check_model(const fdc_model *m, char *err, size_t len);
+
 /* A stop condition's exit= code: 0 or 10..125, codes that no shell and no
    user can mistake for fdcrun's own (1..8) or for a signal (126 and up). */
 #define FDC_STOP_EXIT_MIN 10

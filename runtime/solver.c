@@ -17,6 +17,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "diag.h"
+#include "settings_check.h"
 #include "signals.h"
 #include "fdc/status.h"
 
@@ -373,6 +374,12 @@ static int simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
   const fdc_experiment *x = &m->exp;
   memcpy(m->work_x, x0 ? x0 : m->x0, (size_t)m->nx * sizeof(double));
   m->t_segment = x->start;
+  /* fdc_cli_load refuses these before anything runs; a caller that did not
+     go through it still gets no header and no row. */
+  if (fdc_settings_check_model(m, res->message, sizeof res->message) != 0) {
+    res->status = res->exit_code = FDC_ERR_SOLVER;
+    return res->status;
+  }
   if (sink && sink->begin && sink->begin(sink->ctx, m) != 0) {
     res->status = res->exit_code = FDC_ERR_IO;
     snprintf(res->message, sizeof res->message, "writing the output header failed");
@@ -390,17 +397,6 @@ static int simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
   memset(&r, 0, sizeof r);
   r.m = m;
   r.interrupt = interrupt;
-  /* The implicit method's Newton matrix is dense, nx^2 doubles: a diagram
-     with 10^5 states would ask for 80 GB. */
-  if (x->method == FDC_METHOD_IMPLICIT && m->nx > FDC_MAX_DENSE_STATES) {
-    res->status = res->exit_code = FDC_ERR_SOLVER;
-    snprintf(
-        res->message, sizeof res->message,
-        "the implicit method handles at most %d states (its Newton matrix is dense); "
-        "this diagram has %d: use method erk",
-        FDC_MAX_DENSE_STATES, m->nx);
-    return res->status;
-  }
   if (create(&r, x->start, x) != 0) {
     destroy(&r);
     res->status = res->exit_code = FDC_ERR_SOLVER;

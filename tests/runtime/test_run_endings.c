@@ -352,6 +352,48 @@ static void test_full_disk(void **state) {
   rt_rm_rf(dir);
 }
 
+/* 2001 states with the implicit method (its dense Newton matrix is for at
+   most 2000): refused by check, and by a run before any output, exit 3;
+   with --method erk the same diagram runs. */
+static void test_state_limit_found_by_check(void **state) {
+  (void)state;
+  char dir[256], diagram[512], csv[512];
+  rt_tmpdir("dense", dir, sizeof dir);
+  size_t cap = 64 * 1024, n = 0;
+  char *text = malloc(cap);
+  assert_non_null(text);
+  n += (size_t)snprintf(text + n, cap - n,
+                        "<diagram>\n  <experiment method=\"implicit\" stop=\"1\"/>\n"
+                        "  <block type=\"Constant\" name=\"c\"><param name=\"value\">");
+  for (int i = 0; i < 2001; i++)
+    n += (size_t)snprintf(text + n, cap - n, "0 ");
+  n += (size_t)snprintf(text + n, cap - n,
+                        "</param></block>\n"
+                        "  <block type=\"Integrator\" name=\"x\"><param name=\"x0\">");
+  for (int i = 0; i < 2001; i++)
+    n += (size_t)snprintf(text + n, cap - n, "1 ");
+  snprintf(text + n, cap - n,
+           "</param></block>\n  <connect from=\"c.y\" to=\"x.u\"/>\n</diagram>\n");
+  hs_write(dir, "d.xml", text);
+  free(text);
+  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
+  snprintf(csv, sizeof csv, "%s/out.csv", dir);
+  static const char *const said =
+      "d.xml: error: the implicit method handles at most 2000 states (its Newton matrix "
+      "is dense); this diagram has 2001: use method erk";
+  hs_run r = hs_fdcrun((const char *[]){"check", diagram, NULL}, 0);
+  assert_int_equal(r.status, 3);
+  if (!strstr(r.err, said)) fail_msg("got: %s", r.err);
+  r = hs_fdcrun((const char *[]){diagram, "-o", csv, NULL}, 0);
+  assert_int_equal(r.status, 3);
+  assert_non_null(strstr(r.err, said));
+  assert_int_equal(access(csv, F_OK), -1); /* no header, no row */
+  r = hs_fdcrun((const char *[]){diagram, "--method", "erk", "-o", csv, NULL}, 0);
+  assert_int_equal(r.status, 0);
+  assert_int_equal(hs_check_csv(csv, 0, NULL, NULL), 101);
+  rt_rm_rf(dir);
+}
+
 /* No file in dir whose name starts with prefix (a temporary left behind). */
 static void assert_no_file_starting(const char *dir, const char *prefix) {
   DIR *d = opendir(dir);
@@ -443,6 +485,7 @@ int main(void) {
       cmocka_unit_test(test_no_row_from_a_state_not_reached),
       cmocka_unit_test(test_overflow_names_the_block),
       cmocka_unit_test(test_solver_failure_in_words),
+      cmocka_unit_test(test_state_limit_found_by_check),
       cmocka_unit_test(test_full_disk),
       cmocka_unit_test(test_trim_and_lin_files_whole_or_absent),
   };
