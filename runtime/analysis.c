@@ -79,10 +79,13 @@ static int apply_inputs(fdc_model *m, const assignment *a, int n,
 
 /* Loads the diagram with the shared options (-I, --set, --init, ...),
    errors on stderr; NULL after a message. */
-static fdc_model *load(fdc_cli *cli) {
+/* NULL with *status set to the exit status when the load is refused. */
+static fdc_model *load(fdc_cli *cli, int *status) {
   fdc_diag diag;
   fdc_diag_init(&diag, stderr);
-  return fdc_cli_load(cli, &diag);
+  fdc_model *m = fdc_cli_load(cli, &diag);
+  if (!m) *status = fdc_diag_status(&diag);
+  return m;
 }
 
 /* ---- fdcrun trim -------------------------------------------------------------- */
@@ -437,11 +440,8 @@ int fdc_cmd_trim(int argc, char **argv) {
   }
   o.spec.ranges = o.ranges;
   o.spec.nranges = o.nranges;
-  m = load(&cli);
-  if (!m) {
-    status = FDC_ERR_DIAGRAM;
-    goto out;
-  }
+  m = load(&cli, &status);
+  if (!m) goto out;
   if (apply_inputs(m, o.inputs, o.ninputs, &shown) != 0) {
     status = FDC_ERR_USAGE;
     goto out;
@@ -686,11 +686,8 @@ int fdc_cmd_lin(int argc, char **argv) {
       goto out;
     }
   }
-  m = load(&cli);
-  if (!m) {
-    status = FDC_ERR_DIAGRAM;
-    goto out;
-  }
+  m = load(&cli, &status);
+  if (!m) goto out;
   if (apply_inputs(m, o.sets, o.nsets, NULL) != 0) goto out;
   fdc_flight fl;
   if (fdc_flight_find(m, o.prefix, &fl, err, sizeof err) != 0) {

@@ -438,9 +438,10 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
         rc = -1;
       } else if (fdc_value_parse(text, type->params[k].kind, &mb->values[k], err,
                                  sizeof err) != 0) {
-        if (ov)
+        if (ov) {
           ERR(el, "block '%s': --set %s: %s", mb->path, ov->key, err);
-        else if (where != p)
+          fdc_diag_blame_command_line(bd->diag);
+        } else if (where != p)
           ERR(p, "block '%s': parameter '%s' (value from %s:%ld): %s", mb->path, pname,
               fdc_node_file(where), fdc_node_line(where), err);
         else
@@ -467,6 +468,7 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
     if (fdc_value_parse(ov->value, type->params[k].kind, &mb->values[k], err,
                         sizeof err) != 0) {
       ERR(el, "block '%s': --set %s: %s", mb->path, ov->key, err);
+      fdc_diag_blame_command_line(bd->diag);
       rc = -1;
     } else if (type->params[k].kind == FDC_FILE &&
                resolve_file(bd, el, mb->path, type->params[k].name, NULL,

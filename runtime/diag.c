@@ -72,7 +72,12 @@ void fdc_error_at(fdc_diag *d, const char *file, long line, const char *fmt, ...
   d->errors++;
   emit(d, "error", file, line, fmt, ap);
   va_end(ap);
-  if (d->errors == 1) memcpy(d->first, d->last, sizeof d->first);
+  size_t n = strlen(d->last), oom = strlen(": out of memory");
+  if (n >= oom && strcmp(d->last + n - oom, ": out of memory") == 0) d->out_of_memory = 1;
+  if (d->errors == 1) {
+    memcpy(d->first, d->last, sizeof d->first);
+    d->first_is_command_line = file == NULL;
+  }
   if (d->errors == FDC_DIAG_SHOWN + 1 && d->stream)
     fprintf(d->stream, "fdcrun: too many errors; the rest are not shown\n");
 }
@@ -85,6 +90,15 @@ void fdc_note_at(fdc_diag *d, const char *file, long line, const char *fmt, ...)
   emit(d, "note", file, line, fmt, ap);
   memcpy(d->last, keep, sizeof keep);
   va_end(ap);
+}
+
+void fdc_diag_blame_command_line(fdc_diag *d) {
+  if (d->errors == 1) d->first_is_command_line = 1;
+}
+
+int fdc_diag_status(const fdc_diag *d) {
+  if (d->out_of_memory) return FDC_ERR_MEMORY;
+  return d->first_is_command_line ? FDC_ERR_USAGE : FDC_ERR_DIAGRAM;
 }
 
 const char *fdc_status_text(int status) {

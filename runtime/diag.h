@@ -12,10 +12,12 @@
 enum { FDC_DIAG_SHOWN = 20 };
 
 typedef struct fdc_diag {
-  FILE *stream;     /* where lines go; NULL keeps them silent */
-  int errors;       /* the first FDC_DIAG_SHOWN are printed */
-  char last[1024];  /* the most recent message, as printed */
-  char first[1024]; /* the first message */
+  FILE *stream;              /* where lines go; NULL keeps them silent */
+  int errors;                /* the first FDC_DIAG_SHOWN are printed */
+  char last[1024];           /* the most recent message, as printed */
+  char first[1024];          /* the first message */
+  int first_is_command_line; /* the first error is the command line's */
+  int out_of_memory;         /* an error said "out of memory" */
 } fdc_diag;
 
 void fdc_diag_init(fdc_diag *d, FILE *stream);
@@ -32,6 +34,16 @@ void fdc_error_at(fdc_diag *d, const char *file, long line, const char *fmt, ...
     __attribute__((format(printf, 4, 5)))
 #endif
     ;
+
+/* Marks the error just reported as the command line's mistake (a --set
+   value refused at the block it reached); errors reported without a file
+   are the command line's already. */
+void fdc_diag_blame_command_line(fdc_diag *d);
+
+/* The exit status for a load that was refused: FDC_ERR_MEMORY if memory
+   ran out, FDC_ERR_USAGE if the first error is the command line's,
+   FDC_ERR_DIAGRAM otherwise. */
+int fdc_diag_status(const fdc_diag *d);
 
 /* A note that follows an error (not counted). */
 void fdc_note_at(fdc_diag *d, const char *file, long line, const char *fmt, ...)

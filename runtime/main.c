@@ -92,7 +92,7 @@ static int cmd_check(fdc_cli *cli) {
   fdc_diag diag;
   fdc_diag_init(&diag, stderr);
   fdc_model *m = fdc_cli_load(cli, &diag);
-  if (!m) return FDC_ERR_DIAGRAM;
+  if (!m) return fdc_diag_status(&diag);
   printf("%s: %d blocks, %d states, %d signals; no algebraic loop\n", cli->diagram,
          m->nblocks, m->nx, m->nsignals);
   printf("evaluation order:\n");
@@ -113,7 +113,7 @@ static int cmd_run(fdc_cli *cli) {
   fdc_diag diag;
   fdc_diag_init(&diag, stderr);
   fdc_model *m = fdc_cli_load(cli, &diag);
-  if (!m) return FDC_ERR_DIAGRAM;
+  if (!m) return fdc_diag_status(&diag);
   /* The output file is opened only once the diagram is known to be good, so
      a bad diagram never leaves a misleading file behind. */
   FILE *out = stdout;

@@ -227,11 +227,12 @@ static void test_csv_header_and_rows(void **state) {
   }
   free(text);
 
-  /* A --log that names no signal: exit 3 and no file. */
+  /* A --log that names no signal: the command line's mistake, exit 2, and
+     no file. */
   remove(csv);
   snprintf(args, sizeof args, "'%s' -o '%s' --log ac.x.alfa", HIERARCHY, csv);
   r = rt_fdcrun(dir, args);
-  assert_int_equal(r.status, 3);
+  assert_int_equal(r.status, FDC_ERR_USAGE);
   assert_non_null(strstr(r.err, "--log ac.x.alfa: signal 'ac.x' has no element 'alfa'"));
   assert_false(rt_exists(csv));
   rt_run_free(&r);
@@ -600,13 +601,14 @@ static void test_cli_times_checked(void **state) {
     assert_int_equal(d.errors, 1);
     assert_string_equal(d.first, cases[i].first);
   }
-  /* fdcrun refuses before running (exit 3, nothing written). */
+  /* fdcrun refuses before running (the command line's times: exit 2,
+     nothing written). */
   char dir[1024], args[3000];
   rt_scratch("loader_times", dir, sizeof dir);
   snprintf(args, sizeof args, "'%s' -o /dev/null --stop 1e6 --dt-out 1e-6",
            DIAGRAMS "dt_out_default.xml");
   rt_run_result r = rt_fdcrun(dir, args);
-  assert_int_equal(r.status, FDC_ERR_DIAGRAM);
+  assert_int_equal(r.status, FDC_ERR_USAGE);
   assert_non_null(strstr(r.err, "asks for 1e+12 output rows; at most 1e8"));
   rt_run_free(&r);
 }

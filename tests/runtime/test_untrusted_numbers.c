@@ -283,11 +283,12 @@ static void test_command_line_numbers(void **state) {
   rt_tmpdir("cli", dir, sizeof dir);
   hs_write(dir, "d.xml", op_diagram);
   snprintf(path, sizeof path, "%s/d.xml", dir);
+  /* A --set value is the command line's: exit 2, as for any mistake there. */
   hs_run r = hs_fdcrun((const char *[]){path, "--set", "g.K=nan", NULL}, 0);
-  assert_int_equal(r.status, 3);
+  assert_int_equal(r.status, 2);
   assert_non_null(strstr(r.err, "block 'g': --set g.K: 'nan' is not a finite number"));
   r = hs_fdcrun((const char *[]){path, "--set", "g.K=", NULL}, 0);
-  assert_int_equal(r.status, 3);
+  assert_int_equal(r.status, 2);
   assert_non_null(strstr(r.err, "--set g.K: no value given"));
   r = hs_fdcrun((const char *[]){path, "--stop", "inf", NULL}, 0);
   assert_int_equal(r.status, 2);
@@ -295,6 +296,58 @@ static void test_command_line_numbers(void **state) {
   r = hs_fdcrun((const char *[]){path, "--dt-out", "-1", NULL}, 0);
   assert_int_equal(r.status, 2);
   assert_non_null(strstr(r.err, "--dt-out must be positive"));
+  rt_rm_rf(dir);
+}
+
+/* Every mistake on the command line exits 2 (README), also those found
+   only once the diagram is read; a mistake in the diagram itself exits 3. */
+static void test_command_line_mistakes_exit_2(void **state) {
+  (void)state;
+  char dir[256], path[512];
+  rt_tmpdir("cli2", dir, sizeof dir);
+  hs_write(
+      dir, "d.xml",
+      "<diagram>\n"
+      "  <block type=\"Constant\" name=\"u\"><param name=\"value\">1</param></block>\n"
+      "  <block type=\"Gain\" name=\"g\"><param name=\"K\">0</param></block>\n"
+      "  <block type=\"Integrator\" name=\"H\"><param name=\"x0\">600</param></block>\n"
+      "  <connect from=\"u.y\" to=\"g.u\"/>\n"
+      "  <connect from=\"g.y\" to=\"H.u\"/>\n"
+      "</diagram>\n");
+  snprintf(path, sizeof path, "%s/d.xml", dir);
+  static const struct {
+    const char *args[5], *said;
+  } cases[] = {
+      {{"--log", "nosuch.y", NULL}, "--log nosuch.y: no signal 'nosuch.y'"},
+      {{"--set", "nosuch.K=1", NULL}, "--set nosuch.K: no block or subsystem parameter"},
+      {{"--set", "g.K=1,,2", NULL}, "--set g.K: an empty field between commas"},
+      {{"-I", "/nonexistent", NULL}, "-I /nonexistent: not a directory that can be read"},
+      {{"--start", "5", "--stop", "1", NULL}, "stop (1) must be after start (5)"},
+      {{"--dt-out", "1e-300", NULL}, "dt-out='1e-300' asks for 1e+301 output rows"},
+      {{"--rtol", "1e-300", NULL}, "rtol=1e-300 is below 1e-14"},
+      {{"--start", "1e16", "--stop", "10000000000000004", NULL},
+       "the span from start to stop, 4 is too fine for times near 1e+16"},
+      {{"--method", "implicit", "--start", "0", NULL}, NULL}, /* fine: runs */
+  };
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    const char *argv[8] = {path};
+    for (int k = 0; cases[i].args[k]; k++)
+      argv[k + 1] = cases[i].args[k];
+    hs_run r = hs_fdcrun(argv, 0);
+    if (!cases[i].said) {
+      assert_int_equal(r.status, 0);
+      continue;
+    }
+    if (r.status != 2 || !strstr(r.err, cases[i].said))
+      fail_msg("%s: exit %d, expected 2 and '%s'; got: %s", cases[i].args[0], r.status,
+               cases[i].said, r.err);
+  }
+  /* The same run with a mistake in the diagram: exit 3. */
+  hs_write(dir, "bad.xml",
+           "<diagram>\n  <block type=\"Gain\" name=\"g\"/>\n</diagram>\n");
+  snprintf(path, sizeof path, "%s/bad.xml", dir);
+  hs_run r = hs_fdcrun((const char *[]){path, "--log", "nosuch.y", NULL}, 0);
+  assert_int_equal(r.status, 3);
   rt_rm_rf(dir);
 }
 
@@ -361,6 +414,7 @@ int main(void) {
       cmocka_unit_test(test_operating_point_numbers),
       cmocka_unit_test(test_command_line_numbers),
       cmocka_unit_test(test_numbers_read_strictly),
+      cmocka_unit_test(test_command_line_mistakes_exit_2),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
