@@ -343,21 +343,65 @@ static void fired(fdc_model *m, int which, double t, fdc_run_result *res) {
            c->text, t);
 }
 
+static int stop_holds(const fdc_model *m, const fdc_stop_condition *c) {
+  double v = stop_value(m, c);
+  return c->above ? v > c->threshold : v < c->threshold;
+}
+
+/* Without states the signals are known functions of time: where a stop
+   condition that held at neither lo nor before holds at hi, bisection finds
+   the first time it holds, to the resolution of a double. Returns the
+   earliest such time over the conditions, *which the one found there. */
+static double first_stop_between(fdc_model *m, double lo, double hi, int *which) {
+  double first = INFINITY;
+  *which = -1;
+  fdc_model_outputs(m, hi, m->work_x);
+  for (int i = 0; i < m->nstops; i++) {
+    if (!stop_holds(m, &m->stops[i])) continue;
+    double a = lo, b = hi;
+    while (b - a > 2 * DBL_EPSILON * fmax(fabs(a), fabs(b))) {
+      double mid = a + 0.5 * (b - a);
+      if (mid <= a || mid >= b) break;
+      fdc_model_outputs(m, mid, m->work_x);
+      if (stop_holds(m, &m->stops[i]))
+        b = mid;
+      else
+        a = mid;
+    }
+    if (b < first) {
+      first = b;
+      *which = i;
+    }
+    fdc_model_outputs(m, hi, m->work_x);
+  }
+  return first;
+}
+
 static int simulate_algebraic(fdc_model *m, const fdc_sink *sink,
                               volatile sig_atomic_t *interrupt, fdc_run_result *res) {
   /* No states: evaluate at each output time after the start (whose row
-     the caller wrote); events still split time. */
+     the caller wrote), and between two of them find a stop condition's
+     crossing by bisection; events still split time. */
   const fdc_experiment *x = &m->exp;
+  double t_prev = x->start;
   for (long k = 1;; k++) {
     double t = x->start + (double)k * x->dt_out;
     if (t > x->stop || x->stop - t < 1e-12 * fabs(x->stop)) t = x->stop;
+    m->t_segment = t_prev;
+    int s = -1;
+    double t_stop = m->nstops ? first_stop_between(m, t_prev, t, &s) : INFINITY;
+    if (s >= 0 && t_stop < t) {
+      if (write_row(sink, m, t_stop, m->work_x, res) == 0) fired(m, s, t_stop, res);
+      return res->status;
+    }
     m->t_segment = t;
     if (write_row(sink, m, t, m->work_x, res) != 0) return res->status;
-    int s = initial_stop(m);
+    s = initial_stop(m);
     if (s >= 0) {
       fired(m, s, t, res);
       return res->status;
     }
+    t_prev = t;
     if (interrupt && *interrupt) {
       interrupted(*interrupt, t, res);
       return res->status;

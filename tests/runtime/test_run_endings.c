@@ -186,6 +186,53 @@ static void signal_keeps_the_rows(int sig, const char *name) {
   rt_rm_rf(dir);
 }
 
+/* Without any state a stop condition is found as exactly as with states:
+   t above 0.3 with dt-out 0.5 at t = 0.3 (not at the output time 0.5);
+   1 - 2 t below 0.2 at t = 0.4, with exit=42. The stop row is the last. */
+static void test_stop_without_states_exact(void **state) {
+  (void)state;
+  char dir[256], diagram[512], csv[512];
+  rt_tmpdir("stop-nostate", dir, sizeof dir);
+  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
+  snprintf(csv, sizeof csv, "%s/out.csv", dir);
+  static const struct {
+    const char *stop;
+    double t;
+    int code;
+  } cases[] = {
+      {"<stop signal=\"c.y\" above=\"0.3\"/>", 0.3, 0},
+      {"<stop signal=\"s.y\" below=\"0.2\" exit=\"42\"/>", 0.4, 42},
+  };
+  for (int i = 0; i < 2; i++) {
+    char text[2048];
+    snprintf(text, sizeof text,
+             "<diagram>\n"
+             "  <experiment stop=\"2\" dt-out=\"0.5\"/>\n"
+             "  <block type=\"Clock\" name=\"c\"/>\n"
+             "  <block type=\"Gain\" name=\"k\"><param name=\"K\">-2</param></block>\n"
+             "  <block type=\"Constant\" name=\"one\"><param name=\"value\">1</param>"
+             "</block>\n"
+             "  <block type=\"Sum\" name=\"s\"/>\n"
+             "  <connect from=\"c.y\" to=\"k.u\"/>\n"
+             "  <connect from=\"one.y\" to=\"s.u1\"/>\n"
+             "  <connect from=\"k.y\" to=\"s.u2\"/>\n"
+             "  %s\n"
+             "  <log><signal ref=\"s.y\"/></log>\n"
+             "</diagram>\n",
+             cases[i].stop);
+    hs_write(dir, "d.xml", text);
+    hs_run r = hs_fdcrun((const char *[]){diagram, "-o", csv, NULL}, 0);
+    assert_int_equal(r.status, cases[i].code);
+    double said = time_in(r.err, "reached at t = ");
+    assert_true(fabs(said - cases[i].t) < 1e-9);
+    double t_last = NAN, v_last = NAN;
+    assert_int_equal(hs_check_csv(csv, 1, &t_last, &v_last), 2); /* t = 0, the stop */
+    assert_true(fabs(t_last - cases[i].t) < 1e-12);
+    assert_true(fabs(v_last - (1 - 2 * cases[i].t)) < 1e-12);
+  }
+  rt_rm_rf(dir);
+}
+
 static void test_interrupt_keeps_the_rows(void **state) {
   (void)state;
   signal_keeps_the_rows(SIGINT, "SIGINT");
@@ -479,6 +526,7 @@ int main(void) {
       cmocka_unit_test(test_solver_failure_keeps_the_rows),
       cmocka_unit_test(test_stop_below_found_exactly),
       cmocka_unit_test(test_stop_above_with_exit_code),
+      cmocka_unit_test(test_stop_without_states_exact),
       cmocka_unit_test(test_interrupt_keeps_the_rows),
       cmocka_unit_test(test_other_signals_keep_the_rows),
       cmocka_unit_test(test_file_size_limit),
