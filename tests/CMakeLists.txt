@@ -5,6 +5,17 @@ target_include_directories(fdc_test_support PUBLIC support ${PROJECT_SOURCE_DIR}
 target_link_libraries(fdc_test_support PUBLIC fdc PkgConfig::CMOCKA)
 target_compile_options(fdc_test_support PRIVATE ${FDC_WARNINGS})
 
+# An allocator that refuses large requests, preloaded into fdcrun to reach
+# its out-of-memory exit (under the sanitizers, ASan's own
+# max_allocation_size_mb does the same).
+add_library(fdc_failmalloc SHARED support/failmalloc.c)
+target_link_libraries(fdc_failmalloc PRIVATE ${CMAKE_DL_LIBS})
+if(FDC_SANITIZE)
+  set(FDC_FAILMALLOC "")
+else()
+  set(FDC_FAILMALLOC "$<TARGET_FILE:fdc_failmalloc>")
+endif()
+
 # Every tests/blocks/test_<Name>.c and tests/runtime/test_<what>.c is a test
 # program; the source and build directories are passed so that tests can
 # find diagrams and data.
@@ -21,9 +32,9 @@ foreach(src IN LISTS FDC_TEST_SOURCES)
   target_compile_options(${name} PRIVATE ${FDC_WARNINGS} -Wno-missing-prototypes)
   target_compile_definitions(${name} PRIVATE
     FDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FDC_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    FDCRUN="$<TARGET_FILE:fdcrun>")
+    FDCRUN="$<TARGET_FILE:fdcrun>" FDC_FAILMALLOC="${FDC_FAILMALLOC}")
   # Tests run fdcrun: build it with them.
-  add_dependencies(${name} fdcrun)
+  add_dependencies(${name} fdcrun fdc_failmalloc)
   add_test(NAME ${group}/${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   # The library under test is this tree's lib/, before an installed fdc's.
   set_tests_properties(${group}/${name} PROPERTIES ENVIRONMENT

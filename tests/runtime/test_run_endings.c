@@ -441,6 +441,59 @@ static void test_state_limit_found_by_check(void **state) {
   rt_rm_rf(dir);
 }
 
+/* Out of memory, injected: fdcrun with an allocator that refuses any
+   request above 16 MB. 100000 values fanned out to 50 Gains are 5.1
+   million signal values, one 41 MB array: the build says "out of memory"
+   once and exits 8, for check and for a run (which writes nothing). */
+static void test_out_of_memory_exits_8(void **state) {
+  (void)state;
+  char dir[256], diagram[512], csv[512];
+  rt_tmpdir("oom", dir, sizeof dir);
+  size_t cap = 512 * 1024, n = 0;
+  char *text = malloc(cap);
+  assert_non_null(text);
+  n += (size_t)snprintf(text + n, cap - n,
+                        "<diagram>\n  <block type=\"Constant\" name=\"c\">"
+                        "<param name=\"value\">");
+  for (int i = 0; i < 100000; i++)
+    n += (size_t)snprintf(text + n, cap - n, "1 ");
+  n += (size_t)snprintf(text + n, cap - n, "</param></block>\n");
+  for (int i = 0; i < 50; i++)
+    n +=
+        (size_t)snprintf(text + n, cap - n,
+                         "  <block type=\"Gain\" name=\"g%d\"><param name=\"K\">2</param>"
+                         "</block><connect from=\"c.y\" to=\"g%d.u\"/>\n",
+                         i, i);
+  snprintf(text + n, cap - n, "</diagram>\n");
+  hs_write(dir, "d.xml", text);
+  free(text);
+  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
+  snprintf(csv, sizeof csv, "%s/out.csv", dir);
+  /* Without the limit the diagram is fine. */
+  hs_run r = hs_fdcrun((const char *[]){"check", diagram, NULL}, 0);
+  assert_int_equal(r.status, 0);
+  if (FDC_FAILMALLOC[0]) {
+    setenv("LD_PRELOAD", FDC_FAILMALLOC, 1);
+    setenv("FDC_FAIL_ABOVE", "16000000", 1);
+  } else {
+    setenv("ASAN_OPTIONS", "allocator_may_return_null=1:max_allocation_size_mb=16", 1);
+  }
+  hs_run c = hs_fdcrun((const char *[]){"check", diagram, NULL}, 0);
+  r = hs_fdcrun((const char *[]){diagram, "-o", csv, NULL}, 0);
+  unsetenv("LD_PRELOAD");
+  unsetenv("FDC_FAIL_ABOVE");
+  unsetenv("ASAN_OPTIONS");
+  for (int k = 0; k < 2; k++) {
+    const hs_run *x = k ? &r : &c;
+    if (x->status != 8) fail_msg("exit %d: %s", x->status, x->err);
+    const char *said = strstr(x->err, "d.xml: error: out of memory\n");
+    assert_non_null(said);
+    assert_null(strstr(said + strlen("d.xml: error: out of memory"), "out of memory"));
+  }
+  assert_int_equal(access(csv, F_OK), -1);
+  rt_rm_rf(dir);
+}
+
 /* No file in dir whose name starts with prefix (a temporary left behind). */
 static void assert_no_file_starting(const char *dir, const char *prefix) {
   DIR *d = opendir(dir);
@@ -534,6 +587,7 @@ int main(void) {
       cmocka_unit_test(test_overflow_names_the_block),
       cmocka_unit_test(test_solver_failure_in_words),
       cmocka_unit_test(test_state_limit_found_by_check),
+      cmocka_unit_test(test_out_of_memory_exits_8),
       cmocka_unit_test(test_full_disk),
       cmocka_unit_test(test_trim_and_lin_files_whole_or_absent),
   };
