@@ -44,6 +44,31 @@ static void test_fixed_elements_zeroed(void **state) {
   tb_free(tb);
 }
 
+/* Every element on its own: each one fixed with the rest free, and each
+   one free with the rest fixed, so an element that is ignored (read as
+   free, or as fixed) is found whichever it is. */
+static void test_every_element(void **state) {
+  (void)state;
+  for (int alone = 0; alone < 2; alone++) {
+    for (int k = 0; k < 12; k++) {
+      char text[64] = "";
+      for (int i = 0; i < 12; i++)
+        strcat(text, (i == k) == (alone == 0) ? "0 " : "1 ");
+      fdc_test_block *tb = tb_new("xfix", (const char *[]){"xfix", text, NULL});
+      tb_input_width(tb, 0, 12);
+      tb_start(tb);
+      set(tb);
+      tb_output(tb, 0.0);
+      for (int i = 0; i < 12; i++) {
+        int fixed = (i == k) == (alone == 0);
+        if (tb_out(tb, 0)[i] != (fixed ? 0.0 : xdot[i]))
+          fail_msg("xfix '%s': element %d is %g", text, i + 1, tb_out(tb, 0)[i]);
+      }
+      tb_free(tb);
+    }
+  }
+}
+
 /* A fixed state's rate is exactly +0, whatever the rate was: not -0 from
    a negative rate, not NaN from one that is not finite. */
 static void test_fixed_rate_is_plus_zero(void **state) {
@@ -114,6 +139,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_all_free_passes_through),
       cmocka_unit_test(test_fixed_elements_zeroed),
+      cmocka_unit_test(test_every_element),
       cmocka_unit_test(test_fixed_rate_is_plus_zero),
       cmocka_unit_test(test_generic_width),
       cmocka_unit_test(test_length_must_match_width),

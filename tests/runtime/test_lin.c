@@ -63,6 +63,61 @@ static void check_ss(const fdc_linear *lin, double tol) {
       assert_near(lin->D[i * 2 + j], Dss[i][j], tol);
 }
 
+/* A model that is nonlinear where it is linearised, with its Jacobian in
+   closed form: a' = a b, b' = -a^3 + u^2, at a = 1.5, b = -0.7, u = 0.8:
+     A = [b a; -3 a^2 0] = [-0.7 1.5; -6.75 0],  B = [0; 2 u] = [0; 1.6].
+   docs/trim-lin.md claims about 1e-10 relative error for a smooth model;
+   a forward difference would be off by h f''/2 (h = 6.06e-6 max(|v|, 1)):
+   4e-5 in A[2][1] and 6e-6 in B[2], far outside 1e-9. */
+static void test_nonlinear_jacobian_closed_form(void **state) {
+  (void)state;
+  char path[TMP_PATH_MAX];
+  tmp_path(path, "cubic.xml");
+  rt_write_file(
+      path,
+      "<diagram name=\"a' = a b, b' = -a^3 + u^2\">\n"
+      "  <block type=\"Integrator\" name=\"a\"><param name=\"x0\">1.5</param></block>\n"
+      "  <block type=\"Integrator\" name=\"b\"><param name=\"x0\">-0.7</param></block>\n"
+      "  <block type=\"Constant\" name=\"u\"><param name=\"value\">0.8</param></block>\n"
+      "  <block type=\"Product\" name=\"ab\"/>\n"
+      "  <block type=\"Product\" name=\"aa\"/>\n"
+      "  <block type=\"Product\" name=\"aaa\"/>\n"
+      "  <block type=\"Gain\" name=\"neg\"><param name=\"K\">-1</param></block>\n"
+      "  <block type=\"Product\" name=\"uu\"/>\n"
+      "  <block type=\"Sum\" name=\"s\"/>\n"
+      "  <connect from=\"a.y\" to=\"ab.u1\"/><connect from=\"b.y\" to=\"ab.u2\"/>\n"
+      "  <connect from=\"ab.y\" to=\"a.u\"/>\n"
+      "  <connect from=\"a.y\" to=\"aa.u1\"/><connect from=\"a.y\" to=\"aa.u2\"/>\n"
+      "  <connect from=\"aa.y\" to=\"aaa.u1\"/><connect from=\"a.y\" to=\"aaa.u2\"/>\n"
+      "  <connect from=\"aaa.y\" to=\"neg.u\"/>\n"
+      "  <connect from=\"u.y\" to=\"uu.u1\"/><connect from=\"u.y\" to=\"uu.u2\"/>\n"
+      "  <connect from=\"neg.y\" to=\"s.u1\"/><connect from=\"uu.y\" to=\"s.u2\"/>\n"
+      "  <connect from=\"s.y\" to=\"b.u\"/>\n"
+      "</diagram>\n");
+  fdc_model *m = rt_load(path, NULL);
+  int states[2] = {0, 1};
+  assert_string_equal(m->state_names[0], "a.y");
+  assert_string_equal(m->state_names[1], "b.y");
+  fdc_input_list in = {0};
+  assert_int_equal(fdc_top_inputs(m, &in), 0);
+  assert_int_equal(in.n, 1);
+  fdc_linear lin;
+  char err[600];
+  assert_int_equal(fdc_linearise(m, states, 2, &in, NULL, 0, fdc_lin_default_step(), &lin,
+                                 err, sizeof err),
+                   0);
+  const double a = 1.5, b = -0.7, u = 0.8;
+  const double A[2][2] = {{b, a}, {-3 * a * a, 0}}, B[2] = {0, 2 * u};
+  for (int i = 0; i < 2; i++) {
+    for (int j = 0; j < 2; j++)
+      assert_near(lin.A[i * 2 + j], A[i][j], 1e-9 * fmax(fabs(A[i][j]), 1));
+    assert_near(lin.B[i], B[i], 1e-9 * fmax(fabs(B[i]), 1));
+  }
+  fdc_linear_free(&lin);
+  fdc_input_list_free(&in);
+  fdc_model_free(m);
+}
+
 static void test_state_space_matrices(void **state) {
   (void)state;
   char path[TMP_PATH_MAX];
@@ -468,6 +523,7 @@ static void test_beaver_command(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_state_space_matrices),
+      cmocka_unit_test(test_nonlinear_jacobian_closed_form),
       cmocka_unit_test(test_state_space_command),
       cmocka_unit_test(test_output_names),
       cmocka_unit_test(test_modes_closed_form),
