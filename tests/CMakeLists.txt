@@ -1,7 +1,7 @@
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
 add_library(fdc_test_support STATIC support/harness.c)
-target_include_directories(fdc_test_support PUBLIC support ${PROJECT_SOURCE_DIR}/runtime)
+target_include_directories(fdc_test_support PUBLIC support ${FDC_RUNTIME_INCLUDES})
 target_link_libraries(fdc_test_support PUBLIC fdc PkgConfig::CMOCKA)
 target_compile_options(fdc_test_support PRIVATE ${FDC_WARNINGS})
 
@@ -41,6 +41,37 @@ foreach(src IN LISTS FDC_TEST_SOURCES)
                        "FDC_LIB_PATH=${PROJECT_SOURCE_DIR}/lib")
 endforeach()
 
+# The results tests decode the PNG pictures they make.
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+foreach(t test_plot test_draw test_matfile test_progress)
+  if(TARGET ${t})
+    target_link_libraries(${t} PRIVATE PkgConfig::PNG)
+  endif()
+endforeach()
+# ... and reads MAT files back with libmatio itself.
+if(TARGET test_matfile)
+  target_link_libraries(test_matfile PRIVATE PkgConfig::MATIO)
+endif()
+
+# MAT files load with scipy.io.loadmat: the Python tests, with a python3 that
+# has scipy and pytest (Debian's python3-scipy and python3-pytest).
+find_program(FDC_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT FDC_PYTHON3)
+  find_program(FDC_PYTHON3 python3)
+endif()
+if(FDC_PYTHON3)
+  execute_process(COMMAND ${FDC_PYTHON3} -c "import scipy.io, pytest"
+                  RESULT_VARIABLE FDC_PY_SCIPY OUTPUT_QUIET ERROR_QUIET)
+  if(FDC_PY_SCIPY EQUAL 0)
+    add_test(NAME python/test_mat_scipy
+      COMMAND ${FDC_PYTHON3} -m pytest -q -p no:cacheprovider
+              ${CMAKE_CURRENT_SOURCE_DIR}/python/test_mat_scipy.py
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python/test_mat_scipy PROPERTIES ENVIRONMENT
+      "FDCRUN=$<TARGET_FILE:fdcrun>;FDC_LIB_PATH=${PROJECT_SOURCE_DIR}/lib")
+  endif()
+endif()
+
 # Hardening: fuzz regressions replay and fdcrun under valgrind.
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/tests.cmake)
 
@@ -52,3 +83,38 @@ if(FDC_CLANG_FORMAT)
     COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${FDC_CLANG_FORMAT}
             -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/tools/check_format.cmake)
 endif()
+
+# The Python package: pytest over the build tree's libfdc.so. The Python
+# with numpy and pytest is Debian's (tools/install-deps.sh); another can be
+# named with -DFDC_PYTHON=. pytest exits 5 when it collects no test, which
+# ctest counts as a failure like any other non-zero exit.
+find_program(FDC_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(FDC_PYTHON NAMES python3)
+add_test(NAME python/pytest
+  COMMAND ${FDC_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(python/pytest PROPERTIES ENVIRONMENT
+  "FDC_LIBRARY=$<TARGET_FILE:fdc_shared>;FDC_LIB_PATH=${PROJECT_SOURCE_DIR}/lib")
+
+# Installing: a temporary prefix, used by pkg-config, find_package, the
+# installed fdcrun and the installed Python package, then moved
+# (tests/install/run.sh).
+add_test(NAME install/prefix
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR} ${FDC_PYTHON})
+
+# Static analysis: cppcheck over runtime/ and blocks/ with no finding but
+# the commented ones in .ci/cppcheck-suppressions.txt (tools/cppcheck.sh;
+# tools/install-deps.sh installs cppcheck; without it the check is not
+# registered).
+find_program(FDC_CPPCHECK cppcheck)
+if(FDC_CPPCHECK)
+  add_test(NAME style/cppcheck COMMAND ${PROJECT_SOURCE_DIR}/tools/cppcheck.sh)
+endif()
+
+# A one-node Slurm cluster started by the test itself (as root; otherwise
+# skipped): a batch study as a job array and a dependent merge job.
+add_test(NAME cluster/slurm
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cluster/test_slurm.sh $<TARGET_FILE:fdcrun>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster/slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)

@@ -24,6 +24,7 @@
 #include <nvector/nvector_serial.h>
 
 #include "beaver_fused.h"
+#include "bench_util.h"
 #include "build.h"
 #include "csvout.h"
 #include "instance.h"
@@ -32,27 +33,6 @@
 #include "solver.h"
 
 enum { NX = 12, BATCHES = 101 };
-
-static double clock_ns(clockid_t which) {
-  struct timespec ts;
-  clock_gettime(which, &ts);
-  return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
-}
-
-/* The evaluation timings use this thread's CPU time: on a busy machine
-   the time the thread spends descheduled is not the code's. */
-static double now_ns(void) { return clock_ns(CLOCK_THREAD_CPUTIME_ID); }
-static double wall_ns(void) { return clock_ns(CLOCK_MONOTONIC); }
-
-static int cmp_double(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-static double median(double *v, int n) {
-  qsort(v, (size_t)n, sizeof *v, cmp_double);
-  return v[n / 2];
-}
 
 static fdc_model *load(const char *path) {
   fdc_diag d;
@@ -226,20 +206,20 @@ static void per_block(bench *bn, double total) {
          BATCHES, N);
   fdc_model_derivatives(m, 0.0, bn->x, bn->dx); /* binds states and derivatives */
   double sum = 0;
-  for (int k = 0; k < m->nrhs_calls; k++) {
-    const fdc_call *c = &m->rhs_calls[k];
+  for (int k = 0; k < m->plan.nrhs_calls; k++) {
+    const fdc_call *c = &m->plan.rhs_calls[k];
     double ns = time_calls(c, N);
     sum += ns;
     printf("  %-28s %-10s %7.1f ns%s\n", c->b->path, c->b->type->name, ns,
            c->fn == c->b->type->derivative ? " (derivative)" : "");
   }
-  int skipped =
-      m->nrhs - (m->nrhs_calls - m->nstateful + m->nderivative_ins + m->nwriters);
+  int skipped = m->plan.nrhs - (m->plan.nrhs_calls - m->nstateful +
+                                m->plan.nderivative_ins + m->plan.nwriters);
   printf(
       "  not called: %d of the %d blocks (Constants read in place, Muxes their drivers\n"
       "  write into, pass-throughs, and %d integrator(s), whose states and derivatives\n"
       "  the runtime copies itself)\n",
-      skipped, m->nrhs, m->nstate_outs);
+      skipped, m->plan.nrhs, m->plan.nstate_outs);
   printf("  sum of the calls %.1f ns; whole evaluation %.1f ns; the rest (loop, calls, "
          "copies) %.1f ns\n",
          sum, total, total - sum);
@@ -278,9 +258,9 @@ static double ode_flight(bench *bn, fused_fn fused, double seconds, long *nrhs) 
     void *mem = ERKStepCreate(ode_rhs, 0.0, y, ctx);
     int rc = mem ? 0 : -1;
     rc |= ERKStepSetUserData(mem, &oc);
-    rc |= ERKStepSStolerances(mem, m->exp.rtol, m->exp.atol);
-    rc |= ERKStepSetMaxNumSteps(mem, m->exp.max_steps);
-    double dt = m->exp.dt_out > 0 ? m->exp.dt_out : 0.1, tret = 0;
+    rc |= ERKStepSStolerances(mem, m->run.rtol, m->run.atol);
+    rc |= ERKStepSetMaxNumSteps(mem, m->run.max_steps);
+    double dt = m->run.dt_out > 0 ? m->run.dt_out : 0.1, tret = 0;
     /* Landing on each output time, as fdc_simulate does. */
     for (long i = 1; rc == 0 && tret < seconds; i++) {
       double tout = fmin((double)i * dt, seconds);
@@ -309,7 +289,7 @@ static void flight(const char *path, double seconds, int csv) {
   long bytes = 0;
   for (int k = 0; k < 5; k++) {
     fdc_model *m = load(path);
-    m->exp.stop = seconds;
+    m->run.stop = seconds;
     FILE *out = csv ? tmpfile() : NULL;
     if (csv && !out) {
       fprintf(stderr, "bench_beaver: no temporary file\n");
@@ -413,7 +393,7 @@ int main(int argc, char **argv) {
 
   printf("Beaver right-hand side: %s\n", diagram);
   printf("%d blocks in the diagram, %d evaluated for the derivatives in %d calls\n\n",
-         m->nblocks, m->nrhs, m->nrhs_calls);
+         m->nblocks, m->plan.nrhs, m->plan.nrhs_calls);
   printf("runtime and fused functions agree:\n");
   if (!check_agreement(&bn, beaver_fused_xdot, "fused") ||
       !check_agreement(&bn, beaver_fused_xdot_sparse, "sparse")) {
@@ -454,7 +434,7 @@ int main(int argc, char **argv) {
   set_case(&bn, &trimmed);
   printf("\nthe diagram's 600 s flight through ARKODE ERKStep alone (rtol %g, atol %g, "
          "CPU time,\nmedians of 5): the solver's work and the right-hand side's:\n",
-         m->exp.rtol, m->exp.atol);
+         m->run.rtol, m->run.atol);
   long n_rt = 0, n_fu = 0;
   double f_rt = ode_flight(&bn, NULL, 600, &n_rt);
   double f_fu = ode_flight(&bn, beaver_fused_xdot, 600, &n_fu);
