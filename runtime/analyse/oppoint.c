@@ -12,6 +12,8 @@
 #include <libxml/xmlwriter.h>
 
 #include "loader.h"
+#include "number.h"
+#include "wholefile.h"
 
 int fdc_input_slot(fdc_model *m, const char *name, double **value, char *err,
                    size_t len) {
@@ -51,12 +53,10 @@ int fdc_oppoint_apply(fdc_model *m, const char *path, fdc_diag *diag) {
     if (diag->errors > 50) break;
     char *name = fdc_attr(n, "name");
     char *text = fdc_attr(n, "value");
-    char *end;
-    double v = strtod(text, &end);
+    double v = 0;
     char err[600];
-    if (end == text || *end || !isfinite(v)) {
-      fdc_error_at(diag, path, fdc_node_line(n),
-                   "'%s': value '%s' is not a finite number", name, text);
+    if (fdc_number_parse(text ? text : "", &v, err, sizeof err) != 0) {
+      fdc_error_at(diag, path, fdc_node_line(n), "'%s': value %s", name, err);
       rc = -1;
     } else if (is_state) {
       int k = fdc_model_find_state(m, name);
@@ -405,25 +405,21 @@ int fdc_oppoint_write(fdc_model *m, const char *path, const char *diagram,
     errno = ENOMEM;
     return -1;
   }
-  /* Opened here, so that a file that cannot be written says why (errno). */
-  FILE *f = fopen(path, "w");
-  if (!f) {
+  /* Opened here, so that a file that cannot be written says why (errno);
+     whole or absent (wholefile.h). */
+  fdc_wholefile wf;
+  if (fdc_wholefile_open(&wf, path) != 0) {
     int e = errno;
     fdc_input_list_free(&in);
     errno = e;
     return -1;
   }
   errno = 0;
-  xmlOutputBufferPtr buf = xmlOutputBufferCreateFile(f, NULL);
+  xmlOutputBufferPtr buf = xmlOutputBufferCreateFile(wf.f, NULL);
   xmlTextWriterPtr w = buf ? xmlNewTextWriter(buf) : NULL;
   if (!w) xmlOutputBufferClose(buf); /* NULL-safe */
   int rc = w ? write_point(w, m, diagram, &in, extra, notes) : -1;
-  xmlFreeTextWriter(w); /* flushes and closes buf, not f */
+  xmlFreeTextWriter(w); /* flushes and closes buf, not the file */
   fdc_input_list_free(&in);
-  int bad = ferror(f);
-  if (fclose(f) != 0 || bad || rc != 0) {
-    if (!errno) errno = EIO;
-    return -1;
-  }
-  return 0;
+  return fdc_wholefile_close(&wf, rc == 0); /* errno EIO when rc gave none */
 }

@@ -15,6 +15,7 @@
 
 #include "instance.h"
 #include "names.h"
+#include "settings_check.h"
 #include "solver.h"
 #include "value.h"
 
@@ -519,6 +520,10 @@ static int list_sampled(fdc_model *m) {
   return 0;
 }
 
+/* The most signal values (doubles, 400 MB) and states one model holds. */
+#define FDC_MAX_SIGNAL_VALUES 50000000L
+#define FDC_MAX_STATES        10000000L
+
 static int allocate(builder *bd) {
   fdc_model *m = bd->m;
   long nsig = 0, nx = 0, nz = 0;
@@ -532,9 +537,25 @@ static int allocate(builder *bd) {
       blk->nz = blk->in_width[FDC_SAME_AS_INPUT_INDEX(blk->nz)];
     nz += blk->nz;
   }
-  if (nsig > 50000000L || nx > 10000000L || nz > 10000000L) {
-    fdc_error_at(bd->diag, m->diagram_path, 0,
-                 "the diagram is too large (%ld signal values, %ld states)", nsig, nx);
+  if (nsig > FDC_MAX_SIGNAL_VALUES || nx > FDC_MAX_STATES || nz > FDC_MAX_STATES) {
+    /* Located at the block that holds the most of what is over its limit. */
+    int what = nsig > FDC_MAX_SIGNAL_VALUES ? 0 : nx > FDC_MAX_STATES ? 1 : 2;
+    static const char *const names[] = {"signal values", "states", "discrete states"};
+    const long total[] = {nsig, nx, nz};
+    int widest = 0;
+    long most = -1;
+    for (int b = 0; b < m->nblocks; b++) {
+      long held = what == 1 ? m->blocks[b].b.nx : what == 2 ? m->blocks[b].b.nz : 0;
+      for (int o = 0; what == 0 && o < m->blocks[b].b.nout; o++)
+        held += m->signals[m->blocks[b].signal0 + o].width;
+      if (held > most) most = held, widest = b;
+    }
+    const fdc_model_block *w = &m->blocks[widest];
+    fdc_error_at(bd->diag, w->file, w->line,
+                 "the diagram is too large: %ld %s, more than the %ld fdcrun allows "
+                 "(block '%s' alone has %ld)",
+                 total[what], names[what],
+                 what == 0 ? FDC_MAX_SIGNAL_VALUES : FDC_MAX_STATES, w->path, most);
     return -1;
   }
   m->nsig = (int)nsig;
@@ -691,8 +712,8 @@ static int read_stops(builder *bd) {
     } else if (isnan(below) == isnan(above)) {
       ERR(&el->at, "stop: give exactly one of below= or above=");
       rc = -1;
-    } else if (code > 255) {
-      ERR(&el->at, "stop: exit code %g is above 255", code);
+    } else if (fdc_settings_check_stop_exit(code, err, sizeof err) != 0) {
+      ERR(&el->at, "stop: %s", err);
       rc = -1;
     } else {
       fdc_stop_condition *stops =
@@ -716,6 +737,14 @@ static int read_stops(builder *bd) {
 }
 
 /* ---- entry ----------------------------------------------------------------- */
+
+/* The run's settings against the built model (settings_check.h). */
+static int settings_fit_model(builder *bd) {
+  char err[400];
+  if (fdc_settings_check_model(bd->m, err, sizeof err) == 0) return 0;
+  fdc_error_at(bd->diag, bd->m->diagram_path, 0, "%s", err);
+  return -1;
+}
 
 /* The sampled blocks' first outputs at the start, so that what reads the
    built model (trim, lin) sees them held; a run starts them again. */
@@ -754,6 +783,7 @@ fdc_model *fdc_build(fdc_netlist *nl, const fdc_build_options *opt, fdc_diag *di
   if (rc == 0 && fdc_plan_make(m, bd->opt->plan) != 0) rc = out_of_memory(bd);
   if (rc == 0 && fdc_model_index_names(m) != 0) rc = out_of_memory(bd);
   if (rc == 0) rc = fdc_run_config_make(&m->run, nl, bd->opt->run, diag);
+  if (rc == 0) rc = settings_fit_model(bd);
   if (rc == 0) rc = read_log(bd);
   if (rc == 0) rc = read_stops(bd);
   if (rc == 0) rc = first_samples(bd);

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 
 #include "seed.h"
+#include "settings_check.h"
 #include "solver.h"
 
 /* One <experiment> element over c. 0, or -1 after reporting. */
@@ -96,6 +97,30 @@ static int check_times(fdc_run_config *x, fdc_diag *diag, const char *file, long
   return 0;
 }
 
+/* The settings ARKODE can honour (settings_check.h), each located where its
+   values came from: the command line when it set one of them, otherwise
+   file:line. 0, or -1 after reporting. */
+static int check_settings(const fdc_run_config *c, const fdc_run_overrides *o,
+                          fdc_diag *diag, const char *file, long line) {
+  const struct {
+    int (*check)(const fdc_run_config *, char *, size_t);
+    int from_cli;
+  } checks[] = {
+      {fdc_settings_check_tolerances, o->has_rtol || o->has_atol},
+      {fdc_settings_check_order, o->method != NULL},
+      {fdc_settings_check_resolution,
+       o->has_start || o->has_stop || o->has_dt_out || o->has_step},
+  };
+  char err[400];
+  for (size_t i = 0; i < sizeof checks / sizeof checks[0]; i++) {
+    if (checks[i].check(c, err, sizeof err) == 0) continue;
+    fdc_error_at(diag, checks[i].from_cli ? NULL : file, checks[i].from_cli ? 0 : line,
+                 "%s", err);
+    return -1;
+  }
+  return 0;
+}
+
 int fdc_run_config_make(fdc_run_config *c, const fdc_netlist *nl,
                         const fdc_run_overrides *cli, fdc_diag *diag) {
   static const fdc_run_overrides none = {0};
@@ -115,12 +140,10 @@ int fdc_run_config_make(fdc_run_config *c, const fdc_netlist *nl,
      command line set one of them. */
   const fdc_net_setting *at =
       nl->nexperiments > 0 ? &nl->experiments[nl->nexperiments - 1] : NULL;
-  int from_cli = o->has_start || o->has_stop || o->has_dt_out;
-  return check_times(c, diag,
-                     from_cli ? NULL
-                     : at     ? at->at.file
-                              : nl->path,
-                     from_cli ? 0
-                     : at     ? at->at.line
-                              : 0);
+  int times_from_cli = o->has_start || o->has_stop || o->has_dt_out;
+  const char *file = at ? at->at.file : nl->path;
+  long line = at ? at->at.line : 0;
+  if (check_times(c, diag, times_from_cli ? NULL : file, times_from_cli ? 0 : line) != 0)
+    return -1;
+  return check_settings(c, o, diag, file, line);
 }

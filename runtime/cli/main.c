@@ -25,14 +25,8 @@
 #include "fdc/registry.h"
 #include "fdc/status.h"
 #include "results.h"
+#include "signals.h"
 #include "solver.h"
-
-static volatile sig_atomic_t interrupted;
-
-static void on_signal(int sig) {
-  (void)sig;
-  interrupted = 1;
-}
 
 static const char usage[] =
     "usage: fdcrun DIAGRAM.xml [options]      run a diagram, write its signals as CSV\n"
@@ -113,7 +107,7 @@ static int cmd_check(fdc_cli *cli) {
   fdc_diag diag;
   fdc_diag_init(&diag, stderr);
   fdc_model *m = fdc_cli_load(cli, &diag);
-  if (!m) return FDC_ERR_DIAGRAM;
+  if (!m) return fdc_diag_status(&diag);
   printf("%s: %d blocks, %d states, %d signals; no algebraic loop\n", cli->diagram,
          m->nblocks, m->nx, m->nsignals);
   printf("evaluation order:\n");
@@ -134,7 +128,7 @@ static int cmd_run(fdc_cli *cli) {
   fdc_diag diag;
   fdc_diag_init(&diag, stderr);
   fdc_model *m = fdc_cli_load(cli, &diag);
-  if (!m) return FDC_ERR_DIAGRAM;
+  if (!m) return fdc_diag_status(&diag);
   const char *path = m->run.output; /* -o, in the run's configuration */
   /* The output file is opened only once the diagram is known to be good, so
      a bad diagram never leaves a misleading file behind. */
@@ -149,12 +143,7 @@ static int cmd_run(fdc_cli *cli) {
       return FDC_ERR_IO;
     }
   }
-  struct sigaction sa;
-  memset(&sa, 0, sizeof sa);
-  sa.sa_handler = on_signal;
-  sa.sa_flags = SA_RESTART; /* a write under way is finished, not cut short */
-  sigaction(SIGINT, &sa, NULL);
-  sigaction(SIGTERM, &sa, NULL);
+  fdc_signals_catch();
 
   fdc_csv csv;
   fdc_csv_init(&csv, out);
@@ -167,7 +156,7 @@ static int cmd_run(fdc_cli *cli) {
     return FDC_ERR_IO;
   }
   fdc_run_result res;
-  fdc_simulate(m, NULL, run_sink, &interrupted, &res);
+  fdc_simulate(m, NULL, run_sink, &fdc_signal_caught, &res);
   int failed = fdc_csv_finish(&csv);
   if ((out != stdout ? fclose(out) : fflush(out)) != 0 && !failed) {
     csv.err = errno;
@@ -209,6 +198,7 @@ int main(int argc, char **argv) {
     printf("fdcrun (fdc) %s\n", FDC_VERSION);
     return FDC_OK;
   }
+  fdc_signals_file_limit();
   if (strcmp(cmd, "blocks") == 0) return cmd_blocks();
   if (strcmp(cmd, "help") == 0) return cmd_help(argc, argv);
   if (strcmp(cmd, "trim") == 0) return fdc_cmd_trim(argc - 1, argv + 1);

@@ -9,6 +9,7 @@
 
 #include "fdc/registry.h"
 #include "instance.h"
+#include "number.h"
 #include "value.h"
 
 int fdc_netlist_init(fdc_netlist *nl, const char *name) {
@@ -126,16 +127,11 @@ int fdc_net_setting_number(const fdc_net_setting *el, const char *name, double *
                            fdc_diag *diag) {
   const char *v = fdc_net_setting_get(el, name);
   if (!v) return 0;
-  char *end;
-  double d = strtod(v, &end);
-  while (*end == ' ')
-    end++;
-  if (end == v || *end || !isfinite(d)) {
-    fdc_error_at(diag, el->at.file, el->at.line, "%s='%s' is not a finite number", name,
-                 v);
+  char err[300];
+  if (fdc_number_parse(v, out, err, sizeof err) != 0) {
+    fdc_error_at(diag, el->at.file, el->at.line, "%s=%s", name, err);
     return -1;
   }
-  *out = d;
   return 0;
 }
 

@@ -1,6 +1,7 @@
 /* solver.c: ARKODE time integration of a model (see solver.h). */
 #include "solver.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,6 +16,9 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "diag.h"
+#include "settings_check.h"
+#include "signals.h"
 #include "fdc/status.h"
 
 typedef struct run {
@@ -22,6 +26,7 @@ typedef struct run {
   volatile sig_atomic_t *interrupt;
   int nonfinite; /* the right-hand side produced NaN or inf */
   double nonfinite_t;
+  double *nonfinite_x; /* the (stage) state it was given: nx values */
   void *mem;
   int implicit;
   SUNContext ctx;
@@ -60,7 +65,10 @@ static int rhs(realtype t, N_Vector y, N_Vector ydot, void *user) {
   r->block_retried = 0;
   for (int i = 0; i < m->nx; i++) {
     if (!isfinite(dx[i])) {
-      if (!r->nonfinite) r->nonfinite_t = t;
+      if (!r->nonfinite) {
+        r->nonfinite_t = t;
+        memcpy(r->nonfinite_x, N_VGetArrayPointer(y), (size_t)m->nx * sizeof(double));
+      }
       r->nonfinite = 1;
       return -1;
     }
@@ -120,6 +128,8 @@ static int init_roots(run *r) {
 
 static int create(run *r, double t0, const fdc_run_config *x) {
   fdc_model *m = r->m;
+  r->nonfinite_x = malloc((size_t)m->nx * sizeof *r->nonfinite_x);
+  if (!r->nonfinite_x) return -1;
   if (SUNContext_Create(NULL, &r->ctx) != 0) return -1;
   r->y = N_VNew_Serial(m->nx, r->ctx);
   if (!r->y) return -1;
@@ -177,6 +187,109 @@ static int advance(run *r, double tout, double *tret) {
 
 static int restart(run *r, double t) {
   return r->implicit ? ARKStepReset(r->mem, t, r->y) : ERKStepReset(r->mem, t, r->y);
+}
+
+/* ARKODE's Evolve can return success with tret = tout when it took no
+   step at all (a first step sized 0 leaves it at t0, and its failed
+   interpolation to tout is only reported to the error handler): a row is
+   written only from a time the solver has really reached. */
+static int reached(run *r, double tret) {
+  double tcur = tret;
+  if (r->implicit)
+    ARKStepGetCurrentTime(r->mem, &tcur);
+  else
+    ERKStepGetCurrentTime(r->mem, &tcur);
+  return tcur >= tret - 4 * DBL_EPSILON * fmax(1.0, fabs(tret));
+}
+
+/* Why the solver could not move from t: the state whose derivative is
+   largest against the tolerances, in the user's terms. */
+static void not_reached(run *r, double t, const double *y, const fdc_run_config *x,
+                        fdc_run_result *res) {
+  fdc_model *m = r->m;
+  double *dx = malloc((size_t)m->nx * sizeof *dx);
+  int worst = 0;
+  double rate = 0;
+  if (dx) {
+    fdc_model_derivatives(m, t, y, dx);
+    for (int i = 0; i < m->nx; i++) {
+      double scaled = fabs(dx[i]) / (x->rtol * fabs(y[i]) + x->atol);
+      if (scaled > rate) {
+        rate = scaled;
+        worst = i;
+      }
+    }
+    rate = dx[worst];
+  }
+  res->status = res->exit_code = FDC_ERR_SOLVER;
+  snprintf(
+      res->message, sizeof res->message,
+      "simulation failed at t = %.10g: the derivatives are too large for the "
+      "tolerances: state '%s' changes at %.3g per unit time, and no step a double can "
+      "hold keeps its error within rtol %g, atol %g (scale the model's units or "
+      "loosen the tolerances); output kept up to t = %.10g",
+      t, dx ? m->state_names[worst] : "?", rate, x->rtol, x->atol, res->t_end);
+  free(dx);
+}
+
+/* An ARKODE failure in the user's terms: what happened and what to do. */
+static void failure_reason(int flag, const fdc_run_config *x, char *why, size_t len) {
+  switch (flag) {
+  case ARK_TOO_MUCH_WORK:
+    snprintf(why, len,
+             "the solver took max-steps=%ld steps without reaching the next output time "
+             "(raise max-steps, or loosen the tolerances if the model is stiff: method "
+             "implicit)",
+             x->max_steps);
+    break;
+  case ARK_TOO_MUCH_ACC:
+    snprintf(why, len,
+             "the tolerances (rtol %g, atol %g) are tighter than double arithmetic can "
+             "meet here: loosen them",
+             x->rtol, x->atol);
+    break;
+  case ARK_ERR_FAILURE:
+    snprintf(why, len,
+             "the step size shrank to nothing without meeting the tolerances (the model "
+             "may jump or be discontinuous here: declare the event, or loosen the "
+             "tolerances)");
+    break;
+  case ARK_CONV_FAILURE:
+  case ARK_NLS_SETUP_RECVR:
+    snprintf(why, len,
+             "the implicit method's Newton iteration did not converge, even with smaller "
+             "steps (try method erk, or smaller max-step)");
+    break;
+  case ARK_LSETUP_FAIL:
+  case ARK_LSOLVE_FAIL:
+    snprintf(why, len,
+             "the implicit method's linear solve failed (its Jacobian is singular here): "
+             "try method erk");
+    break;
+  case ARK_RHSFUNC_FAIL:
+  case ARK_FIRST_RHSFUNC_ERR:
+  case ARK_REPTD_RHSFUNC_ERR:
+  case ARK_UNREC_RHSFUNC_ERR:
+    snprintf(why, len, "the model's derivatives could not be evaluated");
+    break;
+  case ARK_RTFUNC_FAIL:
+    snprintf(why, len, "a stop condition could not be evaluated");
+    break;
+  case ARK_MEM_FAIL:
+    snprintf(why, len, "out of memory");
+    break;
+  case ARK_TOO_CLOSE:
+    snprintf(why, len,
+             "the next output time is too close to the current one for a double to tell "
+             "apart (use a larger dt-out or times nearer 0)");
+    break;
+  default:
+    snprintf(why, len,
+             "the solver stopped with an error fdc has no words for (ARKODE flag %d): "
+             "please report it with the diagram",
+             flag);
+    break;
+  }
 }
 
 /* Most retries in a row at one time before a block's retry fails the run. */
@@ -268,6 +381,7 @@ static void destroy(run *r) {
   if (r->y) N_VDestroy(r->y);
   if (r->ctx) SUNContext_Free(&r->ctx);
   free(r->root_info);
+  free(r->nonfinite_x);
 }
 
 /*
@@ -325,6 +439,20 @@ static int initial_stop(const fdc_model *m) {
   return -1;
 }
 
+/* The run was asked to stop (by a signal, when the flag holds its number). */
+static void interrupted(int flag, double t, fdc_run_result *res) {
+  res->status = res->exit_code = FDC_ERR_INTERRUPT;
+  int n = snprintf(res->message, sizeof res->message, "interrupted at t = %.10g", t);
+  const char *name = fdc_signal_name(flag);
+  if (name && n > 0 && (size_t)n < sizeof res->message)
+    snprintf(res->message + n, sizeof res->message - (size_t)n, " (%s)", name);
+  if (res->rows > 0 && res->t_end < t) {
+    n = (int)strlen(res->message);
+    snprintf(res->message + n, sizeof res->message - (size_t)n,
+             "; output kept up to t = %.10g", res->t_end);
+  }
+}
+
 static void fired(fdc_model *m, int which, double t, fdc_run_result *res) {
   const fdc_stop_condition *c = &m->stops[which];
   res->stop_fired = which;
@@ -334,21 +462,74 @@ static void fired(fdc_model *m, int which, double t, fdc_run_result *res) {
            c->text, t);
 }
 
+static int stop_holds(const fdc_model *m, const fdc_stop_condition *c) {
+  double v = stop_value(m, c);
+  return c->above ? v > c->threshold : v < c->threshold;
+}
+
+/* Without states the signals are known functions of time: where a stop
+   condition that held at neither lo nor before holds at hi, bisection finds
+   the first time it holds, to the resolution of a double. Returns the
+   earliest such time over the conditions, *which the one found there. */
+static double first_stop_between(fdc_model *m, double lo, double hi, int *which) {
+  double first = INFINITY;
+  *which = -1;
+  fdc_model_outputs(m, hi, m->work_x);
+  for (int i = 0; i < m->nstops; i++) {
+    if (!stop_holds(m, &m->stops[i])) continue;
+    double a = lo, b = hi;
+    while (b - a > 2 * DBL_EPSILON * fmax(fabs(a), fabs(b))) {
+      double mid = a + 0.5 * (b - a);
+      if (mid <= a || mid >= b) break;
+      fdc_model_outputs(m, mid, m->work_x);
+      if (stop_holds(m, &m->stops[i]))
+        b = mid;
+      else
+        a = mid;
+    }
+    if (b < first) {
+      first = b;
+      *which = i;
+    }
+    fdc_model_outputs(m, hi, m->work_x);
+  }
+  return first;
+}
+
+/* A stop condition that first holds inside (lo, hi), where the sampled
+   blocks hold their values: its row written and the run ended there. 1
+   when the run ended (res says how), 0 when no condition held before hi. */
+static int stop_inside(fdc_model *m, const fdc_sink *sink, double lo, double hi,
+                       fdc_run_result *res) {
+  if (m->nstops == 0) return 0;
+  m->t_segment = lo;
+  int s = -1;
+  double t_stop = first_stop_between(m, lo, hi, &s);
+  if (s < 0 || !(t_stop < hi)) return 0;
+  if (write_row(sink, m, t_stop, m->work_x, res) == 0) fired(m, s, t_stop, res);
+  return 1;
+}
+
 static int simulate_algebraic(fdc_model *m, const fdc_sink *sink,
                               volatile sig_atomic_t *interrupt, fdc_run_result *res) {
   /* No states: evaluate at each output time after the start (whose row
-     the caller wrote); events still split time. */
+     the caller wrote), and between two of them find a stop condition's
+     crossing by bisection; events and sample hits still split time. */
   const fdc_run_config *x = &m->run;
+  double t_prev = x->start;
   for (long k = 1;; k++) {
     double t = x->start + (double)k * x->dt_out;
     if (t > x->stop || x->stop - t < 1e-12 * fabs(x->stop)) t = x->stop;
     /* The sample hits up to this row's time, the one at it included. */
     while (fdc_model_hit_due(m, t)) {
       double th = fmin(fdc_model_next_hit(m), t);
+      if (stop_inside(m, sink, t_prev, th, res)) return res->status;
       m->t_segment = th;
       if (fdc_model_sample(m, th, m->work_x) != FDC_BLOCK_OK)
         return block_failure(m, th, res);
+      t_prev = th;
     }
+    if (stop_inside(m, sink, t_prev, t, res)) return res->status;
     m->t_segment = t;
     if (write_row(sink, m, t, m->work_x, res) != 0) return res->status;
     int s = initial_stop(m);
@@ -356,9 +537,9 @@ static int simulate_algebraic(fdc_model *m, const fdc_sink *sink,
       fired(m, s, t, res);
       return res->status;
     }
+    t_prev = t;
     if (interrupt && *interrupt) {
-      res->status = res->exit_code = FDC_ERR_INTERRUPT;
-      snprintf(res->message, sizeof res->message, "interrupted at t = %.10g", t);
+      interrupted(*interrupt, t, res);
       return res->status;
     }
     if (t >= x->stop) break;
@@ -366,13 +547,19 @@ static int simulate_algebraic(fdc_model *m, const fdc_sink *sink,
   return FDC_OK;
 }
 
-int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
-                 volatile sig_atomic_t *interrupt, fdc_run_result *res) {
+static int simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
+                    volatile sig_atomic_t *interrupt, fdc_run_result *res) {
   memset(res, 0, sizeof *res);
   res->stop_fired = -1;
   const fdc_run_config *x = &m->run;
   memcpy(m->work_x, x0 ? x0 : m->x0, (size_t)m->nx * sizeof(double));
   m->t_segment = x->start;
+  /* fdc_cli_load refuses these before anything runs; a caller that did not
+     go through it still gets no header and no row. */
+  if (fdc_settings_check_model(m, res->message, sizeof res->message) != 0) {
+    res->status = res->exit_code = FDC_ERR_SOLVER;
+    return res->status;
+  }
   if (sink && sink->begin && sink->begin(sink->ctx, m) != 0) {
     res->status = res->exit_code = FDC_ERR_IO;
     snprintf(res->message, sizeof res->message, "writing the output header failed");
@@ -393,17 +580,6 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
   r.m = m;
   r.interrupt = interrupt;
   r.retry_t = -INFINITY;
-  /* The implicit method's Newton matrix is dense, nx^2 doubles: a diagram
-     with 10^5 states would ask for 80 GB. */
-  if (x->method == FDC_METHOD_IMPLICIT && m->nx > FDC_MAX_DENSE_STATES) {
-    res->status = res->exit_code = FDC_ERR_SOLVER;
-    snprintf(
-        res->message, sizeof res->message,
-        "the implicit method handles at most %d states (its Newton matrix is dense); "
-        "this diagram has %d: use method erk",
-        FDC_MAX_DENSE_STATES, m->nx);
-    return res->status;
-  }
   if (create(&r, x->start, x) != 0) {
     destroy(&r);
     res->status = res->exit_code = FDC_ERR_SOLVER;
@@ -439,36 +615,52 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
     if (flag < 0) {
       counters(&r, res);
       if (interrupt && *interrupt) {
-        res->status = res->exit_code = FDC_ERR_INTERRUPT;
-        snprintf(res->message, sizeof res->message,
-                 "interrupted at t = %.10g; output kept up to "
-                 "t = %.10g",
-                 tret, res->t_end);
+        interrupted(*interrupt, tret, res);
       } else if (r.block_failed || r.block_retried) {
         block_failure(m, r.block_t, res);
       } else if (r.nonfinite) {
-        char what[400] = "a value is not finite";
+        /* The blocks again, at the state the solver tried: the first whose
+           state, output or derivative is not finite is named. */
+        char what[400] = "";
         const fdc_model_block *b =
-            fdc_model_find_nonfinite(m, r.nonfinite_t, y, what, sizeof what);
+            fdc_model_find_nonfinite(m, r.nonfinite_t, r.nonfinite_x, what, sizeof what);
         res->status = res->exit_code = FDC_ERR_SOLVER;
-        snprintf(
-            res->message, sizeof res->message,
-            "simulation failed at t = %.10g: block '%s': %s; output kept up to t = %.10g",
-            r.nonfinite_t, b ? b->path : "?", what, res->t_end);
+        if (b)
+          snprintf(res->message, sizeof res->message,
+                   "simulation failed at t = %.10g: block '%s' (%s): %s (the model "
+                   "diverges here, or the block divided by zero); output kept up to "
+                   "t = %.10g",
+                   r.nonfinite_t, b->path, b->b.type->name, what, res->t_end);
+        else
+          snprintf(res->message, sizeof res->message,
+                   "simulation failed at t = %.10g: a derivative was not a finite number "
+                   "(the model diverges here); output kept up to t = %.10g",
+                   r.nonfinite_t, res->t_end);
       } else {
-        const char *why =
-            flag == ARK_TOO_MUCH_WORK  ? "too much work (raise max-steps)"
-            : flag == ARK_TOO_MUCH_ACC ? "the tolerances asked for are too tight"
-            : flag == ARK_ERR_FAILURE  ? "error test failed repeatedly (step size "
-                                         "underflow)"
-            : flag == ARK_CONV_FAILURE ? "the nonlinear solver did not converge"
-                                       : "the solver failed";
+        char why[300];
+        failure_reason(flag, x, why, sizeof why);
         res->status = res->exit_code = FDC_ERR_SOLVER;
         snprintf(res->message, sizeof res->message,
-                 "simulation failed at t = %.10g: %s (ARKODE flag %d); output kept up to "
-                 "t = %.10g",
-                 tret, why, flag, res->t_end);
+                 "simulation failed at t = %.10g: %s; output kept up to t = %.10g", tret,
+                 why, res->t_end);
+        if (flag == ARK_MEM_FAIL) res->exit_code = FDC_ERR_MEMORY;
       }
+      destroy(&r);
+      return res->status;
+    }
+    if (!reached(&r, tret)) {
+      counters(&r, res);
+      double tcur = t;
+      if (r.implicit)
+        ARKStepGetCurrentTime(r.mem, &tcur);
+      else
+        ERKStepGetCurrentTime(r.mem, &tcur);
+      /* The state where the solver stands, tcur, into r.y. */
+      if (r.implicit)
+        ARKStepGetDky(r.mem, tcur, 0, r.y);
+      else
+        ERKStepGetDky(r.mem, tcur, 0, r.y);
+      not_reached(&r, tcur, N_VGetArrayPointer(r.y), x, res);
       destroy(&r);
       return res->status;
     }
@@ -511,14 +703,21 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
       if (t >= x->stop) break;
     }
     if (interrupt && *interrupt) {
-      res->status = res->exit_code = FDC_ERR_INTERRUPT;
-      snprintf(res->message, sizeof res->message, "interrupted at t = %.10g", t);
+      interrupted(*interrupt, t, res);
       break;
     }
   }
   counters(&r, res);
   destroy(&r);
   return res->status;
+}
+
+int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
+                 volatile sig_atomic_t *interrupt, fdc_run_result *res) {
+  int status = simulate(m, x0, sink, interrupt, res);
+  /* The message may quote a block's words about a value from a file. */
+  fdc_diag_sanitize(res->message);
+  return status;
 }
 
 /* ---- method names -------------------------------------------------------- */

@@ -3,11 +3,15 @@
  * reason is given (docs/untrusted-diagrams.md). Through the real fdcrun:
  *   a solver failure (x' = x^2 leaves every number at t = 1)   exit 4
  *   stop conditions, found exactly by root finding              exit 0 or exit=
- *   Ctrl-C (SIGINT) during a long run                           exit 7
+ *   Ctrl-C (SIGINT) during a long run, or SIGTERM, SIGHUP,
+ *   SIGALRM, SIGUSR1, SIGUSR2                                   exit 7
+ *   a file size limit (ulimit -f) with SIGXFSZ at its default   exit 5
  *   a full disk at the first write (/dev/full), or part way     exit 5
  * and in every case the CSV holds complete, parseable rows only.
  */
 #include "hard_support.h"
+
+#include <dirent.h>
 
 /* The number after "at t = " in fdcrun's last message. */
 static double time_in(const char *err, const char *after) {
@@ -153,11 +157,12 @@ static void test_stop_above_with_exit_code(void **state) {
   check_stop("stop-above", pitching, 42, "alpha.y above 0.4", 2.0, 0.4);
 }
 
-static void test_interrupt_keeps_the_rows(void **state) {
-  (void)state;
+/* A run of 10^7 rows, written as they come (at least every 0.1 s), ended
+   by sig once rows arrive: exit 7, the signal named, every row whole and
+   none missing. */
+static void signal_keeps_the_rows(int sig, const char *name) {
   char dir[256], diagram[512], csv[512], errpath[512];
-  rt_tmpdir("sigint", dir, sizeof dir);
-  /* A long run: 10^7 rows, written as they come (at least every 0.1 s). */
+  rt_tmpdir("signal", dir, sizeof dir);
   hs_write(
       dir, "d.xml",
       "<diagram name=\"an oscillator for a long time\">\n"
@@ -177,6 +182,7 @@ static void test_interrupt_keeps_the_rows(void **state) {
   if (pid == 0) {
     int e = open(errpath, O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(e, 2);
+    signal(sig, SIG_DFL); /* as a shell would leave it */
     execl(FDCRUN, FDCRUN, diagram, "-o", csv, (char *)NULL);
     _exit(127);
   }
@@ -192,7 +198,7 @@ static void test_interrupt_keeps_the_rows(void **state) {
     waitpid(pid, NULL, 0);
     fail_msg("no rows from fdcrun within 20 s");
   }
-  assert_int_equal(kill(pid, SIGINT), 0);
+  assert_int_equal(kill(pid, sig), 0);
   int status = 0;
   pid_t done = 0;
   for (int i = 0; i < 2000 && (done = waitpid(pid, &status, WNOHANG)) == 0; i++)
@@ -200,19 +206,204 @@ static void test_interrupt_keeps_the_rows(void **state) {
   if (done == 0) {
     kill(pid, SIGKILL);
     waitpid(pid, &status, 0);
-    fail_msg("fdcrun did not stop within 20 s of SIGINT");
+    fail_msg("fdcrun did not stop within 20 s of %s", name);
   }
-  assert_true(WIFEXITED(status));
+  if (!WIFEXITED(status)) fail_msg("%s killed fdcrun instead of stopping it", name);
   assert_int_equal(WEXITSTATUS(status), 7);
   char *err = rt_read_file(errpath);
   assert_non_null(err);
+  char said[64];
+  snprintf(said, sizeof said, " (%s)", name);
   assert_non_null(strstr(err, "fdcrun: interrupted at t = "));
+  if (!strstr(err, said)) fail_msg("%s not named: %s", name, err);
   free(err);
   double t_last = NAN;
   long rows = hs_check_csv(csv, 0, &t_last, NULL);
   assert_true(rows > 10);
   /* Rows every 0.01 s from 0, none missing. */
   assert_true(fabs(t_last - 0.01 * (double)(rows - 1)) < 1e-9);
+  rt_rm_rf(dir);
+}
+
+/* Without any state a stop condition is found as exactly as with states:
+   t above 0.3 with dt-out 0.5 at t = 0.3 (not at the output time 0.5);
+   1 - 2 t below 0.2 at t = 0.4, with exit=42. The stop row is the last. */
+static void test_stop_without_states_exact(void **state) {
+  (void)state;
+  char dir[256], diagram[512], csv[512];
+  rt_tmpdir("stop-nostate", dir, sizeof dir);
+  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
+  snprintf(csv, sizeof csv, "%s/out.csv", dir);
+  static const struct {
+    const char *stop;
+    double t;
+    int code;
+  } cases[] = {
+      {"<stop signal=\"c.y\" above=\"0.3\"/>", 0.3, 0},
+      {"<stop signal=\"s.y\" below=\"0.2\" exit=\"42\"/>", 0.4, 42},
+  };
+  for (int i = 0; i < 2; i++) {
+    char text[2048];
+    snprintf(text, sizeof text,
+             "<diagram>\n"
+             "  <experiment stop=\"2\" dt-out=\"0.5\"/>\n"
+             "  <block type=\"Clock\" name=\"c\"/>\n"
+             "  <block type=\"Gain\" name=\"k\"><param name=\"K\">-2</param></block>\n"
+             "  <block type=\"Constant\" name=\"one\"><param name=\"value\">1</param>"
+             "</block>\n"
+             "  <block type=\"Sum\" name=\"s\"/>\n"
+             "  <connect from=\"c.y\" to=\"k.u\"/>\n"
+             "  <connect from=\"one.y\" to=\"s.u1\"/>\n"
+             "  <connect from=\"k.y\" to=\"s.u2\"/>\n"
+             "  %s\n"
+             "  <log><signal ref=\"s.y\"/></log>\n"
+             "</diagram>\n",
+             cases[i].stop);
+    hs_write(dir, "d.xml", text);
+    hs_run r = hs_fdcrun((const char *[]){diagram, "-o", csv, NULL}, 0);
+    assert_int_equal(r.status, cases[i].code);
+    double said = time_in(r.err, "reached at t = ");
+    assert_true(fabs(said - cases[i].t) < 1e-9);
+    double t_last = NAN, v_last = NAN;
+    assert_int_equal(hs_check_csv(csv, 1, &t_last, &v_last), 2); /* t = 0, the stop */
+    assert_true(fabs(t_last - cases[i].t) < 1e-12);
+    assert_true(fabs(v_last - (1 - 2 * cases[i].t)) < 1e-12);
+  }
+  rt_rm_rf(dir);
+}
+
+static void test_interrupt_keeps_the_rows(void **state) {
+  (void)state;
+  signal_keeps_the_rows(SIGINT, "SIGINT");
+}
+
+/* A closed terminal, a timer, a user signal: like Ctrl-C, not a kill. */
+static void test_other_signals_keep_the_rows(void **state) {
+  (void)state;
+  signal_keeps_the_rows(SIGTERM, "SIGTERM");
+  signal_keeps_the_rows(SIGHUP, "SIGHUP");
+  signal_keeps_the_rows(SIGALRM, "SIGALRM");
+  signal_keeps_the_rows(SIGUSR1, "SIGUSR1");
+  signal_keeps_the_rows(SIGUSR2, "SIGUSR2");
+}
+
+/* ulimit -f with SIGXFSZ at its default (which kills): fdcrun says so and
+   exits 5, its file cut back to whole rows. */
+static void test_file_size_limit(void **state) {
+  (void)state;
+  char dir[256], diagram[512], csv[512], errpath[512];
+  rt_tmpdir("xfsz", dir, sizeof dir);
+  hs_write(dir, "d.xml", falling);
+  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
+  snprintf(csv, sizeof csv, "%s/out.csv", dir);
+  snprintf(errpath, sizeof errpath, "%s/err.txt", dir);
+  pid_t pid = fork();
+  assert_true(pid >= 0);
+  if (pid == 0) {
+    int e = open(errpath, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(e, 2);
+    signal(SIGXFSZ, SIG_DFL);
+    struct rlimit rl = {3000, 3000};
+    setrlimit(RLIMIT_FSIZE, &rl);
+    execl(FDCRUN, FDCRUN, diagram, "-o", csv, "--dt-out", "0.001", (char *)NULL);
+    _exit(127);
+  }
+  int status = 0;
+  assert_int_equal(waitpid(pid, &status, 0), pid);
+  if (!WIFEXITED(status)) fail_msg("fdcrun died of signal %d", WTERMSIG(status));
+  assert_int_equal(WEXITSTATUS(status), 5);
+  char *err = rt_read_file(errpath);
+  assert_non_null(err);
+  const char *s = strstr(err, "out.csv: write failed: File too large; ");
+  if (!s) fail_msg("got: %s", err);
+  long said = strtol(s + strlen("out.csv: write failed: File too large; "), NULL, 10);
+  free(err);
+  /* 3000 bytes hold more than 10 rows of "t,H" and not all 5001. */
+  assert_true(said > 10 && said < 5001);
+  assert_int_equal(hs_check_csv(csv, 0, NULL, NULL), said);
+  rt_rm_rf(dir);
+}
+
+/* x' = -1e305 from 0: x = -1e305 t is finite (-5e304 at t = 0.5), but no
+   first step a double can hold meets the tolerances. ARKODE returns
+   success at t = 0.5 without having moved; no row may come from that. */
+static void test_no_row_from_a_state_not_reached(void **state) {
+  (void)state;
+  char dir[256], diagram[512], csv[512];
+  rt_tmpdir("huge-rate", dir, sizeof dir);
+  hs_write(
+      dir, "d.xml",
+      "<diagram>\n"
+      "  <experiment stop=\"1\" dt-out=\"0.5\"/>\n"
+      "  <block type=\"Constant\" name=\"c\"><param name=\"value\">-1e305</param>"
+      "</block>\n"
+      "  <block type=\"Integrator\" name=\"x\"><param name=\"x0\">0</param></block>\n"
+      "  <connect from=\"c.y\" to=\"x.u\"/>\n"
+      "</diagram>\n");
+  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
+  snprintf(csv, sizeof csv, "%s/out.csv", dir);
+  hs_run r = hs_fdcrun((const char *[]){diagram, "-o", csv, NULL}, 0);
+  assert_int_equal(r.status, 4);
+  if (!strstr(r.err, "simulation failed at t = 0: the derivatives are too large for the "
+                     "tolerances: state 'x.y' changes at -1e+305 per unit time"))
+    fail_msg("got: %s", r.err);
+  assert_non_null(strstr(r.err, "output kept up to t = 0\n"));
+  assert_null(strstr(r.err, "ARKODE flag"));
+  double t_last = NAN, x_last = NAN;
+  assert_int_equal(hs_check_csv(csv, 1, &t_last, &x_last), 1);
+  assert_true(t_last == 0 && x_last == 0);
+  rt_rm_rf(dir);
+}
+
+/* x' = 1e10 x from 1e290 overflows within the first step, in a stage of
+   the method: the message names the block whose output overflowed, the
+   Gain, not '?'. */
+static void test_overflow_names_the_block(void **state) {
+  (void)state;
+  char dir[256], diagram[512];
+  rt_tmpdir("overflow", dir, sizeof dir);
+  hs_write(dir, "d.xml",
+           "<diagram>\n"
+           "  <experiment stop=\"2\" dt-out=\"0.05\"/>\n"
+           "  <block type=\"Integrator\" name=\"x\"><param name=\"x0\">1e290</param>"
+           "</block>\n"
+           "  <block type=\"Gain\" name=\"fast\"><param name=\"K\">1e10</param></block>\n"
+           "  <connect from=\"x.y\" to=\"fast.u\"/>\n"
+           "  <connect from=\"fast.y\" to=\"x.u\"/>\n"
+           "</diagram>\n");
+  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
+  hs_run r = hs_fdcrun((const char *[]){diagram, NULL}, 0);
+  assert_int_equal(r.status, 4);
+  if (!strstr(r.err, ": block 'fast' (Gain): output fast.y is inf (the model diverges"))
+    fail_msg("got: %s", r.err);
+  assert_null(strstr(r.err, "'?'"));
+  rt_rm_rf(dir);
+}
+
+/* ARKODE's flags in words: 5 steps cannot cover an oscillation to t = 100
+   at rtol 1e-10 (ARK_TOO_MUCH_WORK). */
+static void test_solver_failure_in_words(void **state) {
+  (void)state;
+  char dir[256], diagram[512];
+  rt_tmpdir("words", dir, sizeof dir);
+  hs_write(
+      dir, "d.xml",
+      "<diagram>\n"
+      "  <experiment stop=\"100\" dt-out=\"50\" rtol=\"1e-10\" max-steps=\"5\"/>\n"
+      "  <block type=\"Integrator\" name=\"v\"><param name=\"x0\">0</param></block>\n"
+      "  <block type=\"Integrator\" name=\"x\"><param name=\"x0\">1</param></block>\n"
+      "  <block type=\"Gain\" name=\"k\"><param name=\"K\">-1</param></block>\n"
+      "  <connect from=\"v.y\" to=\"x.u\"/>\n"
+      "  <connect from=\"x.y\" to=\"k.u\"/>\n"
+      "  <connect from=\"k.y\" to=\"v.u\"/>\n"
+      "</diagram>\n");
+  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
+  hs_run r = hs_fdcrun((const char *[]){diagram, NULL}, 0);
+  assert_int_equal(r.status, 4);
+  if (!strstr(r.err, "the solver took max-steps=5 steps without reaching the next output "
+                     "time (raise max-steps"))
+    fail_msg("got: %s", r.err);
+  assert_null(strstr(r.err, "ARKODE flag"));
   rt_rm_rf(dir);
 }
 
@@ -247,14 +438,198 @@ static void test_full_disk(void **state) {
   rt_rm_rf(dir);
 }
 
+/* 2001 states with the implicit method (its dense Newton matrix is for at
+   most 2000): refused by check, and by a run before any output, exit 3;
+   with --method erk the same diagram runs. */
+static void test_state_limit_found_by_check(void **state) {
+  (void)state;
+  char dir[256], diagram[512], csv[512];
+  rt_tmpdir("dense", dir, sizeof dir);
+  size_t cap = 64 * 1024, n = 0;
+  char *text = malloc(cap);
+  assert_non_null(text);
+  n += (size_t)snprintf(text + n, cap - n,
+                        "<diagram>\n  <experiment method=\"implicit\" stop=\"1\"/>\n"
+                        "  <block type=\"Constant\" name=\"c\"><param name=\"value\">");
+  for (int i = 0; i < 2001; i++)
+    n += (size_t)snprintf(text + n, cap - n, "0 ");
+  n += (size_t)snprintf(text + n, cap - n,
+                        "</param></block>\n"
+                        "  <block type=\"Integrator\" name=\"x\"><param name=\"x0\">");
+  for (int i = 0; i < 2001; i++)
+    n += (size_t)snprintf(text + n, cap - n, "1 ");
+  snprintf(text + n, cap - n,
+           "</param></block>\n  <connect from=\"c.y\" to=\"x.u\"/>\n</diagram>\n");
+  hs_write(dir, "d.xml", text);
+  free(text);
+  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
+  snprintf(csv, sizeof csv, "%s/out.csv", dir);
+  static const char *const said =
+      "d.xml: error: the implicit method handles at most 2000 states (its Newton matrix "
+      "is dense); this diagram has 2001: use method erk";
+  hs_run r = hs_fdcrun((const char *[]){"check", diagram, NULL}, 0);
+  assert_int_equal(r.status, 3);
+  if (!strstr(r.err, said)) fail_msg("got: %s", r.err);
+  r = hs_fdcrun((const char *[]){diagram, "-o", csv, NULL}, 0);
+  assert_int_equal(r.status, 3);
+  assert_non_null(strstr(r.err, said));
+  assert_int_equal(access(csv, F_OK), -1); /* no header, no row */
+  r = hs_fdcrun((const char *[]){diagram, "--method", "erk", "-o", csv, NULL}, 0);
+  assert_int_equal(r.status, 0);
+  assert_int_equal(hs_check_csv(csv, 0, NULL, NULL), 101);
+  rt_rm_rf(dir);
+}
+
+/* Out of memory, injected: fdcrun with an allocator that refuses any
+   request above 16 MB. 100000 values fanned out to 50 Gains are 5.1
+   million signal values, one 41 MB array: the build says "out of memory"
+   once and exits 8, for check and for a run (which writes nothing). */
+static void test_out_of_memory_exits_8(void **state) {
+  (void)state;
+  char dir[256], diagram[512], csv[512];
+  rt_tmpdir("oom", dir, sizeof dir);
+  size_t cap = 512 * 1024, n = 0;
+  char *text = malloc(cap);
+  assert_non_null(text);
+  n += (size_t)snprintf(text + n, cap - n,
+                        "<diagram>\n  <block type=\"Constant\" name=\"c\">"
+                        "<param name=\"value\">");
+  for (int i = 0; i < 100000; i++)
+    n += (size_t)snprintf(text + n, cap - n, "1 ");
+  n += (size_t)snprintf(text + n, cap - n, "</param></block>\n");
+  for (int i = 0; i < 50; i++)
+    n +=
+        (size_t)snprintf(text + n, cap - n,
+                         "  <block type=\"Gain\" name=\"g%d\"><param name=\"K\">2</param>"
+                         "</block><connect from=\"c.y\" to=\"g%d.u\"/>\n",
+                         i, i);
+  snprintf(text + n, cap - n, "</diagram>\n");
+  hs_write(dir, "d.xml", text);
+  free(text);
+  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
+  snprintf(csv, sizeof csv, "%s/out.csv", dir);
+  /* Without the limit the diagram is fine. */
+  hs_run r = hs_fdcrun((const char *[]){"check", diagram, NULL}, 0);
+  assert_int_equal(r.status, 0);
+  if (FDC_FAILMALLOC[0]) {
+    setenv("LD_PRELOAD", FDC_FAILMALLOC, 1);
+    setenv("FDC_FAIL_ABOVE", "16000000", 1);
+  } else {
+    setenv("ASAN_OPTIONS", "allocator_may_return_null=1:max_allocation_size_mb=16", 1);
+  }
+  hs_run c = hs_fdcrun((const char *[]){"check", diagram, NULL}, 0);
+  r = hs_fdcrun((const char *[]){diagram, "-o", csv, NULL}, 0);
+  unsetenv("LD_PRELOAD");
+  unsetenv("FDC_FAIL_ABOVE");
+  unsetenv("ASAN_OPTIONS");
+  for (int k = 0; k < 2; k++) {
+    const hs_run *x = k ? &r : &c;
+    if (x->status != 8) fail_msg("exit %d: %s", x->status, x->err);
+    const char *said = strstr(x->err, "d.xml: error: out of memory\n");
+    assert_non_null(said);
+    assert_null(strstr(said + strlen("d.xml: error: out of memory"), "out of memory"));
+  }
+  assert_int_equal(access(csv, F_OK), -1);
+  rt_rm_rf(dir);
+}
+
+/* No file in dir whose name starts with prefix (a temporary left behind). */
+static void assert_no_file_starting(const char *dir, const char *prefix) {
+  DIR *d = opendir(dir);
+  assert_non_null(d);
+  struct dirent *e;
+  while ((e = readdir(d)))
+    if (strncmp(e->d_name, prefix, strlen(prefix)) == 0)
+      fail_msg("%s/%s was left behind", dir, e->d_name);
+  closedir(d);
+}
+
+/* trim -o and lin -o under a file size limit (a disk that fills): exit 5,
+   and the file is whole or absent: not there if it was not, the old one
+   untouched if it was; no temporary file stays. */
+static void test_trim_and_lin_files_whole_or_absent(void **state) {
+  (void)state;
+  char dir[256], diagram[512], op[512], script[512];
+  rt_tmpdir("whole", dir, sizeof dir);
+  /* x' = 1 - x: at rest at x = 1. */
+  hs_write(
+      dir, "d.xml",
+      "<diagram>\n"
+      "  <block type=\"Constant\" name=\"one\"><param name=\"value\">1</param>"
+      "</block>\n"
+      "  <block type=\"Integrator\" name=\"x\"><param name=\"x0\">0</param></block>\n"
+      "  <block type=\"Gain\" name=\"k\"><param name=\"K\">-1</param></block>\n"
+      "  <block type=\"Sum\" name=\"s\"/>\n"
+      "  <connect from=\"one.y\" to=\"s.u1\"/>\n"
+      "  <connect from=\"k.y\" to=\"s.u2\"/>\n"
+      "  <connect from=\"s.y\" to=\"x.u\"/>\n"
+      "  <connect from=\"x.y\" to=\"k.u\"/>\n"
+      "</diagram>\n");
+  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
+  snprintf(op, sizeof op, "%s/op.xml", dir);
+  snprintf(script, sizeof script, "%s/lin.m", dir);
+  for (int existed = 0; existed < 2; existed++) {
+    if (existed) {
+      hs_write(dir, "op.xml", "old\n");
+      hs_write(dir, "lin.m", "old\n");
+    }
+    hs_run r = hs_fdcrun((const char *[]){"trim", diagram, "-o", op, NULL}, 200);
+    if (r.status != 5) fail_msg("trim: exit %d: %s", r.status, r.err);
+    if (!strstr(r.err, "op.xml: cannot write: File too large"))
+      fail_msg("got: %s", r.err);
+    r = hs_fdcrun((const char *[]){"lin", diagram, "-o", script, NULL}, 200);
+    if (r.status != 5) fail_msg("lin: exit %d: %s", r.status, r.err);
+    assert_non_null(strstr(r.err, "lin.m: cannot write: File too large"));
+    for (int k = 0; k < 2; k++) {
+      char *text = rt_read_file(k ? script : op);
+      if (existed)
+        assert_string_equal(text, "old\n");
+      else
+        assert_null(text);
+      free(text);
+    }
+    assert_no_file_starting(dir, ".op.xml.");
+    assert_no_file_starting(dir, ".lin.m.");
+  }
+  /* Without the limit both are written whole: the point is x = 1. */
+  hs_run r = hs_fdcrun((const char *[]){"trim", diagram, "-o", op, NULL}, 0);
+  assert_int_equal(r.status, 0);
+  char *text = rt_read_file(op);
+  assert_non_null(strstr(text, "<state name=\"x.y\" value=\"1\"/>"));
+  assert_non_null(strstr(text, "</operating-point>\n"));
+  free(text);
+  r = hs_fdcrun((const char *[]){"lin", diagram, "--init", op, "-o", script, NULL}, 0);
+  assert_int_equal(r.status, 0);
+  text = rt_read_file(script);
+  assert_non_null(strstr(text, "A = ["));
+  free(text);
+  struct stat st;
+  assert_int_equal(stat(op, &st), 0);
+  /* The mode fopen would have given (0666 less the umask), not mkstemp's
+     0600. */
+  mode_t mask = umask(0);
+  umask(mask);
+  assert_int_equal(st.st_mode & 0777, 0666 & ~mask);
+  rt_rm_rf(dir);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_solver_failure_keeps_the_rows),
       cmocka_unit_test(test_expression_out_of_domain),
       cmocka_unit_test(test_stop_below_found_exactly),
       cmocka_unit_test(test_stop_above_with_exit_code),
+      cmocka_unit_test(test_stop_without_states_exact),
       cmocka_unit_test(test_interrupt_keeps_the_rows),
+      cmocka_unit_test(test_other_signals_keep_the_rows),
+      cmocka_unit_test(test_file_size_limit),
+      cmocka_unit_test(test_no_row_from_a_state_not_reached),
+      cmocka_unit_test(test_overflow_names_the_block),
+      cmocka_unit_test(test_solver_failure_in_words),
+      cmocka_unit_test(test_state_limit_found_by_check),
+      cmocka_unit_test(test_out_of_memory_exits_8),
       cmocka_unit_test(test_full_disk),
+      cmocka_unit_test(test_trim_and_lin_files_whole_or_absent),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

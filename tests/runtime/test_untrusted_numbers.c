@@ -80,6 +80,32 @@ static void test_huge_vectors(void **state) {
   assert_non_null(strstr(d.first,
                          "reuse.xml:11: error: the parameter values of all block "
                          "instances add up to more than 64 MiB of text"));
+  /* 100000 values fanned out to 8^3 = 512 Gains: 512 x 10^5 + 10^5 =
+     51.3 million signal values, above the 50 million a model holds. The
+     refusal is located at the first block holding the most (the
+     Constant, line 2, 10^5 values, as many as each Gain). */
+  t.n = 0;
+  put(&t, "<diagram>\n  <block type=\"Constant\" name=\"c\"><param name=\"value\">");
+  for (int i = 0; i < 100000; i++)
+    put(&t, "1 ");
+  put(&t, "</param></block>\n");
+  put(&t, "  <subsystem type=\"W1\"><inport name=\"u\"/>"
+          "<block type=\"Gain\" name=\"g\"><param name=\"K\">2</param></block>"
+          "<connect from=\"u\" to=\"g.u\"/></subsystem>\n");
+  for (int level = 8; level <= 512; level *= 8) {
+    put(&t, "  <subsystem type=\"W%d\"><inport name=\"u\"/>", level);
+    for (int k = 0; k < 8; k++)
+      put(&t, "<block type=\"W%d\" name=\"b%d\"/><connect from=\"u\" to=\"b%d.u\"/>",
+          level / 8, k, k);
+    put(&t, "</subsystem>\n");
+  }
+  put(&t, "  <block type=\"W512\" name=\"w\"/>\n  <connect from=\"c.y\" to=\"w.u\"/>\n"
+          "</diagram>\n");
+  hs_write(dir, "values.xml", t.s);
+  hs_refused_at(
+      dir, "values.xml", "values.xml", 2,
+      "the diagram is too large: 51300000 signal values, more than the 50000000 "
+      "fdcrun allows (block 'c' alone has 100000)");
   free(t.s);
   rt_rm_rf(dir);
 }
@@ -227,6 +253,8 @@ static void test_operating_point_numbers(void **state) {
       {"<input name=\"u.y[99999999999999999999]\" value=\"1\"/>",
        "signal has 2 elements"},
       {"<state name=\"Hy\" value=\"1\"/>", "the diagram has no state 'Hy'"},
+      {"<state name=\"H.y\" value=\"1e-400\"/>",
+       "'H.y': value '1e-400' is too small for a double"},
   };
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
     char text[600], want[700];
@@ -255,19 +283,128 @@ static void test_command_line_numbers(void **state) {
   rt_tmpdir("cli", dir, sizeof dir);
   hs_write(dir, "d.xml", op_diagram);
   snprintf(path, sizeof path, "%s/d.xml", dir);
+  /* A --set value is the command line's: exit 2, as for any mistake there. */
   hs_run r = hs_fdcrun((const char *[]){path, "--set", "g.K=nan", NULL}, 0);
-  assert_int_equal(r.status, 3);
+  assert_int_equal(r.status, 2);
   assert_non_null(strstr(r.err, "block 'g': --set g.K: 'nan' is not a finite number"));
   r = hs_fdcrun((const char *[]){path, "--set", "g.K=", NULL}, 0);
-  assert_int_equal(r.status, 3);
+  assert_int_equal(r.status, 2);
   assert_non_null(strstr(r.err, "--set g.K: no value given"));
   r = hs_fdcrun((const char *[]){path, "--stop", "inf", NULL}, 0);
   assert_int_equal(r.status, 2);
-  assert_non_null(strstr(r.err, "--stop 'inf': not a finite number"));
+  assert_non_null(strstr(r.err, "--stop: 'inf' is not a finite number"));
   r = hs_fdcrun((const char *[]){path, "--dt-out", "-1", NULL}, 0);
   assert_int_equal(r.status, 2);
   assert_non_null(strstr(r.err, "--dt-out must be positive"));
   rt_rm_rf(dir);
+}
+
+/* Every mistake on the command line exits 2 (README), also those found
+   only once the diagram is read; a mistake in the diagram itself exits 3. */
+static void test_command_line_mistakes_exit_2(void **state) {
+  (void)state;
+  char dir[256], path[512];
+  rt_tmpdir("cli2", dir, sizeof dir);
+  hs_write(
+      dir, "d.xml",
+      "<diagram>\n"
+      "  <block type=\"Constant\" name=\"u\"><param name=\"value\">1</param></block>\n"
+      "  <block type=\"Gain\" name=\"g\"><param name=\"K\">0</param></block>\n"
+      "  <block type=\"Integrator\" name=\"H\"><param name=\"x0\">600</param></block>\n"
+      "  <connect from=\"u.y\" to=\"g.u\"/>\n"
+      "  <connect from=\"g.y\" to=\"H.u\"/>\n"
+      "</diagram>\n");
+  snprintf(path, sizeof path, "%s/d.xml", dir);
+  static const struct {
+    const char *args[5], *said;
+  } cases[] = {
+      {{"--log", "nosuch.y", NULL}, "--log nosuch.y: no signal 'nosuch.y'"},
+      {{"--set", "nosuch.K=1", NULL}, "--set nosuch.K: no block or subsystem parameter"},
+      {{"--set", "g.K=1,,2", NULL}, "--set g.K: an empty field between commas"},
+      {{"-I", "/nonexistent", NULL}, "-I /nonexistent: not a directory that can be read"},
+      {{"--start", "5", "--stop", "1", NULL}, "stop (1) must be after start (5)"},
+      {{"--dt-out", "1e-300", NULL}, "dt-out='1e-300' asks for 1e+301 output rows"},
+      {{"--rtol", "1e-300", NULL}, "rtol=1e-300 is below 1e-14"},
+      {{"--start", "1e16", "--stop", "10000000000000004", NULL},
+       "the span from start to stop, 4 is too fine for times near 1e+16"},
+      {{"--method", "implicit", "--start", "0", NULL}, NULL}, /* fine: runs */
+  };
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    const char *argv[8] = {path};
+    for (int k = 0; cases[i].args[k]; k++)
+      argv[k + 1] = cases[i].args[k];
+    hs_run r = hs_fdcrun(argv, 0);
+    if (!cases[i].said) {
+      assert_int_equal(r.status, 0);
+      continue;
+    }
+    if (r.status != 2 || !strstr(r.err, cases[i].said))
+      fail_msg("%s: exit %d, expected 2 and '%s'; got: %s", cases[i].args[0], r.status,
+               cases[i].said, r.err);
+  }
+  /* The same run with a mistake in the diagram: exit 3. */
+  hs_write(dir, "bad.xml",
+           "<diagram>\n  <block type=\"Gain\" name=\"g\"/>\n</diagram>\n");
+  snprintf(path, sizeof path, "%s/bad.xml", dir);
+  hs_run r = hs_fdcrun((const char *[]){path, "--log", "nosuch.y", NULL}, 0);
+  assert_int_equal(r.status, 3);
+  rt_rm_rf(dir);
+}
+
+/* The number reader: decimal only, no empty fields, no silent zeros. */
+static void test_numbers_read_strictly(void **state) {
+  (void)state;
+  static const struct {
+    const char *text, *message;
+  } refused[] = {
+      {"1,,2", "an empty field between commas (row 1, after value 1)"},
+      {"1, ,2", "an empty field between commas"},
+      {",1", "an empty field between commas (row 1, after value 0)"},
+      {"1 2,", "an empty field between commas (row 1, after value 2)"},
+      {"1,;2", "an empty field between commas"},
+      {"1e-999",
+       "'1e-999' is too small for a double (below about 4.9e-324) and would read "
+       "as 0; write 0 if 0 is meant"},
+      {"-0.0001e-320", "is too small for a double"},
+      {"0x1p3", "'0x1p3' is not a decimal number"},
+      {"-0X10", "'-0X10' is not a decimal number"},
+      {"1 0x8", "'0x8' is not a decimal number"},
+      {"infinity", "'infinity' is not a finite number"},
+      {"1e999", "'1e999' is not a finite number: it is beyond the largest"},
+      {"1e", "'1e' is not a number"},
+      {".", "'.' is not a number"},
+      {"e5", "'e5' is not a number"},
+  };
+  for (size_t i = 0; i < sizeof refused / sizeof refused[0]; i++) {
+    fdc_value v;
+    char err[300] = "";
+    if (fdc_value_parse(refused[i].text, FDC_NUMBER, &v, err, sizeof err) == 0 ||
+        !strstr(err, refused[i].message))
+      fail_msg("'%s': expected '%s', got '%s'", refused[i].text, refused[i].message, err);
+  }
+  /* Zeros written in any decimal form are zeros; 4.9e-324 is the smallest
+     double above 0 (2^-1074) and is kept; 1,2 ; 3,4 is a 2x2 matrix. */
+  static const struct {
+    const char *text;
+    int rows, cols;
+    double first, last;
+  } accepted[] = {
+      {"0 -0 0.000 0e-999 .0", 1, 5, 0, 0},
+      {"4.9e-324", 1, 1, 4.9406564584124654e-324, 4.9406564584124654e-324},
+      {"1,2 ; 3,4", 2, 2, 1, 4},
+      {"+.5, 3.", 1, 2, 0.5, 3},
+  };
+  for (size_t i = 0; i < sizeof accepted / sizeof accepted[0]; i++) {
+    fdc_value v;
+    char err[300] = "";
+    if (fdc_value_parse(accepted[i].text, FDC_NUMBER, &v, err, sizeof err) != 0)
+      fail_msg("'%s' refused: %s", accepted[i].text, err);
+    assert_int_equal(v.rows, accepted[i].rows);
+    assert_int_equal(v.cols, accepted[i].cols);
+    assert_true(v.v[0] == accepted[i].first);
+    assert_true(v.v[v.count - 1] == accepted[i].last);
+    fdc_value_free(&v);
+  }
 }
 
 int main(void) {
@@ -276,6 +413,8 @@ int main(void) {
       cmocka_unit_test(test_large_diagrams_build),
       cmocka_unit_test(test_operating_point_numbers),
       cmocka_unit_test(test_command_line_numbers),
+      cmocka_unit_test(test_numbers_read_strictly),
+      cmocka_unit_test(test_command_line_mistakes_exit_2),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -256,6 +256,154 @@ static void test_control_characters_not_echoed(void **state) {
   rt_rm_rf(dir);
 }
 
+/* No byte of a C1 control (U+0080..U+009F: UTF-8 C2 80..C2 9F) nor a byte
+   an 8-bit terminal would read as one (a lone 80..9F) is left in text. */
+static void assert_no_c1(const char *text) {
+  const unsigned char *c = (const unsigned char *)text;
+  for (; *c; c++) {
+    assert_true(*c >= 0x20 && *c != 0x7f);
+    if (*c == 0xc2) assert_true(c[1] >= 0xa0);
+    if (*c >= 0x80 && *c < 0xa0)
+      assert_true(c > (const unsigned char *)text && c[-1] >= 0x80 && c[-1] != 0xc2);
+  }
+}
+
+static void test_c1_controls_not_echoed(void **state) {
+  (void)state;
+  char dir[256];
+  rt_tmpdir("c1", dir, sizeof dir);
+  /* A CSV cell with CSI (U+009B) and NEL (U+0085) in UTF-8, and a raw 0x9B
+     byte; each control becomes one '?', a plain e-acute (C3 A9) stays. */
+  hs_write(dir, "c1.csv",
+           "time,a\n0,\xc2\x9b"
+           "2J\xc2\x85x\x9b"
+           "1m\xc3\xa9\n");
+  hs_write(dir, "main.xml",
+           "<diagram>\n  <block type=\"FromFile\" name=\"w\">"
+           "<param name=\"file\">c1.csv</param></block>\n</diagram>\n");
+  fdc_diag d;
+  assert_null(hs_load(dir, "main.xml", NULL, 0, &d));
+  if (!strstr(d.first, "'?2J?x?1m\xc3\xa9'")) fail_msg("got: %s", d.first);
+  assert_no_c1(d.first);
+  /* A parameter holding U+009B, written in XML as a character reference. */
+  hs_write(dir, "param.xml",
+           "<diagram>\n  <block type=\"Gain\" name=\"g\">"
+           "<param name=\"K\">1&#x9b;2J</param></block>\n</diagram>\n");
+  assert_null(hs_load(dir, "param.xml", NULL, 0, &d));
+  if (!strstr(d.first, "?2J")) fail_msg("got: %s", d.first);
+  assert_no_c1(d.first);
+  rt_rm_rf(dir);
+}
+
+static void test_sanitize_every_control(void **state) {
+  (void)state;
+  /* Every C0 control, DEL and every C1 control (both as UTF-8 and as a
+     raw byte), one at a time between two letters. */
+  for (unsigned code = 1; code < 0xa0; code++) {
+    if (code >= 0x20 && code < 0x7f) continue;
+    char text[8], raw[8];
+    if (code < 0x80) {
+      snprintf(text, sizeof text, "a%cb", (char)code);
+      snprintf(raw, sizeof raw, "a%cb", (char)code);
+    } else {
+      snprintf(text, sizeof text, "a%c%cb", (char)0xc2, (char)code);
+      snprintf(raw, sizeof raw, "a%cb", (char)code);
+    }
+    const char *want = code == '\n' || code == '\r' || code == '\t' ? "a b" : "a?b";
+    fdc_diag_sanitize(text);
+    fdc_diag_sanitize(raw);
+    assert_string_equal(text, want);
+    assert_string_equal(raw, want);
+  }
+  /* Printable text beyond ASCII is kept: U+00A0, U+00E9, U+20AC, U+1F600. */
+  char keep[] = "\xc2\xa0\xc3\xa9\xe2\x82\xac\xf0\x9f\x98\x80";
+  char copy[sizeof keep];
+  memcpy(copy, keep, sizeof keep);
+  fdc_diag_sanitize(copy);
+  assert_string_equal(copy, keep);
+  /* A sequence cut short or an invalid lead byte is not passed on. */
+  char cut[] = "x\xe2\x82y\xffz";
+  fdc_diag_sanitize(cut);
+  assert_string_equal(cut, "x??y?z");
+}
+
+/* A data file counts toward the 64 MiB total each time a block names it:
+   a 2 MiB CSV in a subsystem used 40 times is 80 MiB read, refused at the
+   use that passes 64 MiB. */
+static void test_file_parameters_count_toward_the_total(void **state) {
+  (void)state;
+  char dir[256], path[512];
+  rt_tmpdir("amplify", dir, sizeof dir);
+  snprintf(path, sizeof path, "%s/big.csv", dir);
+  FILE *f = fopen(path, "w");
+  assert_non_null(f);
+  fputs("time,a\n", f);
+  for (long k = 0; k < 200000; k++)
+    fprintf(f, "%ld,1\n", k);
+  long csv_bytes = ftell(f);
+  fclose(f);
+  assert_true(csv_bytes > (1L << 20) && csv_bytes < (4L << 20));
+  static const char *const fmt =
+      "<diagram>\n"
+      "  <subsystem type=\"Wind\">\n"
+      "    <block type=\"FromFile\" name=\"w\"><param name=\"file\">%s</param></block>\n"
+      "  </subsystem>\n";
+  char text[8192];
+  for (int big = 0; big < 2; big++) {
+    int n = snprintf(text, sizeof text, fmt, big ? "big.csv" : "small.csv");
+    for (int i = 0; i < 40; i++)
+      n += snprintf(text + n, sizeof text - (size_t)n,
+                    "  <block type=\"Wind\" name=\"s%d\"/>\n", i);
+    n += snprintf(text + n, sizeof text - (size_t)n, "</diagram>\n");
+    hs_write(dir, "main.xml", text);
+    if (!big) {
+      /* 40 uses of a 16-byte file are well within the limit. */
+      hs_write(dir, "small.csv", "time,a\n0,1\n1,2\n");
+      fdc_diag d;
+      fdc_model *m = hs_load(dir, "main.xml", NULL, 0, &d);
+      if (!m) fail_msg("%s", d.first);
+      fdc_model_free(m);
+    } else {
+      /* The diagram's n bytes, then csv_bytes per use: use k (from 0) is
+         refused when n + (k + 1) csv_bytes passes 64 MiB. */
+      long k = 0;
+      while (n + (k + 1) * csv_bytes <= 64L << 20)
+        k++;
+      assert_true(k < 40);
+      char want[400];
+      snprintf(want, sizeof want,
+               "block 's%ld.w': parameter 'file': file 'big.csv' (%ld bytes) would bring "
+               "what the diagram reads to more than 64 MiB",
+               k, csv_bytes);
+      hs_refused_at(dir, "main.xml", "main.xml", 3, want);
+    }
+  }
+  rt_rm_rf(dir);
+}
+
+/* A loop of symbolic links is named as one, not as a missing file, for
+   an include, a data file, FromFile's file and the diagram itself. */
+static void test_symlink_loop_named(void **state) {
+  (void)state;
+  char dir[256], a[512], b[512];
+  rt_tmpdir("symloop", dir, sizeof dir);
+  snprintf(a, sizeof a, "%s/a.xml", dir);
+  snprintf(b, sizeof b, "%s/b.xml", dir);
+  assert_int_equal(symlink("b.xml", a), 0);
+  assert_int_equal(symlink("a.xml", b), 0);
+  static const char *const loop = "its symbolic links form a loop";
+  hs_write(dir, "inc.xml", "<diagram>\n  <include href=\"a.xml\"/>\n</diagram>\n");
+  hs_refused_at(dir, "inc.xml", "inc.xml", 2, loop);
+  hs_write(dir, "data.xml", "<diagram>\n  <data href=\"b.xml\" as=\"d\"/>\n</diagram>\n");
+  hs_refused_at(dir, "data.xml", "data.xml", 2, loop);
+  hs_write(dir, "ff.xml",
+           "<diagram>\n  <block type=\"FromFile\" name=\"w\">"
+           "<param name=\"file\">a.xml</param></block>\n</diagram>\n");
+  hs_refused_at(dir, "ff.xml", "ff.xml", 2, loop);
+  hs_refused_at(dir, "a.xml", "a.xml", 0, loop);
+  rt_rm_rf(dir);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_dtd_forms_and_schema_hint),
@@ -266,6 +414,10 @@ int main(void) {
       cmocka_unit_test(test_huge_files_refused_by_size),
       cmocka_unit_test(test_fifo_is_not_waited_on),
       cmocka_unit_test(test_control_characters_not_echoed),
+      cmocka_unit_test(test_c1_controls_not_echoed),
+      cmocka_unit_test(test_sanitize_every_control),
+      cmocka_unit_test(test_file_parameters_count_toward_the_total),
+      cmocka_unit_test(test_symlink_loop_named),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
