@@ -8,7 +8,7 @@
  * = 4 - 3 exp(-t/2) as the diagram stands. Its steady state with x held at
  * x* is u = -K x*; its linear model is A = K, B = 1.
  *
- * The Beaver: FDC 1.4's published level trim (/work/shared/beaver-model.md,
+ * The Beaver: FDC 1.4's published level trim (../shared/beaver-model.md,
  * "Published results" 2) and the pattern of its modes.
  */
 #define _POSIX_C_SOURCE 200809L
