@@ -1,6 +1,7 @@
 /* batch.c: `fdcrun batch`, cases on worker threads (see batch.h). */
 #define _POSIX_C_SOURCE 200809L
 #include "batch.h"
+#include "progress.h"
 
 #include <math.h>
 #include <pthread.h>
@@ -26,6 +27,7 @@ static const char usage[] =
     "  --threads N      worker threads (default: the number of cores)\n"
     "  --shard K/N      run only the K-th of N equal parts of the cases (1 <= K <= N)\n"
     "  -I DIR           add DIR to the library path\n"
+    "  --quiet, -q      no progress line on the terminal\n"
     "exit codes: 0 every case succeeded, 4 some case failed (its row says why),\n"
     "  2 bad command line, 3 invalid plan or diagram, 5 output error, 7 interrupted.\n";
 
@@ -150,6 +152,7 @@ static void *work(void *arg) {
 typedef struct options {
   const char *plan, *output;
   int threads, shard, nshards;
+  int quiet; /* --quiet: no progress line */
   const char **lib_dirs;
   int nlib_dirs;
 } options;
@@ -164,6 +167,10 @@ static int parse_options(options *o, int argc, char **argv) {
                 strcmp(a, "--threads") == 0 || strcmp(a, "--shard") == 0 ||
                 strcmp(a, "-I") == 0;
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) return 1;
+    if (strcmp(a, "--quiet") == 0 || strcmp(a, "-q") == 0) {
+      o->quiet = 1;
+      continue;
+    }
     if (takes && !next) {
       fprintf(stderr, "fdcrun: batch: %s needs a value\n", a);
       return -1;
@@ -230,7 +237,8 @@ static void write_header(FILE *f, const fdc_batch_plan *p, const options *o) {
 
 /* Runs the cases with the runners made, writing rows in case order.
    Returns the number of failed cases, or -1 (out of memory). */
-static long long run_study(study *s, int nthreads, long long first, FILE *out) {
+static long long run_study(study *s, int nthreads, long long first, FILE *out,
+                           fdc_progress *progress) {
   pthread_t *tid = calloc((size_t)nthreads, sizeof *tid);
   worker *wk = calloc((size_t)nthreads, sizeof *wk);
   s->cap = 8LL * nthreads;
@@ -287,7 +295,9 @@ static long long run_study(study *s, int nthreads, long long first, FILE *out) {
     if (strncmp(c, "ok,", 3) != 0) failed++;
     fputs(row, out);
     free(row);
+    fdc_progress_cases(progress, s->next_write - first);
   }
+  fdc_progress_done(progress);
   if (failed < 0 || s->next_write < s->end) {
     pthread_mutex_lock(&s->mu);
     s->end = s->next_take; /* no more cases taken */
@@ -354,7 +364,11 @@ static int run_plan(const options *o, FILE *err, int catch_signals) {
       sigaction(SIGTERM, &sa, NULL);
     }
     write_header(out.f, &plan, o);
-    long long failed = run_study(&s, nthreads, first, out.f);
+    /* One progress line on fdcrun's terminal (not from the library call). */
+    fdc_progress progress;
+    fdc_progress_init_cases(&progress, catch_signals ? stderr : NULL, end - first,
+                            o->quiet);
+    long long failed = run_study(&s, nthreads, first, out.f, &progress);
     if (failed < 0) {
       fprintf(err, "fdcrun: batch: out of memory; no results file written\n");
       fdc_batch_file_abandon(&out);

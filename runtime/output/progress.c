@@ -60,23 +60,44 @@ void fdc_progress_on_evaluation(void *ctx, long evaluations, double max_rate) {
   fdc_progress_count(ctx, evaluations, max_rate);
 }
 
-void fdc_progress_update(fdc_progress *p, double t) {
-  double elapsed;
-  if (!due(p, &elapsed)) return;
+/* The fraction of the span done at t, and the wall time left, as text. */
+static double fraction_done(const fdc_progress *p, double t, double elapsed, char *left,
+                            size_t len) {
   double done = (t - p->start) / (p->stop - p->start);
   if (!(done >= 0)) done = 0;
   if (done > 1) done = 1;
-  double speed = (t - p->start) / elapsed;
-  char left[48];
   if (done > 0) {
     double rest = elapsed * (1 - done) / done;
     if (rest < 120)
-      snprintf(left, sizeof left, "%.0f s left", ceil(rest));
+      snprintf(left, len, "%.0f s left", ceil(rest));
     else
-      snprintf(left, sizeof left, "%.0f min left", ceil(rest / 60));
+      snprintf(left, len, "%.0f min left", ceil(rest / 60));
   } else {
-    snprintf(left, sizeof left, "time left unknown");
+    snprintf(left, len, "time left unknown");
   }
+  return done;
+}
+
+void fdc_progress_init_cases(fdc_progress *p, FILE *stream, long long total, int quiet) {
+  fdc_progress_init(p, stream, 0, (double)total, quiet);
+}
+
+void fdc_progress_cases(fdc_progress *p, long long done_cases) {
+  double elapsed;
+  if (!due(p, &elapsed)) return;
+  char left[48];
+  double done = fraction_done(p, (double)done_cases, elapsed, left, sizeof left);
+  fprintf(p->out, "\rbatch: %lld of %.0f cases  %3.0f%%  %.3g cases/s  %s\033[K",
+          done_cases, p->stop, 100 * done, (double)done_cases / elapsed, left);
+  fflush(p->out);
+}
+
+void fdc_progress_update(fdc_progress *p, double t) {
+  double elapsed;
+  if (!due(p, &elapsed)) return;
+  char left[48];
+  double done = fraction_done(p, t, elapsed, left, sizeof left);
+  double speed = (t - p->start) / elapsed;
   /* \r and erase-to-end: the line is rewritten where it is. */
   fprintf(p->out, "\rt = %.4g s of %.4g s  %3.0f%%  %.3gx real time  %s\033[K", t,
           p->stop, 100 * done, speed, left);

@@ -34,6 +34,10 @@ void fdc_progress_count(fdc_progress *p, long count, double value);
 /* fdc_progress_count as a trim's on_evaluation callback (ctx: the progress). */
 void fdc_progress_on_evaluation(void *ctx, long evaluations, double max_rate);
 
+/* A batch of total cases: "batch: 1200 of 5000 cases  24%  800 cases/s  5 s left". */
+void fdc_progress_init_cases(fdc_progress *p, FILE *stream, long long total, int quiet);
+void fdc_progress_cases(fdc_progress *p, long long done);
+
 /* Erases the line, if one was shown. */
 void fdc_progress_done(fdc_progress *p);
 

@@ -135,10 +135,39 @@ static void trim_progress(void **state) {
   free(text);
 }
 
+/* A batch counts its cases: "batch: 12 of 24 cases  50%  ... cases/s  ... left". */
+static void batch_progress(void **state) {
+  (void)state;
+  char dir[64], out[128];
+  rt_tmpdir("progress-batch", dir, sizeof dir);
+  snprintf(out, sizeof out, "%s/trims.csv", dir);
+  char *batch[] = {"batch", "diagrams/studies/level_trims.xml", "-o", out, NULL};
+  int status;
+  char *text = stderr_of(batch, 1, "0", &status);
+  assert_int_equal(status, 0);
+  if (!strstr(text, "batch: ") || !strstr(text, " cases  ") || !strstr(text, "cases/s"))
+    fail_msg("no batch progress on the terminal: '%s'", text);
+  size_t n = strlen(text);
+  assert_true(n >= 4 && strcmp(text + n - 4, "\r\033[K") == 0);
+  free(text);
+  text = stderr_of(batch, 0, "0", &status);
+  assert_int_equal(status, 0);
+  assert_string_equal(text, "");
+  free(text);
+  char *quiet[] = {"batch", "diagrams/studies/level_trims.xml", "-o", out, "--quiet",
+                   NULL};
+  text = stderr_of(quiet, 1, "0", &status);
+  assert_int_equal(status, 0);
+  assert_string_equal(text, "");
+  free(text);
+  rt_rm_rf(dir);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(shown_on_a_terminal_only),
       cmocka_unit_test(trim_progress),
+      cmocka_unit_test(batch_progress),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
