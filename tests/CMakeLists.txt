@@ -84,6 +84,10 @@ if(FDC_CLANG_FORMAT)
             -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/tools/check_format.cmake)
 endif()
 
+# Both load libfdc.so into a program that is not instrumented (Python, a
+# program built against the installed library), which an AddressSanitizer
+# build of the library cannot be: they run in the ordinary build only.
+if(NOT FDC_SANITIZE)
 # The Python package: pytest over the build tree's libfdc.so. The Python
 # with numpy and pytest is Debian's (tools/install-deps.sh); another can be
 # named with -DFDC_PYTHON=. pytest exits 5 when it collects no test, which
@@ -102,6 +106,7 @@ set_tests_properties(python/pytest PROPERTIES ENVIRONMENT
 add_test(NAME install/prefix
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR}
           ${PROJECT_SOURCE_DIR} ${FDC_PYTHON})
+endif()
 
 # Static analysis: cppcheck over runtime/ and blocks/ with no finding but
 # the commented ones in .ci/cppcheck-suppressions.txt (tools/cppcheck.sh;
