@@ -59,6 +59,7 @@ static const char usage[] =
     "  -I DIR             add DIR to the library path (and allow files there)\n"
     "  --plot FILE        plot the run (FDC's standard panels) as PDF, SVG or PNG\n"
     "  --quiet            no progress line (shown on a terminal for runs over 1 s)\n"
+    "  -v, --verbose      after a run, say how many rows, steps and evaluations it took\n"
     "  (-o FILE.mat writes a MAT file for MATLAB, Octave and scipy instead of CSV)\n"
     "  --mat73            the MAT file as MAT 7.3 (HDF5), written as the run goes\n"
     "\n"

@@ -452,6 +452,12 @@ static void test_version(void **state) {
   assert_int_equal(r.status, 0);
   assert_non_null(strstr(r.out, "usage: fdcrun DIAGRAM.xml"));
   assert_non_null(strstr(r.out, "exit codes:"));
+  /* Every run option is in the help, -v among them. */
+  const char *options[] = {"--stop", "--dt-out", "--method", "--seed",
+                           "--set",  "--log",    "--init",   "--plan",
+                           "-I",     "--plot",   "--quiet",  "-v, --verbose"};
+  for (size_t i = 0; i < sizeof options / sizeof options[0]; i++)
+    if (!strstr(r.out, options[i])) fail_msg("--help does not list %s", options[i]);
   rt_run_free(&r);
 }
 
