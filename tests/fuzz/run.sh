@@ -11,10 +11,14 @@
 # tests/fuzz/regressions/TARGET/, fix the runtime, and the normal build's
 # runtime/test_fuzz_regressions replays it from then on.
 # FDC_FUZZ_BUILD overrides the build directory; FDC_FUZZ_NOBUILD=1 runs the
-# targets as they are built.
+# targets as they are built. FDC_FUZZ_TIMEOUT (seconds, default 60) is how long
+# one input may run before it counts as a hang: the seeds include diagrams that
+# expand to the 100000-instance limit before they are refused, which takes
+# about 4 s of CPU under ASan, and longer in wall time on a busy machine.
 set -eu
 src=$(cd "$(dirname "$0")/../.." && pwd)
 seconds=${1:-60}
+timeout=${FDC_FUZZ_TIMEOUT:-60}
 [ $# -gt 0 ] && shift
 targets=${*:-diagram value oppoint}
 build=${FDC_FUZZ_BUILD:-$src/build-fuzz}
@@ -41,7 +45,7 @@ for t in $targets; do
   [ "$t" = diagram ] && dict="-dict=$seeds/diagram.dict"
   echo "== fuzz_$t for ${seconds}s"
   # shellcheck disable=SC2086
-  if ! "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  if ! "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 \
       -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/" $dict \
       "$corpus" "$seeds/$t" 2>"$build/fuzz_$t.log"; then
     status=1
