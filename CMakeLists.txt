@@ -67,7 +67,7 @@ add_custom_command(
 # analyse (trim, lin), output (CSV, plots, MAT), batch (studies), cli
 # (fdcrun); shared pieces at the top.
 set(FDC_RUNTIME_INCLUDES ${PROJECT_SOURCE_DIR}/runtime)
-foreach(stage load build solve analyse output batch cli)
+foreach(stage load build solve analyse output batch cli api)
   list(APPEND FDC_RUNTIME_INCLUDES ${PROJECT_SOURCE_DIR}/runtime/${stage})
 endforeach()
 file(GLOB_RECURSE FDC_RUNTIME_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/*.c)
