@@ -2,8 +2,9 @@
  * build.c: a netlist into an ordered, allocated model (see build.h).
  *
  * Signals (one per primitive output), widths, the subsystem ports' names
- * and declared widths, the evaluation order, the state vector, init, and
- * the experiment, log and stop settings read from the netlist's text.
+ * and declared widths, the state vector, init, and the run configuration;
+ * the evaluation order is order.c's, the log and stop conditions
+ * log_stops.c's (builder.h is what they share).
  */
 #define _POSIX_C_SOURCE 200809L
 #include "build.h"
@@ -13,22 +14,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "builder.h"
 #include "instance.h"
 #include "names.h"
 #include "settings_check.h"
 #include "solver.h"
 #include "value.h"
-
-/* Errors after which reading the log and stop settings stops. */
-#define MAX_ERRORS 50
-
-typedef struct builder {
-  fdc_netlist *nl;
-  const fdc_build_options *opt;
-  fdc_diag *diag;
-  fdc_model *m;
-  int oom; /* memory ran out (said once) */
-} builder;
 
 static char *join_path(const char *a, const char *b) {
   size_t n = strlen(a) + strlen(b) + 2;
@@ -37,12 +28,10 @@ static char *join_path(const char *a, const char *b) {
   return p;
 }
 
-#define ERR(place, ...) fdc_error_at(bd->diag, (place)->file, (place)->line, __VA_ARGS__)
-
-static int stop_building(const builder *bd) { return bd->diag->errors > MAX_ERRORS; }
+int builder_stop(const builder *bd) { return bd->diag->errors > MAX_ERRORS; }
 
 /* Memory ran out: said once. -1. */
-static int out_of_memory(builder *bd) {
+int builder_out_of_memory(builder *bd) {
   if (!bd->oom) fdc_error_at(bd->diag, bd->m->diagram_path, 0, "out of memory");
   bd->oom = 1;
   return -1;
@@ -64,7 +53,7 @@ static int take_blocks(builder *bd) {
   fdc_netlist *nl = bd->nl;
   fdc_model *m = bd->m;
   m->blocks = calloc((size_t)nl->nblocks + 1, sizeof *m->blocks);
-  if (!m->blocks) return out_of_memory(bd);
+  if (!m->blocks) return builder_out_of_memory(bd);
   int nsig = 0;
   for (int b = 0; b < nl->nblocks; b++) {
     fdc_net_block *nb = &nl->blocks[b];
@@ -84,7 +73,7 @@ static int take_blocks(builder *bd) {
   }
   m->nblocks = nl->nblocks;
   m->signals = calloc((size_t)nsig + 1, sizeof *m->signals);
-  if (!m->signals) return out_of_memory(bd);
+  if (!m->signals) return builder_out_of_memory(bd);
   m->nsignals = nsig;
   int rc = 0;
   for (int b = 0; b < m->nblocks; b++) {
@@ -93,7 +82,7 @@ static int take_blocks(builder *bd) {
       fdc_signal *sg = &m->signals[mb->signal0 + o];
       char pb[64];
       sg->name = join_path(mb->path, fdc_output_name(&mb->b, o, pb, sizeof pb));
-      if (!sg->name) return out_of_memory(bd);
+      if (!sg->name) return builder_out_of_memory(bd);
       sg->block = b;
       sg->port = o;
     }
@@ -128,7 +117,7 @@ static int resolve_widths(builder *bd) {
   if (!state || !path) {
     free(state);
     free(path);
-    return out_of_memory(bd);
+    return builder_out_of_memory(bd);
   }
   for (int s0 = 0; s0 < m->nsignals; s0++) {
     int n = 0, s = s0, w = 0;
@@ -312,7 +301,7 @@ static int make_aliases(builder *bd) {
     if (!el) continue;
     char **names;
     int n = split_elements(el, &names);
-    if (n < 0) return out_of_memory(bd);
+    if (n < 0) return builder_out_of_memory(bd);
     if (n == sg->width) {
       sg->elements = names;
     } else {
@@ -321,7 +310,7 @@ static int make_aliases(builder *bd) {
   }
   const fdc_netlist *nl = bd->nl;
   m->aliases = calloc((size_t)nl->naliases + 1, sizeof *m->aliases);
-  if (!m->aliases) return out_of_memory(bd);
+  if (!m->aliases) return builder_out_of_memory(bd);
   for (int k = 0; k < nl->naliases; k++) {
     const fdc_net_alias *na = &nl->aliases[k];
     int s = m->blocks[na->block].signal0 + na->port;
@@ -344,7 +333,7 @@ static int make_aliases(builder *bd) {
     if (na->elements) {
       char **names;
       int n = split_elements(na->elements, &names);
-      if (n < 0) return out_of_memory(bd);
+      if (n < 0) return builder_out_of_memory(bd);
       if (n != sg->width) {
         ERR(&na->decl, "port '%s' names %d elements but carries width %d", na->name, n,
             sg->width);
@@ -357,7 +346,7 @@ static int make_aliases(builder *bd) {
       }
     }
     m->aliases[m->naliases].name = strdup(na->name);
-    if (!m->aliases[m->naliases].name) return out_of_memory(bd);
+    if (!m->aliases[m->naliases].name) return builder_out_of_memory(bd);
     m->aliases[m->naliases].signal = s;
     m->naliases++;
   }
@@ -369,7 +358,7 @@ static int make_aliases(builder *bd) {
     if (dc < ds || (dc == ds && strlen(cand) < strlen(sg->name))) {
       /* Keep the block-port name reachable as an alias. */
       char *old = sg->name, *copy = strdup(cand);
-      if (!copy) return out_of_memory(bd);
+      if (!copy) return builder_out_of_memory(bd);
       sg->name = copy;
       free(m->aliases[a].name);
       m->aliases[a].name = old;
@@ -377,133 +366,6 @@ static int make_aliases(builder *bd) {
   }
   return rc;
 }
-
-/* ---- order --------------------------------------------------------------- */
-
-/* A binary min-heap of block indices, for sort_blocks. */
-static void heap_push(int *h, int *n, int v) {
-  int i = (*n)++;
-  while (i > 0 && h[(i - 1) / 2] > v) {
-    h[i] = h[(i - 1) / 2];
-    i = (i - 1) / 2;
-  }
-  h[i] = v;
-}
-
-static int heap_pop(int *h, int *n) {
-  int top = h[0], v = h[--(*n)], i = 0;
-  for (;;) {
-    int c = 2 * i + 1;
-    if (c >= *n) break;
-    if (c + 1 < *n && h[c + 1] < h[c]) c++;
-    if (h[c] >= v) break;
-    h[i] = h[c];
-    i = c;
-  }
-  h[i] = v;
-  return top;
-}
-
-static int sort_blocks(builder *bd) {
-  fdc_model *m = bd->m;
-  int n = m->nblocks;
-  int *indeg = calloc((size_t)n + 1, sizeof *indeg);
-  /* Edges driver -> reader for direct-feedthrough inputs; kept as counts
-     and re-derived by scanning readers (diagrams are small). */
-  int *first_reader = malloc(((size_t)n + 1) * sizeof(int));
-  int nedges = 0;
-  for (int b = 0; b < n; b++)
-    for (int i = 0; i < m->blocks[b].b.nin; i++)
-      if (m->blocks[b].b.direct[i] && m->blocks[b].driver[i] >= 0) nedges++;
-  int *edge_to = malloc(((size_t)nedges + 1) * sizeof(int));
-  int *edge_next = malloc(((size_t)nedges + 1) * sizeof(int));
-  m->order = malloc(((size_t)n + 1) * sizeof(int));
-  int *heap = malloc(((size_t)n + 1) * sizeof *heap), nheap = 0, tail = 0;
-  if (!indeg || !first_reader || !edge_to || !edge_next || !m->order || !heap) {
-    free(indeg);
-    free(first_reader);
-    free(edge_to);
-    free(edge_next);
-    free(heap);
-    return out_of_memory(bd);
-  }
-  for (int b = 0; b < n; b++)
-    first_reader[b] = -1;
-  int e = 0;
-  for (int b = 0; b < n; b++) {
-    for (int i = 0; i < m->blocks[b].b.nin; i++) {
-      if (!m->blocks[b].b.direct[i] || m->blocks[b].driver[i] < 0) continue;
-      int from = m->signals[m->blocks[b].driver[i]].block;
-      edge_to[e] = b;
-      edge_next[e] = first_reader[from];
-      first_reader[from] = e;
-      indeg[b]++;
-      e++;
-    }
-  }
-  /* Of the blocks whose inputs are ready, the one declared first goes
-     next (a min-heap on the block index, which follows the diagram's
-     order, depth first through subsystems): the order is the diagram's
-     wherever the data flow leaves it free, as FDC's groups expect. */
-  for (int b = 0; b < n; b++)
-    if (indeg[b] == 0) heap_push(heap, &nheap, b);
-  while (nheap > 0) {
-    int b = heap_pop(heap, &nheap);
-    m->order[tail++] = b;
-    for (int k = first_reader[b]; k >= 0; k = edge_next[k])
-      if (--indeg[edge_to[k]] == 0) heap_push(heap, &nheap, edge_to[k]);
-  }
-  free(heap);
-  int rc = 0;
-  int *seen = tail < n ? calloc((size_t)n + 1, sizeof *seen) : NULL;
-  int *path = tail < n ? malloc(((size_t)n + 1) * sizeof *path) : NULL;
-  if (tail < n && (!seen || !path)) {
-    rc = out_of_memory(bd);
-  } else if (tail < n) {
-    /* What is left holds at least one cycle: walk back along unsorted
-       drivers until a block repeats. */
-    int start = -1;
-    for (int b = 0; b < n && start < 0; b++)
-      if (indeg[b] > 0) start = b;
-    int len = 0, cur = start;
-    while (!seen[cur]) {
-      seen[cur] = len + 1;
-      path[len++] = cur;
-      int next = -1;
-      fdc_model_block *mb = &m->blocks[cur];
-      for (int i = 0; i < mb->b.nin && next < 0; i++) {
-        if (!mb->b.direct[i] || mb->driver[i] < 0) continue;
-        int from = m->signals[mb->driver[i]].block;
-        if (indeg[from] > 0) next = from;
-      }
-      cur = next;
-    }
-    int begin = seen[cur] - 1;
-    char text[2000] = "";
-    /* path runs reader -> driver; print it in the direction signals flow. */
-    for (int i = len - 1; i >= begin; i--) {
-      strncat(text, m->blocks[path[i]].path, sizeof text - strlen(text) - 1);
-      strncat(text, " -> ", sizeof text - strlen(text) - 1);
-    }
-    strncat(text, m->blocks[path[len - 1]].path, sizeof text - strlen(text) - 1);
-    fdc_model_block *at = &m->blocks[path[len - 1]];
-    fdc_error_at(bd->diag, at->file, at->line,
-                 "algebraic loop (every block on it has direct feedthrough): %s", text);
-    for (int i = len - 1; i >= begin; i--)
-      fdc_note_at(bd->diag, m->blocks[path[i]].file, m->blocks[path[i]].line,
-                  "'%s' (%s) is on the loop", m->blocks[path[i]].path,
-                  m->blocks[path[i]].b.type->name);
-    rc = -1;
-  }
-  free(seen);
-  free(path);
-  free(indeg);
-  free(first_reader);
-  free(edge_to);
-  free(edge_next);
-  return rc;
-}
-
 /* ---- allocation and init ------------------------------------------------ */
 
 /* The sampled blocks in evaluation order, and their states moved from z0
@@ -570,7 +432,7 @@ static int allocate(builder *bd) {
   m->z = calloc((size_t)nz + 1, sizeof(double));
   if (!m->sig || !m->x0 || !m->work_x || !m->work_dx || !m->state_names || !m->z0 ||
       !m->z)
-    return out_of_memory(bd);
+    return builder_out_of_memory(bd);
   /* Every signal in a buffer of its own (the plan may move some). */
   long off = 0;
   for (int s = 0; s < m->nsignals; s++) {
@@ -590,7 +452,7 @@ static int allocate(builder *bd) {
   int nstateful = 0, nevented = 0;
   m->stateful = malloc(((size_t)m->nblocks + 1) * sizeof(int));
   m->evented = malloc(((size_t)m->nblocks + 1) * sizeof(int));
-  if (!m->stateful || !m->evented) return out_of_memory(bd);
+  if (!m->stateful || !m->evented) return builder_out_of_memory(bd);
   for (int k = 0; k < m->nblocks; k++) {
     int b = m->order[k];
     fdc_model_block *mb = &m->blocks[b];
@@ -612,130 +474,15 @@ static int allocate(builder *bd) {
         name = malloc(len);
         if (name) snprintf(name, len, "%s.x[%d]", mb->path, i + 1);
       }
-      if (!name) return out_of_memory(bd);
+      if (!name) return builder_out_of_memory(bd);
       m->state_names[mb->x_offset + i] = name;
     }
   }
   m->nstateful = nstateful;
   m->nevented = nevented;
-  if (list_sampled(m) != 0) return out_of_memory(bd);
+  if (list_sampled(m) != 0) return builder_out_of_memory(bd);
   return rc;
 }
-
-/* ---- experiment, log, stop conditions ------------------------------------ */
-
-static int add_log(builder *bd, const char *ref, const fdc_net_place *where) {
-  fdc_model *m = bd->m;
-  int s, e;
-  char err[600];
-  if (fdc_model_find_signal(m, ref, &s, &e, err, sizeof err) != 0) {
-    if (where)
-      ERR(where, "log: %s", err);
-    else
-      fdc_error_at(bd->diag, NULL, 0, "--log %s: %s", ref, err);
-    return -1;
-  }
-  /* The header names the signal as written: "q.y" stays "q.y" even where
-     the signal's own display name is another alias of it. */
-  char whole[600];
-  snprintf(whole, sizeof whole, "%s", ref);
-  if (e >= 0) {
-    char *cut = strchr(whole, '[');
-    if (!cut) cut = strrchr(whole, '.');
-    if (cut) *cut = '\0';
-  }
-  int ws, we;
-  int known = fdc_model_find_signal(m, whole, &ws, &we, err, sizeof err) == 0;
-  fdc_log_item *log = realloc(m->log, (size_t)(m->nlog + 1) * sizeof *log);
-  if (!log) return out_of_memory(bd);
-  m->log = log;
-  log[m->nlog].signal = s;
-  log[m->nlog].element = e;
-  log[m->nlog].name = strdup(known ? whole : m->signals[s].name);
-  if (!log[m->nlog].name) return out_of_memory(bd);
-  m->nlog++;
-  return 0;
-}
-
-static int read_log(builder *bd) {
-  int rc = 0;
-  fdc_model *m = bd->m;
-  if (bd->opt->nextra_log > 0) {
-    for (int i = 0; i < bd->opt->nextra_log; i++)
-      rc |= add_log(bd, bd->opt->extra_log[i], NULL);
-    return rc ? -1 : 0;
-  }
-  const fdc_netlist *nl = bd->nl;
-  for (int k = 0; k < nl->nlog; k++)
-    rc |= stop_building(bd) ? -1 : add_log(bd, nl->log[k].ref, &nl->log[k].at);
-  if (!nl->has_log) {
-    /* Without a log section: every state, by its signal. */
-    for (int k = 0; k < m->nstateful; k++) {
-      fdc_model_block *mb = &m->blocks[m->stateful[k]];
-      if (fdc_states_are_output(mb)) {
-        fdc_log_item *log = realloc(m->log, (size_t)(m->nlog + 1) * sizeof *log);
-        if (!log) return out_of_memory(bd);
-        m->log = log;
-        log[m->nlog].signal = mb->signal0;
-        log[m->nlog].element = -1;
-        log[m->nlog].name = strdup(m->signals[mb->signal0].name);
-        if (!log[m->nlog].name) return out_of_memory(bd);
-        m->nlog++;
-      }
-    }
-  }
-  return rc ? -1 : 0;
-}
-
-static int read_stops(builder *bd) {
-  fdc_model *m = bd->m;
-  int rc = 0;
-  for (int k = 0; k < bd->nl->nstops; k++) {
-    const fdc_net_setting *el = &bd->nl->stops[k];
-    if (stop_building(bd)) return -1;
-    const char *ref = fdc_net_setting_get(el, "signal");
-    char err[600];
-    int s, e;
-    double below = NAN, above = NAN, code = 0;
-    int bad = fdc_net_setting_number(el, "below", &below, bd->diag) |
-              fdc_net_setting_number(el, "above", &above, bd->diag) |
-              fdc_net_setting_number(el, "exit", &code, bd->diag);
-    if (bad) {
-      rc = -1;
-    } else if (fdc_model_find_signal(m, ref, &s, &e, err, sizeof err) != 0) {
-      ERR(&el->at, "stop: %s", err);
-      rc = -1;
-    } else if (e < 0 && m->signals[s].width != 1) {
-      ERR(&el->at, "stop: '%s' has %d elements; name one (signal.element or signal[k])",
-          ref, m->signals[s].width);
-      rc = -1;
-    } else if (isnan(below) == isnan(above)) {
-      ERR(&el->at, "stop: give exactly one of below= or above=");
-      rc = -1;
-    } else if (fdc_settings_check_stop_exit(code, err, sizeof err) != 0) {
-      ERR(&el->at, "stop: %s", err);
-      rc = -1;
-    } else {
-      fdc_stop_condition *stops =
-          realloc(m->stops, (size_t)(m->nstops + 1) * sizeof *stops);
-      if (!stops) return out_of_memory(bd);
-      m->stops = stops;
-      fdc_stop_condition *c = &m->stops[m->nstops++];
-      c->signal = s;
-      c->element = e < 0 ? 0 : e;
-      c->above = !isnan(above);
-      c->threshold = c->above ? above : below;
-      c->exit_code = (int)code;
-      char text[600];
-      snprintf(text, sizeof text, "%s %s %g", ref, c->above ? "above" : "below",
-               c->threshold);
-      c->text = strdup(text);
-      if (!c->text) rc = out_of_memory(bd);
-    }
-  }
-  return rc;
-}
-
 /* ---- entry ----------------------------------------------------------------- */
 
 /* The run's settings against the built model (settings_check.h). */
@@ -774,18 +521,18 @@ fdc_model *fdc_build(fdc_netlist *nl, const fdc_build_options *opt, fdc_diag *di
     return NULL;
   }
   m->diagram_path = strdup(nl->path);
-  int rc = m->diagram_path ? take_blocks(bd) : out_of_memory(bd);
+  int rc = m->diagram_path ? take_blocks(bd) : builder_out_of_memory(bd);
   if (rc == 0) rc = resolve_widths(bd);
   if (rc == 0) rc = make_aliases(bd);
   if (rc == 0) rc = check_input_widths(bd);
-  if (rc == 0) rc = sort_blocks(bd);
+  if (rc == 0) rc = builder_sort_blocks(bd);
   if (rc == 0) rc = allocate(bd);
-  if (rc == 0 && fdc_plan_make(m, bd->opt->plan) != 0) rc = out_of_memory(bd);
-  if (rc == 0 && fdc_model_index_names(m) != 0) rc = out_of_memory(bd);
+  if (rc == 0 && fdc_plan_make(m, bd->opt->plan) != 0) rc = builder_out_of_memory(bd);
+  if (rc == 0 && fdc_model_index_names(m) != 0) rc = builder_out_of_memory(bd);
   if (rc == 0) rc = fdc_run_config_make(&m->run, nl, bd->opt->run, diag);
   if (rc == 0) rc = settings_fit_model(bd);
-  if (rc == 0) rc = read_log(bd);
-  if (rc == 0) rc = read_stops(bd);
+  if (rc == 0) rc = builder_read_log(bd);
+  if (rc == 0) rc = builder_read_stops(bd);
   if (rc == 0) rc = first_samples(bd);
   if (rc != 0 || diag->errors) {
     fdc_model_free(m);
