@@ -84,6 +84,13 @@ if(FDC_CLANG_FORMAT)
             -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/tools/check_format.cmake)
 endif()
 
+# Sizes: no runtime/ file over 800 lines and no function over 120, but what
+# tools/check_sizes.py's commented allow-list names.
+if(FDC_PYTHON3)
+  add_test(NAME style/sizes
+    COMMAND ${FDC_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/check_sizes.py ${PROJECT_SOURCE_DIR}/runtime)
+endif()
+
 # Both load libfdc.so into a program that is not instrumented (Python, a
 # program built against the installed library), which an AddressSanitizer
 # build of the library cannot be: they run in the ordinary build only.

@@ -229,6 +229,71 @@ static int by_wn(const void *a, const void *b) {
   return (x->wn > y->wn) - (x->wn < y->wn);
 }
 
+/* Names the modes md[0..count-1] where the states say which motion a root
+   belongs to (short period, phugoid, Dutch roll, roll, spiral, ...). */
+static void name_modes(const fdc_linear *lin, const fdc_flight *fl, fdc_mode *md,
+                       const mode_info *info, int count) {
+  int sp = -1, ph = -1, dr = -1, roll = -1, spiral = -1;
+  int nlongc = 0;
+  for (int k = 0; k < count; k++)
+    if (!info[k].zero && info[k].group == GROUP_LONG && md[k].im > 0) nlongc++;
+  for (int k = 0; k < count; k++) {
+    const mode_info *mi = &info[k];
+    if (mi->zero || mi->group == GROUP_NONE || mi->other_c > mi->flight_c) continue;
+    if (mi->group == GROUP_LONG && md[k].im > 0) {
+      if (nlongc >= 2) {
+        if (sp < 0 || md[k].wn > md[sp].wn) sp = k;
+        if (ph < 0 || md[k].wn < md[ph].wn) ph = k;
+      } else if (mi->comp[FDC_FL_ALPHA] > mi->comp[FDC_FL_V]) {
+        sp = k;
+      } else {
+        ph = k;
+      }
+    } else if (mi->group == GROUP_LAT && md[k].im > 0) {
+      if (dr < 0 || md[k].wn > md[dr].wn) dr = k;
+    } else if (mi->group == GROUP_LAT) {
+      if (roll < 0 || md[k].wn > md[roll].wn) roll = k;
+      if (spiral < 0 || md[k].wn < md[spiral].wn) spiral = k;
+    }
+  }
+  if (roll >= 0 && roll == spiral) {
+    /* One real lateral root: the roll subsidence moves p more than phi. */
+    if (info[roll].comp[FDC_FL_P] < info[roll].comp[FDC_FL_PHI])
+      roll = -1;
+    else
+      spiral = -1;
+  }
+  for (int k = 0; k < count; k++) {
+    const mode_info *mi = &info[k];
+    const char *name = "";
+    if (mi->zero && fl && fl->found) {
+      name = "neutral";
+    } else if (k == sp)
+      name = "short period";
+    else if (k == ph)
+      name = "phugoid";
+    else if (k == dr)
+      name = "Dutch roll";
+    else if (k == roll)
+      name = "roll";
+    else if (k == spiral)
+      name = "spiral";
+    else if (fl && fl->found && mi->other >= 0 && mi->other_c > mi->flight_c) {
+      /* Mostly a state of its own (an engine lag, an actuator): named
+         after it. */
+      snprintf(md[k].name, sizeof md[k].name, "%s", lin->xname[mi->other]);
+      continue;
+    } else if (mi->group == GROUP_LONG && md[k].im == 0 && mi->top == FDC_FL_H)
+      name = "height";
+    else if (mi->group == GROUP_LONG && md[k].im == 0 &&
+             (mi->top == FDC_FL_ALPHA || mi->top == FDC_FL_Q) && sp < 0)
+      /* A statically unstable aircraft: the short period's pair has split
+         into two real roots moving alpha and q. */
+      name = "short period (real)";
+    snprintf(md[k].name, sizeof md[k].name, "%s", name);
+  }
+}
+
 int fdc_lin_modes(const fdc_linear *lin, const fdc_flight *fl, double V0,
                   fdc_mode **modes, char *err, size_t len) {
   int n = lin->nx;
@@ -297,66 +362,7 @@ int fdc_lin_modes(const fdc_linear *lin, const fdc_flight *fl, double V0,
     mi->zero = o->wn <= 1e-9 * (1.0 + anorm);
     count++;
   }
-  /* Names, where the states say which motion a root belongs to. */
-  int sp = -1, ph = -1, dr = -1, roll = -1, spiral = -1;
-  int nlongc = 0;
-  for (int k = 0; k < count; k++)
-    if (!info[k].zero && info[k].group == GROUP_LONG && md[k].im > 0) nlongc++;
-  for (int k = 0; k < count; k++) {
-    const mode_info *mi = &info[k];
-    if (mi->zero || mi->group == GROUP_NONE || mi->other_c > mi->flight_c) continue;
-    if (mi->group == GROUP_LONG && md[k].im > 0) {
-      if (nlongc >= 2) {
-        if (sp < 0 || md[k].wn > md[sp].wn) sp = k;
-        if (ph < 0 || md[k].wn < md[ph].wn) ph = k;
-      } else if (mi->comp[FDC_FL_ALPHA] > mi->comp[FDC_FL_V]) {
-        sp = k;
-      } else {
-        ph = k;
-      }
-    } else if (mi->group == GROUP_LAT && md[k].im > 0) {
-      if (dr < 0 || md[k].wn > md[dr].wn) dr = k;
-    } else if (mi->group == GROUP_LAT) {
-      if (roll < 0 || md[k].wn > md[roll].wn) roll = k;
-      if (spiral < 0 || md[k].wn < md[spiral].wn) spiral = k;
-    }
-  }
-  if (roll >= 0 && roll == spiral) {
-    /* One real lateral root: the roll subsidence moves p more than phi. */
-    if (info[roll].comp[FDC_FL_P] < info[roll].comp[FDC_FL_PHI])
-      roll = -1;
-    else
-      spiral = -1;
-  }
-  for (int k = 0; k < count; k++) {
-    const mode_info *mi = &info[k];
-    const char *name = "";
-    if (mi->zero && fl && fl->found) {
-      name = "neutral";
-    } else if (k == sp)
-      name = "short period";
-    else if (k == ph)
-      name = "phugoid";
-    else if (k == dr)
-      name = "Dutch roll";
-    else if (k == roll)
-      name = "roll";
-    else if (k == spiral)
-      name = "spiral";
-    else if (fl && fl->found && mi->other >= 0 && mi->other_c > mi->flight_c) {
-      /* Mostly a state of its own (an engine lag, an actuator): named
-         after it. */
-      snprintf(md[k].name, sizeof md[k].name, "%s", lin->xname[mi->other]);
-      continue;
-    } else if (mi->group == GROUP_LONG && md[k].im == 0 && mi->top == FDC_FL_H)
-      name = "height";
-    else if (mi->group == GROUP_LONG && md[k].im == 0 &&
-             (mi->top == FDC_FL_ALPHA || mi->top == FDC_FL_Q) && sp < 0)
-      /* A statically unstable aircraft: the short period's pair has split
-         into two real roots moving alpha and q. */
-      name = "short period (real)";
-    snprintf(md[k].name, sizeof md[k].name, "%s", name);
-  }
+  name_modes(lin, fl, md, info, count);
   qsort(md, (size_t)count, sizeof *md, by_wn);
 done:
   free(a), free(wr), free(wi), free(vr), free(info);

@@ -184,6 +184,133 @@ static void print_matrix(const char *name, const double *a, int rows, int cols) 
   printf("];\n");
 }
 
+/* The states to linearise: --long, --lat, --subset or every state. 0, or
+   -1 after a message. */
+static int pick_states(const fdc_model *m, const fdc_flight *fl, const lin_opts *o,
+                       int *states, int *nstates) {
+  char err[800];
+  if (o->preset) {
+    if (!fl->found) {
+      fprintf(stderr,
+              "fdcrun: lin: --%s needs flight states (V alpha beta p q r psi theta phi, "
+              "found "
+              "by element name); this diagram has none (--states PREFIX names them)\n",
+              o->preset == 1 ? "long" : "lat");
+      return -1;
+    }
+    static const int lng[] = {FDC_FL_V, FDC_FL_ALPHA, FDC_FL_Q, FDC_FL_THETA};
+    static const int lat[] = {FDC_FL_BETA, FDC_FL_P, FDC_FL_R, FDC_FL_PHI};
+    for (int k = 0; k < 4; k++)
+      states[(*nstates)++] = fl->idx[o->preset == 1 ? lng[k] : lat[k]];
+  } else if (o->nsubset) {
+    for (int k = 0; k < o->nsubset; k++) {
+      int s = fdc_resolve_state(m, fl, o->subset[k], err, sizeof err);
+      if (s < 0) {
+        fprintf(stderr, "fdcrun: lin: --subset: %s\n", err);
+        return -1;
+      }
+      int dup = 0;
+      for (int j = 0; j < *nstates; j++)
+        dup |= states[j] == s;
+      if (!dup) states[(*nstates)++] = s;
+    }
+  } else {
+    for (int i = 0; i < m->nx; i++)
+      states[(*nstates)++] = i;
+  }
+  return 0;
+}
+
+/* The inputs u: --inputs, or every element of the top-level Constants.
+   FDC_OK, or the exit status after a message. */
+static int pick_inputs(fdc_model *m, const lin_opts *o, fdc_input_list *in) {
+  char err[800];
+  if (o->inputs_given) {
+    for (int k = 0; k < o->ninputs; k++)
+      if (fdc_resolve_inputs(m, o->inputs[k], in, err, sizeof err) != 0) {
+        fprintf(stderr, "fdcrun: lin: --inputs: %s\n", err);
+        return FDC_ERR_USAGE;
+      }
+  } else if (fdc_top_inputs(m, in) != 0) {
+    return FDC_ERR_MEMORY;
+  }
+  return FDC_OK;
+}
+
+/* The outputs y: --outputs (with `log`), or the states. FDC_OK, or the
+   exit status after a message. */
+static int pick_outputs(fdc_model *m, const fdc_flight *fl, const lin_opts *o,
+                        const int *states, int nstates, fdc_lin_output **out, int *nout) {
+  char err[800];
+  if (o->noutputs) {
+    for (int k = 0; k < o->noutputs; k++) {
+      if (strcmp(o->outputs[k], "log") == 0) {
+        /* The diagram's log (or --log's), signal by signal. */
+        for (int i = 0; i < m->nlog; i++) {
+          const fdc_signal *sg = &m->signals[m->log[i].signal];
+          char name[300];
+          if (m->log[i].element >= 0)
+            fdc_element_name(sg, m->log[i].element, name, sizeof name);
+          else
+            snprintf(name, sizeof name, "%s", sg->name);
+          if (fdc_lin_resolve_output(m, fl, name, out, nout, err, sizeof err) != 0) {
+            fprintf(stderr, "fdcrun: lin: --outputs log: %s\n", err);
+            return FDC_ERR_USAGE;
+          }
+        }
+        continue;
+      }
+      if (fdc_lin_resolve_output(m, fl, o->outputs[k], out, nout, err, sizeof err) != 0) {
+        fprintf(stderr, "fdcrun: lin: --outputs: %s\n", err);
+        return FDC_ERR_USAGE;
+      }
+    }
+  } else {
+    for (int k = 0; k < nstates; k++)
+      if (fdc_lin_resolve_output(m, fl, m->state_names[states[k]], out, nout, err,
+                                 sizeof err) != 0) {
+        return FDC_ERR_MEMORY;
+      }
+  }
+  return FDC_OK;
+}
+
+/* A note when the operating point is not a steady state (heading,
+   position and height aside). */
+static void note_unsteady(const fdc_linear *lin, const fdc_flight *fl) {
+  double f0max = 0;
+  int f0arg = -1;
+  for (int i = 0; i < lin->nx; i++) {
+    /* Heading, position and height move in steady flight. */
+    int role = fdc_flight_role(fl, lin->xstate[i]);
+    if (role == FDC_FL_PSI || role == FDC_FL_XE || role == FDC_FL_YE || role == FDC_FL_H)
+      continue;
+    if (fabs(lin->f0[i]) > f0max) f0max = fabs(lin->f0[i]), f0arg = i;
+  }
+  if (f0arg >= 0 && f0max > 1e-8)
+    printf("note: not a steady state: d/dt %s = %.3g at the operating point (fdcrun trim "
+           "makes one)\n",
+           lin->xname[f0arg], lin->f0[f0arg]);
+}
+
+/* The names and the matrices on stdout (Octave syntax). */
+static void print_linear(const fdc_linear *lin) {
+  printf("states:");
+  for (int i = 0; i < lin->nx; i++)
+    printf(" %s", lin->xname[i]);
+  printf("\ninputs:");
+  for (int i = 0; i < lin->nu; i++)
+    printf(" %s", lin->uname[i]);
+  printf("\noutputs:");
+  for (int i = 0; i < lin->ny; i++)
+    printf(" %s", lin->yname[i]);
+  printf("\n");
+  print_matrix("A", lin->A, lin->nx, lin->nx);
+  print_matrix("B", lin->B, lin->nx, lin->nu);
+  print_matrix("C", lin->C, lin->ny, lin->nx);
+  print_matrix("D", lin->D, lin->ny, lin->nu);
+}
+
 int fdc_cmd_lin(int argc, char **argv) {
   lin_opts o;
   memset(&o, 0, sizeof o);
@@ -235,79 +362,12 @@ int fdc_cmd_lin(int argc, char **argv) {
   /* States. */
   states = malloc(((size_t)m->nx + 1) * sizeof(int));
   if (!states) goto out;
-  if (o.preset) {
-    if (!fl.found) {
-      fprintf(stderr,
-              "fdcrun: lin: --%s needs flight states (V alpha beta p q r psi theta phi, "
-              "found "
-              "by element name); this diagram has none (--states PREFIX names them)\n",
-              o.preset == 1 ? "long" : "lat");
-      goto out;
-    }
-    static const int lng[] = {FDC_FL_V, FDC_FL_ALPHA, FDC_FL_Q, FDC_FL_THETA};
-    static const int lat[] = {FDC_FL_BETA, FDC_FL_P, FDC_FL_R, FDC_FL_PHI};
-    for (int k = 0; k < 4; k++)
-      states[nstates++] = fl.idx[o.preset == 1 ? lng[k] : lat[k]];
-  } else if (o.nsubset) {
-    for (int k = 0; k < o.nsubset; k++) {
-      int s = fdc_resolve_state(m, &fl, o.subset[k], err, sizeof err);
-      if (s < 0) {
-        fprintf(stderr, "fdcrun: lin: --subset: %s\n", err);
-        goto out;
-      }
-      int dup = 0;
-      for (int j = 0; j < nstates; j++)
-        dup |= states[j] == s;
-      if (!dup) states[nstates++] = s;
-    }
-  } else {
-    for (int i = 0; i < m->nx; i++)
-      states[nstates++] = i;
-  }
-  /* Inputs. */
-  if (o.inputs_given) {
-    for (int k = 0; k < o.ninputs; k++)
-      if (fdc_resolve_inputs(m, o.inputs[k], &in, err, sizeof err) != 0) {
-        fprintf(stderr, "fdcrun: lin: --inputs: %s\n", err);
-        goto out;
-      }
-  } else if (fdc_top_inputs(m, &in) != 0) {
-    status = FDC_ERR_MEMORY;
-    goto out;
-  }
-  /* Outputs. */
-  if (o.noutputs) {
-    for (int k = 0; k < o.noutputs; k++) {
-      if (strcmp(o.outputs[k], "log") == 0) {
-        /* The diagram's log (or --log's), signal by signal. */
-        for (int i = 0; i < m->nlog; i++) {
-          const fdc_signal *sg = &m->signals[m->log[i].signal];
-          char name[300];
-          if (m->log[i].element >= 0)
-            fdc_element_name(sg, m->log[i].element, name, sizeof name);
-          else
-            snprintf(name, sizeof name, "%s", sg->name);
-          if (fdc_lin_resolve_output(m, &fl, name, &out, &nout, err, sizeof err) != 0) {
-            fprintf(stderr, "fdcrun: lin: --outputs log: %s\n", err);
-            goto out;
-          }
-        }
-        continue;
-      }
-      if (fdc_lin_resolve_output(m, &fl, o.outputs[k], &out, &nout, err, sizeof err) !=
-          0) {
-        fprintf(stderr, "fdcrun: lin: --outputs: %s\n", err);
-        goto out;
-      }
-    }
-  } else {
-    for (int k = 0; k < nstates; k++)
-      if (fdc_lin_resolve_output(m, &fl, m->state_names[states[k]], &out, &nout, err,
-                                 sizeof err) != 0) {
-        status = FDC_ERR_MEMORY;
-        goto out;
-      }
-  }
+  if (pick_states(m, &fl, &o, states, &nstates) != 0) goto out;
+  status = pick_inputs(m, &o, &in);
+  if (status != FDC_OK) goto out;
+  status = pick_outputs(m, &fl, &o, states, nstates, &out, &nout);
+  if (status != FDC_OK) goto out;
+  status = FDC_ERR_USAGE;
   if (fdc_linearise(m, states, nstates, &in, out, nout, o.rel, &lin, err, sizeof err) !=
       0) {
     fprintf(stderr, "fdcrun: lin: %s\n", err);
@@ -319,19 +379,7 @@ int fdc_cmd_lin(int argc, char **argv) {
            cli.diagram, cli.init_file ? cli.init_file : "its initial state", lin.nx,
            lin.nu, lin.ny);
   printf("linear model of %s\n", what);
-  double f0max = 0;
-  int f0arg = -1;
-  for (int i = 0; i < lin.nx; i++) {
-    /* Heading, position and height move in steady flight. */
-    int role = fdc_flight_role(&fl, lin.xstate[i]);
-    if (role == FDC_FL_PSI || role == FDC_FL_XE || role == FDC_FL_YE || role == FDC_FL_H)
-      continue;
-    if (fabs(lin.f0[i]) > f0max) f0max = fabs(lin.f0[i]), f0arg = i;
-  }
-  if (f0arg >= 0 && f0max > 1e-8)
-    printf("note: not a steady state: d/dt %s = %.3g at the operating point (fdcrun trim "
-           "makes one)\n",
-           lin.xname[f0arg], lin.f0[f0arg]);
+  note_unsteady(&lin, &fl);
   double V0 = fl.found ? m->x0[fl.idx[FDC_FL_V]] : 0.0;
   int nm = fdc_lin_modes(&lin, &fl, V0, &md, err, sizeof err);
   if (nm < 0) {
@@ -364,20 +412,7 @@ int fdc_cmd_lin(int argc, char **argv) {
     printf("written to %s_A.txt, _B.txt, _C.txt, _D.txt\n", o.txt);
   }
   if (!cli.run.output && !o.txt) {
-    printf("states:");
-    for (int i = 0; i < lin.nx; i++)
-      printf(" %s", lin.xname[i]);
-    printf("\ninputs:");
-    for (int i = 0; i < lin.nu; i++)
-      printf(" %s", lin.uname[i]);
-    printf("\noutputs:");
-    for (int i = 0; i < lin.ny; i++)
-      printf(" %s", lin.yname[i]);
-    printf("\n");
-    print_matrix("A", lin.A, lin.nx, lin.nx);
-    print_matrix("B", lin.B, lin.nx, lin.nu);
-    print_matrix("C", lin.C, lin.ny, lin.nx);
-    print_matrix("D", lin.D, lin.ny, lin.nu);
+    print_linear(&lin);
   }
 out:
   free(md);

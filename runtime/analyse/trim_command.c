@@ -85,6 +85,42 @@ static int angle_opt(const char *opt, const char *arg, double *out) {
   return 2;
 }
 
+/* --range NAME=LO:HI: 2, or -1 after a message. */
+static int add_range(trim_opts *o, const char *opt, const char *arg) {
+  if (analysis_need(opt, arg) != 0) return -1;
+  const char *eq = strchr(arg, '=');
+  const char *colon = eq ? strchr(eq, ':') : NULL;
+  if (!eq || eq == arg || !colon) {
+    fprintf(stderr, "fdcrun: --range '%s': write --range NAME=LO:HI\n", arg);
+    return -1;
+  }
+  char lo_text[64], hi_text[64];
+  snprintf(lo_text, sizeof lo_text, "%.*s", (int)(colon - eq - 1), eq + 1);
+  snprintf(hi_text, sizeof hi_text, "%s", colon + 1);
+  double lo, hi;
+  if (fdc_cli_number(opt, lo_text, &lo) != 0 || fdc_cli_number(opt, hi_text, &hi) != 0)
+    return -1;
+  char *name = malloc((size_t)(eq - arg) + 1);
+  fdc_trim_range *r = realloc(o->ranges, (size_t)(o->nranges + 1) * sizeof *r);
+  char **rn = r ? realloc(o->range_names, (size_t)(o->nranges + 1) * sizeof *rn) : NULL;
+  if (r) o->ranges = r;
+  if (rn) o->range_names = rn;
+  if (!name || !r || !rn) {
+    free(name);
+    return -1;
+  }
+  memcpy(name, arg, (size_t)(eq - arg));
+  name[eq - arg] = '\0';
+  /* Whether it is an angle is known once the trim has found the variable. */
+  o->range_names[o->nranges] = name;
+  o->ranges[o->nranges].name = name;
+  o->ranges[o->nranges].lo = lo;
+  o->ranges[o->nranges].hi = hi;
+  o->ranges[o->nranges].degrees = 1;
+  o->nranges++;
+  return 2;
+}
+
 static int trim_extra(void *ctx, const char *opt, const char *arg) {
   trim_opts *o = ctx;
   fdc_trim_spec *s = &o->spec;
@@ -167,40 +203,7 @@ static int trim_extra(void *ctx, const char *opt, const char *arg) {
     o->ninputs++;
     return 2;
   }
-  if (strcmp(opt, "--range") == 0) {
-    if (analysis_need(opt, arg) != 0) return -1;
-    const char *eq = strchr(arg, '=');
-    const char *colon = eq ? strchr(eq, ':') : NULL;
-    if (!eq || eq == arg || !colon) {
-      fprintf(stderr, "fdcrun: --range '%s': write --range NAME=LO:HI\n", arg);
-      return -1;
-    }
-    char lo_text[64], hi_text[64];
-    snprintf(lo_text, sizeof lo_text, "%.*s", (int)(colon - eq - 1), eq + 1);
-    snprintf(hi_text, sizeof hi_text, "%s", colon + 1);
-    double lo, hi;
-    if (fdc_cli_number(opt, lo_text, &lo) != 0 || fdc_cli_number(opt, hi_text, &hi) != 0)
-      return -1;
-    char *name = malloc((size_t)(eq - arg) + 1);
-    fdc_trim_range *r = realloc(o->ranges, (size_t)(o->nranges + 1) * sizeof *r);
-    char **rn = r ? realloc(o->range_names, (size_t)(o->nranges + 1) * sizeof *rn) : NULL;
-    if (r) o->ranges = r;
-    if (rn) o->range_names = rn;
-    if (!name || !r || !rn) {
-      free(name);
-      return -1;
-    }
-    memcpy(name, arg, (size_t)(eq - arg));
-    name[eq - arg] = '\0';
-    /* Whether it is an angle is known once the trim has found the variable. */
-    o->range_names[o->nranges] = name;
-    o->ranges[o->nranges].name = name;
-    o->ranges[o->nranges].lo = lo;
-    o->ranges[o->nranges].hi = hi;
-    o->ranges[o->nranges].degrees = 1;
-    o->nranges++;
-    return 2;
-  }
+  if (strcmp(opt, "--range") == 0) return add_range(o, opt, arg);
   if (strcmp(opt, "--tol") == 0) {
     if (analysis_need(opt, arg) != 0 || fdc_cli_number(opt, arg, &s->tol) != 0) return -1;
     if (!(s->tol > 0)) {

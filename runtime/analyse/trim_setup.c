@@ -115,7 +115,10 @@ static int aircraft_g0(fdc_model *m, const char *prefix, double *g0) {
   return 1;
 }
 
-int trim_setup(problem *P, fdc_model *m, const fdc_trim_spec *s, fdc_trim_result *res) {
+/* The kind of trim, the aircraft's g0, and whether the spec's flight
+   condition suits the diagram. */
+static int take_condition(problem *P, fdc_model *m, const fdc_trim_spec *s,
+                          fdc_trim_result *res) {
   char err[700];
   P->m = m;
   P->spec = s;
@@ -148,16 +151,13 @@ int trim_setup(problem *P, fdc_model *m, const fdc_trim_spec *s, fdc_trim_result
         P->fl.found ? "a steady-state trim has no flight condition"
                     : "this diagram has no flight states",
         P->fl.found ? "; leave --kind steady out for a flight trim" : "");
-  P->base = malloc(((size_t)m->nx + 1) * sizeof(double));
-  P->x = malloc(((size_t)m->nx + 1) * sizeof(double));
-  P->dx = malloc(((size_t)m->nx + 1) * sizeof(double));
-  if (!P->base || !P->x || !P->dx) return trim_fail(res, FDC_ERR_MEMORY, "out of memory");
-  memcpy(P->base, m->x0, (size_t)m->nx * sizeof(double));
+  return FDC_OK;
+}
 
-  /* Fixed states (1) keep their values and must still be at rest; drifting
-     ones (2) keep their values and may move. */
-  unsigned char *fixed = calloc((size_t)m->nx + 1, 1);
-  if (!fixed) return trim_fail(res, FDC_ERR_MEMORY, "out of memory");
+/* Marks the states --fix holds (1) and --drift lets move (2) in fixed. */
+static int mark_fixed(problem *P, fdc_model *m, const fdc_trim_spec *s,
+                      unsigned char *fixed, fdc_trim_result *res) {
+  char err[700];
   for (int pass = 1; pass <= 2; pass++) {
     char **names = pass == 1 ? s->fix_names : s->drift_names;
     int count = pass == 1 ? s->nfix : s->ndrift;
@@ -165,14 +165,12 @@ int trim_setup(problem *P, fdc_model *m, const fdc_trim_spec *s, fdc_trim_result
     for (int i = 0; i < count; i++) {
       int k = fdc_resolve_state(m, &P->fl, names[i], err, sizeof err);
       if (k < 0) {
-        free(fixed);
         return trim_fail(res, FDC_ERR_USAGE, "%s: %s", opt, err);
       }
       int role = P->flight ? fdc_flight_role(&P->fl, k) : -1;
       /* Position drifts in flight anyway. */
       if (pass == 2 && (role == FDC_FL_XE || role == FDC_FL_YE)) continue;
       if (role >= 0) {
-        free(fixed);
         return trim_fail(
             res, FDC_ERR_USAGE,
             "%s %s: a flight state is set by the kind of trim (--V, --H, --psi, "
@@ -180,74 +178,75 @@ int trim_setup(problem *P, fdc_model *m, const fdc_trim_spec *s, fdc_trim_result
             opt, m->state_names[k]);
       }
       if (fixed[k] && fixed[k] != pass) {
-        free(fixed);
         return trim_fail(res, FDC_ERR_USAGE, "%s is given both to --fix and to --drift",
                          m->state_names[k]);
       }
       fixed[k] = (unsigned char)pass;
     }
   }
+  return FDC_OK;
+}
 
-  if (P->flight) {
-    const int *ix = P->fl.idx;
-    P->V = s->has_V ? s->V : m->x0[ix[FDC_FL_V]];
-    P->H = s->has_H ? s->H : (ix[FDC_FL_H] >= 0 ? m->x0[ix[FDC_FL_H]] : 0.0);
-    P->psi = s->has_psi ? s->psi : m->x0[ix[FDC_FL_PSI]];
-    if (!(P->V > 0)) {
-      free(fixed);
+/* A flight trim's given V, H, psi and gamma, its unknowns alpha and beta,
+   and the equations of the flight states with FDC's weights. */
+static int flight_unknowns(problem *P, fdc_model *m, const fdc_trim_spec *s,
+                           fdc_trim_result *res) {
+  const int *ix = P->fl.idx;
+  P->V = s->has_V ? s->V : m->x0[ix[FDC_FL_V]];
+  P->H = s->has_H ? s->H : (ix[FDC_FL_H] >= 0 ? m->x0[ix[FDC_FL_H]] : 0.0);
+  P->psi = s->has_psi ? s->psi : m->x0[ix[FDC_FL_PSI]];
+  if (!(P->V > 0)) {
+    return trim_fail(res, FDC_ERR_USAGE,
+                     "the airspeed must be positive (got V = %g; --V)", P->V);
+  }
+  if (s->has_H && ix[FDC_FL_H] < 0) {
+    return trim_fail(res, FDC_ERR_USAGE, "--H: the diagram has no state %s.H",
+                     P->fl.prefix);
+  }
+  P->gamma = s->has_gamma ? s->gamma : 0.0;
+  if (s->has_climb_rate) {
+    if (fabs(s->climb_rate) >= P->V) {
       return trim_fail(res, FDC_ERR_USAGE,
-                       "the airspeed must be positive (got V = %g; --V)", P->V);
+                       "a rate of climb of %g is not possible at V = %g", s->climb_rate,
+                       P->V);
     }
-    if (s->has_H && ix[FDC_FL_H] < 0) {
-      free(fixed);
-      return trim_fail(res, FDC_ERR_USAGE, "--H: the diagram has no state %s.H",
-                       P->fl.prefix);
-    }
-    P->gamma = s->has_gamma ? s->gamma : 0.0;
-    if (s->has_climb_rate) {
-      if (fabs(s->climb_rate) >= P->V) {
-        free(fixed);
-        return trim_fail(res, FDC_ERR_USAGE,
-                         "a rate of climb of %g is not possible at V = %g", s->climb_rate,
-                         P->V);
-      }
-      P->gamma = asin(s->climb_rate / P->V);
-    }
-    if (add_unknown(P, U_ALPHA, ix[FDC_FL_ALPHA], NULL, m->state_names[ix[FDC_FL_ALPHA]],
-                    -15 * DEG, 30 * DEG) != 0 ||
-        add_unknown(P, U_BETA, ix[FDC_FL_BETA], NULL, m->state_names[ix[FDC_FL_BETA]],
-                    -30 * DEG, 30 * DEG) != 0) {
-      free(fixed);
+    P->gamma = asin(s->climb_rate / P->V);
+  }
+  if (add_unknown(P, U_ALPHA, ix[FDC_FL_ALPHA], NULL, m->state_names[ix[FDC_FL_ALPHA]],
+                  -15 * DEG, 30 * DEG) != 0 ||
+      add_unknown(P, U_BETA, ix[FDC_FL_BETA], NULL, m->state_names[ix[FDC_FL_BETA]],
+                  -30 * DEG, 30 * DEG) != 0) {
+    return trim_fail(res, FDC_ERR_MEMORY, "out of memory");
+  }
+  /* FDC's trim cost weights: J = Vdot^2 + 2(alphadot^2 + betadot^2) +
+     5(pdot^2 + qdot^2 + rdot^2). */
+  static const double weight[6] = {1,
+                                   1.4142135623730951,
+                                   1.4142135623730951,
+                                   2.2360679774997898,
+                                   2.2360679774997898,
+                                   2.2360679774997898};
+  for (int k = 0; k < 6; k++)
+    if (add_equation(P, ix[FDC_FL_V + k], weight[k]) != 0) {
       return trim_fail(res, FDC_ERR_MEMORY, "out of memory");
     }
-    /* FDC's trim cost weights: J = Vdot^2 + 2(alphadot^2 + betadot^2) +
-       5(pdot^2 + qdot^2 + rdot^2). */
-    static const double weight[6] = {1,
-                                     1.4142135623730951,
-                                     1.4142135623730951,
-                                     2.2360679774997898,
-                                     2.2360679774997898,
-                                     2.2360679774997898};
-    for (int k = 0; k < 6; k++)
-      if (add_equation(P, ix[FDC_FL_V + k], weight[k]) != 0) {
-        free(fixed);
-        return trim_fail(res, FDC_ERR_MEMORY, "out of memory");
-      }
-  }
+  return FDC_OK;
+}
 
-  /* Free inputs (and gamma). */
+/* The unknowns --free names: Constant elements, and gamma. */
+static int free_unknowns(problem *P, fdc_model *m, const fdc_trim_spec *s,
+                         fdc_trim_result *res) {
+  char err[700];
   int gamma_free = 0;
   for (int i = 0; i < s->nfree; i++) {
     const char *name = s->free_names[i];
     if (strcmp(name, "gamma") == 0) {
       if (!P->flight) {
-        free(fixed);
         return trim_fail(res, FDC_ERR_USAGE,
                          "--free gamma: only a flight trim has a flight-path "
                          "angle");
       }
       if (s->has_gamma || s->has_climb_rate) {
-        free(fixed);
         return trim_fail(
             res, FDC_ERR_USAGE,
             "--free gamma conflicts with --gamma/--climb-rate: gamma is either given "
@@ -255,7 +254,6 @@ int trim_setup(problem *P, fdc_model *m, const fdc_trim_spec *s, fdc_trim_result
       }
       if (!gamma_free &&
           add_unknown(P, U_GAMMA, -1, NULL, "gamma", -45 * DEG, 45 * DEG) != 0) {
-        free(fixed);
         return trim_fail(res, FDC_ERR_MEMORY, "out of memory");
       }
       gamma_free = 1;
@@ -264,7 +262,6 @@ int trim_setup(problem *P, fdc_model *m, const fdc_trim_spec *s, fdc_trim_result
     fdc_input_list l = {0};
     if (fdc_resolve_inputs(m, name, &l, err, sizeof err) != 0) {
       fdc_input_list_free(&l);
-      free(fixed);
       return trim_fail(res, FDC_ERR_USAGE, "--free: %s", err);
     }
     for (int k = 0; k < l.n; k++) {
@@ -274,25 +271,30 @@ int trim_setup(problem *P, fdc_model *m, const fdc_trim_spec *s, fdc_trim_result
       if (!dup &&
           add_unknown(P, U_INPUT, -1, l.slot[k], l.name[k], -INFINITY, INFINITY)) {
         fdc_input_list_free(&l);
-        free(fixed);
         return trim_fail(res, FDC_ERR_MEMORY, "out of memory");
       }
     }
     fdc_input_list_free(&l);
   }
+  return FDC_OK;
+}
 
-  /* Every other state is at rest, and solved for unless fixed. */
+/* Every other state is at rest, and solved for unless fixed. */
+static int state_unknowns(problem *P, fdc_model *m, const unsigned char *fixed,
+                          fdc_trim_result *res) {
   for (int i = 0; i < m->nx; i++) {
     if (fixed[i] == 2 || (P->flight && fdc_flight_role(&P->fl, i) >= 0)) continue;
     if ((!fixed[i] &&
          add_unknown(P, U_STATE, i, NULL, m->state_names[i], -INFINITY, INFINITY) != 0) ||
         add_equation(P, i, 1.0) != 0) {
-      free(fixed);
       return trim_fail(res, FDC_ERR_MEMORY, "out of memory");
     }
   }
-  free(fixed);
+  return FDC_OK;
+}
 
+/* As many unknowns as equations, or a message on what to free. */
+static int check_count(problem *P, fdc_model *m, fdc_trim_result *res) {
   if (P->nz != P->neq) {
     char cand[600];
     candidates(m, P, cand, sizeof cand);
@@ -318,8 +320,13 @@ int trim_setup(problem *P, fdc_model *m, const fdc_trim_spec *s, fdc_trim_result
                     "with --drift does not",
         cand[0] ? "; inputs: " : "", cand);
   }
+  return FDC_OK;
+}
 
-  /* Ranges. */
+/* The accepted ranges --range gives, each on a trim variable. */
+static int take_ranges(problem *P, fdc_model *m, const fdc_trim_spec *s,
+                       fdc_trim_result *res) {
+  char err[700];
   for (int r = 0; r < s->nranges; r++) {
     const fdc_trim_range *g = &s->ranges[r];
     if (!(g->lo <= g->hi))
@@ -356,6 +363,29 @@ int trim_setup(problem *P, fdc_model *m, const fdc_trim_spec *s, fdc_trim_result
     P->u[hit].hi = g->hi * unit;
   }
   return FDC_OK;
+}
+
+int trim_setup(problem *P, fdc_model *m, const fdc_trim_spec *s, fdc_trim_result *res) {
+  int st = take_condition(P, m, s, res);
+  if (st != FDC_OK) return st;
+  P->base = malloc(((size_t)m->nx + 1) * sizeof(double));
+  P->x = malloc(((size_t)m->nx + 1) * sizeof(double));
+  P->dx = malloc(((size_t)m->nx + 1) * sizeof(double));
+  if (!P->base || !P->x || !P->dx) return trim_fail(res, FDC_ERR_MEMORY, "out of memory");
+  memcpy(P->base, m->x0, (size_t)m->nx * sizeof(double));
+
+  /* Fixed states (1) keep their values and must still be at rest; drifting
+     ones (2) keep their values and may move. */
+  unsigned char *fixed = calloc((size_t)m->nx + 1, 1);
+  if (!fixed) return trim_fail(res, FDC_ERR_MEMORY, "out of memory");
+  st = mark_fixed(P, m, s, fixed, res);
+  if (st == FDC_OK && P->flight) st = flight_unknowns(P, m, s, res);
+  if (st == FDC_OK) st = free_unknowns(P, m, s, res);
+  if (st == FDC_OK) st = state_unknowns(P, m, fixed, res);
+  free(fixed);
+  if (st == FDC_OK) st = check_count(P, m, res);
+  if (st == FDC_OK) st = take_ranges(P, m, s, res);
+  return st;
 }
 
 void trim_problem_free(problem *P) {

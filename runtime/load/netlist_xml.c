@@ -374,6 +374,56 @@ static int net_scope(builder *bd, int c, const char *type) {
   return ns->path && (ns->type || !type) && ns->use.file ? 0 : -1;
 }
 
+/* The parameters subsystem definition def declares, with their defaults,
+   into scope c (used in scope s). 0; -1 after an error (the others are still
+   read); -2 out of memory (said). */
+static int declared_params(builder *bd, int s, int c, const xmlNode *def,
+                           const char *type) {
+  scope *cs;
+  int rc = 0;
+  for (const xmlNode *p = def->children; p; p = p->next) {
+    if (!nx_is_el(p, "parameter")) continue;
+    cs = &bd->scopes[c];
+    sparam *params = room_for(cs->params, cs->nparams, sizeof *cs->params);
+    if (!params) {
+      nx_out_of_memory(bd);
+      return -2;
+    }
+    cs->params = params;
+    sparam *sp = &cs->params[cs->nparams++];
+    sp->name = fdc_attr(p, "name");
+    sp->text = NULL;
+    int dup = fdc_name_add(&cs->param_ix, sp->name, cs->nparams - 1);
+    char *text = dup == -2 ? NULL : nx_node_text(bd, p);
+    if (!text) {
+      nx_out_of_memory(bd);
+      return -2;
+    }
+    if (dup >= 0) {
+      ERR(p, "subsystem %s declares parameter '%s' twice", type, sp->name);
+      rc = -1;
+    }
+    char *ref = fdc_attr(p, "ref");
+    int has_text = 0;
+    for (const char *ch = text; *ch; ch++)
+      if (*ch != ' ' && *ch != '\t' && *ch != '\n' && *ch != '\r') has_text = 1;
+    sp->where = p;
+    if (ref) {
+      /* A default by reference is looked up where the subsystem is used. */
+      const xmlNode *where;
+      sp->text = nx_param_text(bd, s, p, &where);
+      sp->where = where;
+      free(text);
+      if (!sp->text) rc = -1;
+    } else {
+      sp->text = has_text ? text : NULL;
+      if (!has_text) free(text);
+    }
+    xmlFree(ref);
+  }
+  return rc;
+}
+
 static int make_subsystem(builder *bd, int s, const xmlNode *el, const xmlNode *def,
                           const char *name, int depth) {
   char *type = fdc_attr(def, "type");
@@ -419,47 +469,10 @@ static int make_subsystem(builder *bd, int s, const xmlNode *el, const xmlNode *
     xmlFree(type);
     return nx_out_of_memory(bd);
   }
-  int rc = 0;
-  /* Declared parameters with their defaults. */
-  for (const xmlNode *p = def->children; p; p = p->next) {
-    if (!nx_is_el(p, "parameter")) continue;
-    cs = &bd->scopes[c];
-    sparam *params = room_for(cs->params, cs->nparams, sizeof *cs->params);
-    if (!params) {
-      xmlFree(type);
-      return nx_out_of_memory(bd);
-    }
-    cs->params = params;
-    sparam *sp = &cs->params[cs->nparams++];
-    sp->name = fdc_attr(p, "name");
-    sp->text = NULL;
-    int dup = fdc_name_add(&cs->param_ix, sp->name, cs->nparams - 1);
-    char *text = dup == -2 ? NULL : nx_node_text(bd, p);
-    if (!text) {
-      xmlFree(type);
-      return nx_out_of_memory(bd);
-    }
-    if (dup >= 0) {
-      ERR(p, "subsystem %s declares parameter '%s' twice", type, sp->name);
-      rc = -1;
-    }
-    char *ref = fdc_attr(p, "ref");
-    int has_text = 0;
-    for (const char *ch = text; *ch; ch++)
-      if (*ch != ' ' && *ch != '\t' && *ch != '\n' && *ch != '\r') has_text = 1;
-    sp->where = p;
-    if (ref) {
-      /* A default by reference is looked up where the subsystem is used. */
-      const xmlNode *where;
-      sp->text = nx_param_text(bd, s, p, &where);
-      sp->where = where;
-      free(text);
-      if (!sp->text) rc = -1;
-    } else {
-      sp->text = has_text ? text : NULL;
-      if (!has_text) free(text);
-    }
-    xmlFree(ref);
+  int rc = declared_params(bd, s, c, def, type);
+  if (rc == -2) {
+    xmlFree(type);
+    return -1;
   }
   /* Values given where it is used. */
   for (const xmlNode *p = el->children; p; p = p->next) {
