@@ -248,16 +248,8 @@ static int resolve_kind(trim_opts *o) {
                                : FDC_TRIM_DEFAULT;
   int kind = FDC_TRIM_DEFAULT;
   if (o->kind) {
-    static const struct {
-      const char *name;
-      int kind;
-    } kinds[] = {{"level", FDC_TRIM_LEVEL},       {"climb", FDC_TRIM_LEVEL},
-                 {"wings-level", FDC_TRIM_LEVEL}, {"turn", FDC_TRIM_TURN},
-                 {"pullup", FDC_TRIM_PULLUP},     {"pull-up", FDC_TRIM_PULLUP},
-                 {"roll", FDC_TRIM_ROLL},         {"steady", FDC_TRIM_STEADY}};
-    kind = -1;
-    for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
-      if (strcmp(o->kind, kinds[i].name) == 0) kind = kinds[i].kind;
+    fdc_trim_kind parsed;
+    kind = fdc_trim_kind_parse(o->kind, &parsed) == 0 ? (int)parsed : -1;
     if (kind < 0) {
       fprintf(stderr,
               "fdcrun: --kind '%s': use level, climb, turn, pullup, roll or steady\n",

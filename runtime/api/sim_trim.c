@@ -30,12 +30,6 @@ static int make_spec(fdc_sim *s, const fdc_trim_request *r, fdc_trim_spec *spec,
                      fdc_trim_range **ranges) {
   fdc_trim_spec_init(spec);
   *ranges = NULL;
-  static const struct {
-    const char *name;
-    fdc_trim_kind kind;
-  } kinds[] = {{"level", FDC_TRIM_LEVEL}, {"climb", FDC_TRIM_LEVEL},
-               {"turn", FDC_TRIM_TURN},   {"pullup", FDC_TRIM_PULLUP},
-               {"roll", FDC_TRIM_ROLL},   {"steady", FDC_TRIM_STEADY}};
   int nrates = !isnan(r->turn_rate) + !isnan(r->pitch_rate) + !isnan(r->roll_rate);
   if (nrates > 1)
     return sim_fail(s, FDC_ERR_USAGE,
@@ -46,10 +40,8 @@ static int make_spec(fdc_sim *s, const fdc_trim_request *r, fdc_trim_spec *spec,
                                                   : FDC_TRIM_DEFAULT;
   spec->kind = implied;
   if (r->kind) {
-    int found = 0;
-    for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
-      if (strcmp(r->kind, kinds[i].name) == 0) spec->kind = kinds[i].kind, found = 1;
-    if (!found)
+    /* The kinds fdcrun trim's --kind takes (and their other spellings). */
+    if (fdc_trim_kind_parse(r->kind, &spec->kind) != 0)
       return sim_fail(s, FDC_ERR_USAGE,
                       "trim: kind '%s': use level, climb, turn, pullup, roll or steady",
                       r->kind);
