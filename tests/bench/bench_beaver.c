@@ -34,17 +34,21 @@
 
 enum { NX = 12, BATCHES = 101 };
 
-static fdc_model *load(const char *path) {
+/* run: the run settings over the diagram's, or NULL. */
+static fdc_model *load_with(const char *path, const fdc_run_overrides *run) {
   fdc_diag d;
   fdc_diag_init(&d, stderr);
   const char *dirs[] = {FDC_SOURCE_DIR};
-  fdc_model *m = fdc_model_load(path, dirs, 1, NULL, &d);
+  fdc_build_options opt = {.run = run};
+  fdc_model *m = fdc_model_load(path, dirs, 1, &opt, &d);
   if (!m) {
     fprintf(stderr, "bench_beaver: %s did not load\n", path);
     exit(3);
   }
   return m;
 }
+
+static fdc_model *load(const char *path) { return load_with(path, NULL); }
 
 /* The numbers of parameter `name` of the block at `path`. */
 static const double *param(fdc_model *m, const char *path, const char *name, int count) {
@@ -288,8 +292,8 @@ static void flight(const char *path, double seconds, int csv) {
   fdc_run_result res;
   long bytes = 0;
   for (int k = 0; k < 5; k++) {
-    fdc_model *m = load(path);
-    m->run.stop = seconds;
+    fdc_run_overrides run = {.stop = seconds, .has_stop = 1};
+    fdc_model *m = load_with(path, &run);
     FILE *out = csv ? tmpfile() : NULL;
     if (csv && !out) {
       fprintf(stderr, "bench_beaver: no temporary file\n");

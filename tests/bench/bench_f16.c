@@ -30,19 +30,23 @@
 
 enum { NX = 13, BATCHES = 101, N = 20000 };
 
-static fdc_model *load(const char *rel) {
+/* run: the run settings over the diagram's, or NULL. */
+static fdc_model *load_with(const char *rel, const fdc_run_overrides *run) {
   char path[1024];
   snprintf(path, sizeof path, "%s/%s", FDC_SOURCE_DIR, rel);
   fdc_diag d;
   fdc_diag_init(&d, stderr);
   const char *dirs[] = {FDC_SOURCE_DIR "/lib"};
-  fdc_model *m = fdc_model_load(path, dirs, 1, NULL, &d);
+  fdc_build_options opt = {.run = run};
+  fdc_model *m = fdc_model_load(path, dirs, 1, &opt, &d);
   if (!m) {
     fprintf(stderr, "bench_f16: %s did not load\n", path);
     exit(3);
   }
   return m;
 }
+
+static fdc_model *load(const char *rel) { return load_with(rel, NULL); }
 
 static const fdc_value *param(fdc_model *m, const char *path, const char *name) {
   fdc_model_block *mb = fdc_model_find_block(m, path);
@@ -183,10 +187,8 @@ static void flight(const char *rel) {
   double t[5];
   fdc_run_result res;
   for (int k = 0; k < 5; k++) {
-    fdc_model *m = load(rel);
-    m->run.stop = 60;
-    m->run.dt_out = 0.01;
-    m->run.dt_out_given = 1;
+    fdc_run_overrides run = {.stop = 60, .has_stop = 1, .dt_out = 0.01, .has_dt_out = 1};
+    fdc_model *m = load_with(rel, &run);
     FILE *out = tmpfile();
     fdc_csv csv;
     fdc_csv_init(&csv, out);

@@ -52,7 +52,8 @@ static figure flight(const char *path, const char *const *sets, const char *meth
   int n = 0;
   for (; sets && sets[2 * n] && n < 4; n++)
     ov[n] = (fdc_override){sets[2 * n], sets[2 * n + 1], 0};
-  fdc_build_options opt = {.overrides = ov, .noverrides = n};
+  fdc_run_overrides run = {.stop = 600, .has_stop = 1, .method = method};
+  fdc_build_options opt = {.overrides = ov, .noverrides = n, .run = &run};
   for (int k = 0; k < RUNS; k++) {
     fdc_diag d;
     fdc_diag_init(&d, stderr);
@@ -61,12 +62,6 @@ static figure flight(const char *path, const char *const *sets, const char *meth
     if (!m) {
       fprintf(stderr, "bench_turbulence: %s did not build\n", path);
       exit(3);
-    }
-    m->run.stop = 600;
-    char err[300];
-    if (method && fdc_method_parse(method, &m->run, err, sizeof err) != 0) {
-      fprintf(stderr, "bench_turbulence: %s\n", err);
-      exit(2);
     }
     double w0 = clock_ms(CLOCK_MONOTONIC), c0 = clock_ms(CLOCK_THREAD_CPUTIME_ID);
     int rc = fdc_simulate(m, NULL, NULL, NULL, &res);

@@ -92,8 +92,9 @@ static void round_trip(int v73, double stop, long want_rows) {
   char dir[64], path[128];
   rt_tmpdir("mat", dir, sizeof dir);
   snprintf(path, sizeof path, "%s/run.mat", dir);
-  fdc_model *m = rt_load("diagrams/examples/elevator_step.xml", NULL);
-  m->run.stop = stop;
+  fdc_run_overrides run = {.stop = stop, .has_stop = 1};
+  fdc_build_options opt = {.run = &run};
+  fdc_model *m = rt_load("diagrams/examples/elevator_step.xml", &opt);
   tee t;
   memset(&t, 0, sizeof t);
   assert_int_equal(fdc_mat_init(&t.mat, path, v73), 0);
