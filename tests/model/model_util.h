@@ -23,9 +23,11 @@
 #include "solver.h"
 
 /* Loads FDC_SOURCE_DIR/rel with the --set overrides given (key, value pairs,
-   NULL-terminated; NULL for none), exactly as fdcrun would: the library
-   and the aircraft data come from the library path (lib/). */
-static inline fdc_model *mu_load(const char *rel, const char *const *sets) {
+   NULL-terminated; NULL for none) and the run settings run (NULL: the
+   diagram's), exactly as fdcrun would: the library and the aircraft data
+   come from the library path (lib/). */
+static inline fdc_model *mu_load_run(const char *rel, const char *const *sets,
+                                     const fdc_run_overrides *run) {
   char path[1024];
   snprintf(path, sizeof path, "%s/%s", FDC_SOURCE_DIR, rel);
   fdc_override ov[8];
@@ -35,8 +37,13 @@ static inline fdc_model *mu_load(const char *rel, const char *const *sets) {
     ov[n].value = sets[2 * n + 1];
     ov[n].used = 0;
   }
-  fdc_build_options opt = {.overrides = ov, .noverrides = n};
+  fdc_build_options opt = {.overrides = ov, .noverrides = n, .run = run};
   return rt_load(path, &opt);
+}
+
+/* mu_load_run with the diagram's run settings. */
+static inline fdc_model *mu_load(const char *rel, const char *const *sets) {
+  return mu_load_run(rel, sets, NULL);
 }
 
 /* Sets the Constant element called name (e.g. "uaero.y.de"). */

@@ -187,10 +187,10 @@ static void test_trim_holds_for_60_s(void **state) {
 static void test_xfix_holds_V_through_an_elevator_step(void **state) {
   (void)state;
   const char *const refs[] = {"beaver.x.V", "beaver.x.theta", "beaver.xdot.Vdot", NULL};
-  fdc_model *m =
-      mu_load("diagrams/examples/elevator_step.xml",
-              (const char *const[]){"beaver.xfix", "0 1 1 1 1 1 1 1 1 1 1 1", NULL});
-  m->run.stop = 10;
+  fdc_run_overrides ten = {.stop = 10, .has_stop = 1};
+  fdc_model *m = mu_load_run(
+      "diagrams/examples/elevator_step.xml",
+      (const char *const[]){"beaver.xfix", "0 1 1 1 1 1 1 1 1 1 1 1", NULL}, &ten);
   rt_record r;
   rt_record_signals(&r, m, refs);
   mu_run(m, &r);
@@ -205,8 +205,7 @@ static void test_xfix_holds_V_through_an_elevator_step(void **state) {
   fdc_model_free(m);
 
   /* The same run with every state free loses speed. */
-  m = mu_load("diagrams/examples/elevator_step.xml", NULL);
-  m->run.stop = 10;
+  m = mu_load_run("diagrams/examples/elevator_step.xml", NULL, &ten);
   rt_record_signals(&r, m, refs);
   mu_run(m, &r);
   assert_true(35.0 - rt_at_time(&r, 5.0, 0) > 0.5);

@@ -170,10 +170,10 @@ static void test_check_case_intermediate_values(void **state) {
 static void step_response(const char *pow0, double thtl, double cpow, double rate,
                           double stop) {
   const char *const sets[] = {"f16.POW0", pow0, NULL};
-  fdc_model *m = mu_load("diagrams/f16.xml", sets);
+  fdc_run_overrides run = {
+      .stop = stop, .has_stop = 1, .dt_out = stop / 20, .has_dt_out = 1};
+  fdc_model *m = mu_load_run("diagrams/f16.xml", sets, &run);
   mu_set_input(m, "u.y.thtl", thtl);
-  m->run.stop = stop;
-  m->run.dt_out = stop / 20;
   rt_record r;
   rt_record_signals(&r, m, (const char *const[]){"f16.POW", NULL});
   mu_run(m, &r);
@@ -203,13 +203,12 @@ static void test_engine_lag_step_response(void **state) {
  */
 static void test_engine_lag_large_gap(void **state) {
   (void)state;
-  fdc_model *m = mu_load("diagrams/f16.xml", NULL);
+  fdc_run_overrides run = {.stop = 6, .has_stop = 1, .dt_out = 0.05, .has_dt_out = 1};
+  fdc_model *m = mu_load_run("diagrams/f16.xml", NULL, &run);
   double thtl = 0.638534964198993, cpow = 64.94 * thtl;
   mu_set_input(m, "u.y.thtl", thtl);
   double p0 = m->x0[fdc_model_find_state(m, "f16.POW")], d0 = cpow - p0;
   assert_true(d0 > 25 && d0 < 50);
-  m->run.stop = 6;
-  m->run.dt_out = 0.05;
   rt_record r;
   rt_record_signals(&r, m, (const char *const[]){"f16.POW", NULL});
   mu_run(m, &r);

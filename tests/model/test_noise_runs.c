@@ -13,8 +13,8 @@
 #define ADDED "tests/model/diagrams/noise_added.xml"
 
 static void record(const char *rel, unsigned long long seed, int set_seed, rt_record *r) {
-  fdc_model *m = mu_load(rel, NULL);
-  if (set_seed) m->run.seed = seed;
+  fdc_run_overrides run = {.seed = seed, .has_seed = set_seed};
+  fdc_model *m = mu_load_run(rel, NULL, &run);
   rt_record_log(r, m);
   mu_run(m, r);
   fdc_model_free(m);
@@ -54,8 +54,8 @@ static void test_rows_coarser_than_hits(void **state) {
   (void)state;
   rt_record fine, coarse;
   record(HOLD, 0, 0, &fine);
-  fdc_model *m = mu_load(HOLD, NULL);
-  m->run.dt_out = 0.5;
+  fdc_run_overrides run = {.dt_out = 0.5, .has_dt_out = 1};
+  fdc_model *m = mu_load_run(HOLD, NULL, &run);
   rt_record_log(&coarse, m);
   mu_run(m, &coarse);
   fdc_model_free(m);

@@ -56,9 +56,10 @@ static void trim_turn(fdc_model *m) {
 }
 
 static void trim_and_fly(const char *rel, const char *const *sets, rt_record *rec) {
-  fdc_model *m = rel[0] == '/' ? rt_load(rel, NULL) : mu_load(rel, sets);
+  fdc_run_overrides sixty = {.stop = 60, .has_stop = 1};
+  fdc_build_options opt = {.run = &sixty};
+  fdc_model *m = rel[0] == '/' ? rt_load(rel, &opt) : mu_load_run(rel, sets, &sixty);
   trim_turn(m);
-  m->run.stop = 60;
   rt_record_signals(rec, m, x_names);
   mu_run(m, rec);
   fdc_model_free(m);
@@ -118,9 +119,10 @@ static void test_zero_wind_derivatives_do_not_hold(void **state) {
           text, at + strlen(wire));
   rt_write_file(out, fdc);
   rt_record rec;
-  fdc_model *m = rt_load(out, NULL);
+  fdc_run_overrides sixty = {.stop = 60, .has_stop = 1};
+  fdc_build_options opt = {.run = &sixty};
+  fdc_model *m = rt_load(out, &opt);
   trim_turn(m);
-  m->run.stop = 60;
   rt_record_signals(&rec, m, x_names);
   mu_run(m, &rec);
   double dV = 0.0;

@@ -172,8 +172,9 @@ static int track_row(void *ctx, const fdc_model *m, double t) {
   return 0;
 }
 
+/* The diagram's own 60 s flight (diagrams/beaver.xml's <experiment>). */
 static void fly(fdc_model *m, track *k) {
-  m->run.stop = 60;
+  assert_true(m->run.start == 0 && m->run.stop == 60);
   fdc_sink sink = {track_begin, track_row, k};
   fdc_run_result res;
   assert_int_equal(fdc_simulate(m, NULL, &sink, NULL, &res), FDC_OK);
