@@ -56,6 +56,18 @@ int fdc_batch_summary_bind(fdc_batch_summary *s, const fdc_model *m, char *err,
   return 0;
 }
 
+int fdc_batch_summary_calls(const fdc_batch_summary *s, const fdc_model *m,
+                            fdc_calls *out) {
+  int *signals = malloc(((size_t)s->plan->nmetrics + 1) * sizeof *signals);
+  if (!signals) return -1;
+  int n = 0;
+  for (int k = 0; k < s->plan->nmetrics; k++)
+    if (is_signal_metric(&s->plan->metrics[k])) signals[n++] = s->acc[k].signal;
+  int rc = fdc_plan_calls_for(m, signals, n, out);
+  free(signals);
+  return rc;
+}
+
 int fdc_batch_summary_begin(void *ctx, const fdc_model *m) {
   fdc_batch_summary *s = ctx;
   for (int k = 0; k < s->plan->nmetrics; k++) {

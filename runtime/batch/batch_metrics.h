@@ -33,6 +33,12 @@ int fdc_batch_summary_init(fdc_batch_summary *s, const fdc_batch_plan *plan,
 int fdc_batch_summary_bind(fdc_batch_summary *s, const fdc_model *m, char *err,
                            size_t len);
 
+/* The output calls the metrics' signals need (and the stop conditions'),
+   for fdc_simulate_rows: a summary row evaluates nothing else. 0, or -1
+   when out of memory. */
+int fdc_batch_summary_calls(const fdc_batch_summary *s, const fdc_model *m,
+                            fdc_calls *out);
+
 /* The sink's two functions (ctx: the summary). */
 int fdc_batch_summary_begin(void *ctx, const fdc_model *m);
 int fdc_batch_summary_row(void *ctx, const fdc_model *m, double t);

@@ -13,7 +13,6 @@
 #include "fdc/status.h"
 #include "instance.h"
 #include "oppoint.h"
-#include "oppoint.h"
 #include "solver.h"
 #include "trim.h"
 #include "value.h"
@@ -79,6 +78,9 @@ struct fdc_batch_runner {
   fdc_trim_spec spec;
   char **free_names, **fix_names, **drift_names;
   fdc_batch_summary summary;
+  /* What a summary row of the base model evaluates (rows.call NULL: the
+     case's log needs every output). */
+  fdc_calls rows;
 };
 
 static const char *const trim_targets[] = {"trim.V",     "trim.H",          "trim.psi",
@@ -424,6 +426,11 @@ fdc_batch_runner *fdc_batch_runner_new(const fdc_batch_plan *plan,
     }
   }
   if (rc == 0 && fdc_batch_summary_init(&r->summary, plan, r->base, diag) != 0) rc = -1;
+  if (rc == 0 && !plan->case_log_dir &&
+      fdc_batch_summary_calls(&r->summary, r->base, &r->rows) != 0) {
+    fdc_error_at(diag, plan->path, 0, "out of memory");
+    rc = -1;
+  }
   if (rc == 0 && save_base(r) != 0) {
     fdc_error_at(diag, plan->path, 0, "out of memory");
     rc = -1;
@@ -578,7 +585,17 @@ int fdc_batch_runner_run(fdc_batch_runner *r, long long index, const double *val
   }
   r->summary.log = log ? &csv : NULL;
   fdc_sink sink = {fdc_batch_summary_begin, fdc_batch_summary_row, &r->summary};
-  fdc_simulate(m, NULL, &sink, NULL, &res);
+  /* A summary row evaluates only what its metrics read; a model built
+     for the case has its own calls. */
+  fdc_calls own = {NULL, 0};
+  const fdc_calls *rows = log ? NULL : &r->rows;
+  if (!log && m != r->base) {
+    if (fdc_batch_summary_calls(&r->summary, m, &own) != 0)
+      return fail_case(out, FDC_ERR_MEMORY, "out of memory");
+    rows = &own;
+  }
+  fdc_simulate_rows(m, NULL, &sink, rows, NULL, &res);
+  fdc_calls_free(&own);
   fdc_batch_summary_finish(&r->summary, &res, out->metrics);
   if (log) {
     int bad = fdc_csv_finish(&csv);
@@ -619,6 +636,7 @@ void fdc_batch_runner_free(fdc_batch_runner *r) {
   if (r->fix_names) fdc_words_free(r->fix_names, r->spec.nfix);
   if (r->drift_names) fdc_words_free(r->drift_names, r->spec.ndrift);
   fdc_batch_summary_free(&r->summary);
+  fdc_calls_free(&r->rows);
   fdc_loader_free(&r->loader);
   free(r);
 }

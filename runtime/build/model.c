@@ -60,15 +60,21 @@ static int note_failure(fdc_model *m, const fdc_block *b, int st) {
   return st;
 }
 
-int fdc_model_outputs(fdc_model *m, double t, const double *x) {
+int fdc_model_outputs_of(fdc_model *m, const fdc_calls *calls, double t,
+                         const double *x) {
   bind_states(m, x, NULL);
   copy_states_out(m, x);
-  const fdc_call *c = m->plan.out_calls, *end = c + m->plan.nout_calls;
+  const fdc_call *c = calls ? calls->call : m->plan.out_calls;
+  const fdc_call *end = c + (calls ? calls->n : m->plan.nout_calls);
   for (; c < end; c++) {
     int st = c->fn(c->b, t);
     if (st != FDC_BLOCK_OK) return note_failure(m, c->b, st);
   }
   return FDC_BLOCK_OK;
+}
+
+int fdc_model_outputs(fdc_model *m, double t, const double *x) {
+  return fdc_model_outputs_of(m, NULL, t, x);
 }
 
 int fdc_model_derivatives(fdc_model *m, double t, const double *x, double *dx) {

@@ -129,6 +129,10 @@ int fdc_states_are_output(const fdc_model_block *mb);
    returned (the evaluation stops there; m->failed names the block). */
 int fdc_model_outputs(fdc_model *m, double t, const double *x);
 
+/* The same for only the calls given (fdc_plan_calls_for), or every
+   output when calls is NULL. */
+int fdc_model_outputs_of(fdc_model *m, const fdc_calls *calls, double t, const double *x);
+
 /* Every state derivative into dx: outputs of only the blocks the
    derivatives depend on, then the derivatives. Signals no state depends
    on (additional outputs) are left as they were: fdc_model_outputs

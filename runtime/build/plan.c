@@ -255,7 +255,61 @@ int fdc_plan_make(fdc_model *m, fdc_plan_kind kind) {
   return 0;
 }
 
+int fdc_plan_calls_for(const fdc_model *m, const int *signals, int nsignals,
+                       fdc_calls *out) {
+  out->call = malloc(((size_t)m->plan.nout_calls + 1) * sizeof *out->call);
+  unsigned char *needed = calloc((size_t)m->nblocks + 1, 1);
+  int *stack = malloc(((size_t)m->nblocks + 1) * sizeof *stack);
+  out->n = 0;
+  if (!out->call || !needed || !stack) {
+    free(needed);
+    free(stack);
+    fdc_calls_free(out);
+    return -1;
+  }
+  int top = 0;
+  for (int k = 0; k < nsignals + m->nstops; k++) {
+    int s = k < nsignals ? signals[k] : m->stops[k - nsignals].signal;
+    int b = m->signals[s].block;
+    if (!needed[b]) needed[b] = 1, stack[top++] = b;
+  }
+  while (top > 0) {
+    const fdc_model_block *mb = &m->blocks[stack[--top]];
+    /* An input no output reads at the same instant (an integrator's)
+       needs nothing upstream. */
+    for (int i = 0; i < mb->b.nin; i++) {
+      int from = m->signals[mb->driver[i]].block;
+      if (mb->b.direct[i] && !needed[from]) needed[from] = 1, stack[top++] = from;
+    }
+  }
+  int all = m->plan.kind == FDC_PLAN_REFERENCE;
+  for (int k = 0; k < m->plan.nout_calls; k++) {
+    /* A block's fdc_block is the first member of its fdc_model_block. */
+    const fdc_model_block *mb = (const fdc_model_block *)m->plan.out_calls[k].b;
+    if (all || needed[mb - m->blocks]) out->call[out->n++] = m->plan.out_calls[k];
+  }
+  free(needed);
+  free(stack);
+  return 0;
+}
+
+void fdc_calls_free(fdc_calls *c) {
+  free(c->call);
+  c->call = NULL;
+  c->n = 0;
+}
+
+const fdc_calls *fdc_plan_stop_calls(fdc_model *m) {
+  fdc_plan *p = &m->plan;
+  if (!p->stop_calls_made) {
+    if (fdc_plan_calls_for(m, NULL, 0, &p->stop_calls) != 0) return NULL;
+    p->stop_calls_made = 1;
+  }
+  return &p->stop_calls;
+}
+
 void fdc_plan_free(fdc_plan *p) {
+  fdc_calls_free(&p->stop_calls);
   free(p->out_calls);
   free(p->rhs_calls);
   free(p->state_outs);

@@ -68,6 +68,12 @@ typedef struct fdc_writer {
   int x_offset;  /* the integrator's derivatives in dx */
 } fdc_writer;
 
+/* Some output calls, in evaluation order: what a few signals need. */
+typedef struct fdc_calls {
+  fdc_call *call;
+  int n;
+} fdc_calls;
+
 typedef struct fdc_plan {
   fdc_plan_kind kind;
   int nrhs;            /* how many blocks the derivatives depend on */
@@ -83,6 +89,10 @@ typedef struct fdc_plan {
   int nwriters;
   fdc_hit_call *hit_calls; /* the pass at a sample hit */
   int nhit_calls;
+  /* The outputs the stop conditions read (fdc_plan_stop_calls), made on
+     first use. */
+  fdc_calls stop_calls;
+  int stop_calls_made;
 } fdc_plan;
 
 struct fdc_model;
@@ -91,6 +101,25 @@ struct fdc_model;
 int fdc_plan_make(struct fdc_model *m, fdc_plan_kind kind);
 
 void fdc_plan_free(fdc_plan *p);
+
+/*
+ * The output calls that give the signals listed (whole signals, by index
+ * in m->signals) and every stop condition's signal: the blocks upstream
+ * of them through direct inputs, in evaluation order; in the reference
+ * plan every output call.
+ * Evaluating only these gives those signals the values a full evaluation
+ * would, bit for bit (a block's output depends only on its inputs, its
+ * states and t). 0, or -1 when out of memory. Free with fdc_calls_free.
+ */
+int fdc_plan_calls_for(const struct fdc_model *m, const int *signals, int nsignals,
+                       fdc_calls *out);
+
+void fdc_calls_free(fdc_calls *c);
+
+/* The stop conditions' calls (fdc_plan_calls_for with no other signal),
+   made the first time; NULL when out of memory (then evaluate every
+   output). */
+const fdc_calls *fdc_plan_stop_calls(struct fdc_model *m);
 
 /* "fast" or "reference" into *kind; 0, or -1 for another name. */
 int fdc_plan_parse(const char *text, fdc_plan_kind *kind);

@@ -23,6 +23,7 @@
 
 typedef struct run {
   fdc_model *m;
+  const fdc_calls *stop_calls; /* what roots() evaluates (NULL: every output) */
   volatile sig_atomic_t *interrupt;
   int nonfinite; /* the right-hand side produced NaN or inf */
   double nonfinite_t;
@@ -59,8 +60,8 @@ static int block_status(run *r, int st, double t) {
 static int rhs(realtype t, N_Vector y, N_Vector ydot, void *user) {
   run *r = user;
   fdc_model *m = r->m;
-  double *dx = N_VGetArrayPointer(ydot);
-  int st = fdc_model_derivatives(m, t, N_VGetArrayPointer(y), dx);
+  double *dx = NV_DATA_S(ydot);
+  int st = fdc_model_derivatives(m, t, NV_DATA_S(y), dx);
   if (st != FDC_BLOCK_OK) return block_status(r, st, t);
   r->block_retried = 0;
   for (int i = 0; i < m->nx; i++) {
@@ -84,7 +85,9 @@ static double stop_value(const fdc_model *m, const fdc_stop_condition *c) {
 static int roots(realtype t, N_Vector y, realtype *g, void *user) {
   run *r = user;
   fdc_model *m = r->m;
-  int st = fdc_model_outputs(m, t, N_VGetArrayPointer(y));
+  /* Only what the stop conditions read: the solver calls this after
+     every step. */
+  int st = fdc_model_outputs_of(m, r->stop_calls, t, NV_DATA_S(y));
   if (st != FDC_BLOCK_OK) {
     block_status(r, FDC_BLOCK_FAIL, t); /* no smaller step for a root search */
     return -1;
@@ -92,6 +95,79 @@ static int roots(realtype t, N_Vector y, realtype *g, void *user) {
   for (int i = 0; i < m->nstops; i++)
     g[i] = stop_value(m, &m->stops[i]) - m->stops[i].threshold;
   return 0;
+}
+
+/*
+ * Three of the serial vector's operations, as ARKODE calls them for every
+ * step. SUNDIALS 6.4 makes each linear combination one scale and nvec - 1
+ * linear sums through the vector's operation table, which for the dozen
+ * states of an aircraft cost more than the arithmetic (a third of a
+ * Beaver flight's instructions). These do the same arithmetic in the same
+ * order, so every run gives the same bits as before: z = c0 X0, then z =
+ * z + ci Xi for i = 1, 2, ... (a product and a sum, each rounded), the
+ * scale with its own cases, the WRMS norm's sum in index order. (SUNDIALS'
+ * own fused operation is not that: for two vectors with c0 = c1 it
+ * computes c0 (X0 + X1).)
+ */
+static int linear_combination(int nvec, realtype *c, N_Vector *X, N_Vector z) {
+  if (nvec < 1) return -1;
+  sunindextype n = NV_LENGTH_S(z);
+  double *zd = NV_DATA_S(z);
+  int z_is_term = 0; /* a later term that is z reads the sum so far */
+  for (int i = 1; i < nvec; i++)
+    z_is_term |= X[i] == z;
+  if (!z_is_term && nvec <= 16) {
+    const double *xd[16];
+    for (int i = 0; i < nvec; i++)
+      xd[i] = NV_DATA_S(X[i]);
+    for (sunindextype j = 0; j < n; j++) {
+      double sum = c[0] * xd[0][j];
+      for (int i = 1; i < nvec; i++)
+        sum = sum + c[i] * xd[i][j];
+      zd[j] = sum;
+    }
+    return 0;
+  }
+  const double *x0 = NV_DATA_S(X[0]);
+  for (sunindextype j = 0; j < n; j++)
+    zd[j] = c[0] * x0[j];
+  for (int i = 1; i < nvec; i++) {
+    const double *xd = NV_DATA_S(X[i]);
+    for (sunindextype j = 0; j < n; j++)
+      zd[j] = zd[j] + c[i] * xd[j];
+  }
+  return 0;
+}
+
+static void scale(realtype c, N_Vector x, N_Vector z) {
+  sunindextype n = NV_LENGTH_S(x);
+  const double *xd = NV_DATA_S(x);
+  double *zd = NV_DATA_S(z);
+  if (z == x) {
+    for (sunindextype j = 0; j < n; j++)
+      zd[j] *= c;
+  } else if (c == 1.0) {
+    for (sunindextype j = 0; j < n; j++)
+      zd[j] = xd[j];
+  } else if (c == -1.0) {
+    for (sunindextype j = 0; j < n; j++)
+      zd[j] = -xd[j];
+  } else {
+    for (sunindextype j = 0; j < n; j++)
+      zd[j] = c * xd[j];
+  }
+}
+
+static realtype wrms_norm(N_Vector x, N_Vector w) {
+  sunindextype n = NV_LENGTH_S(x);
+  const double *xd = NV_DATA_S(x), *wd = NV_DATA_S(w);
+  double sum = 0.0;
+  for (sunindextype j = 0; j < n; j++) {
+    double p = xd[j] * wd[j];
+    sum += p * p;
+  }
+  sum /= (double)n;
+  return sum <= 0.0 ? 0.0 : sqrt(sum);
 }
 
 /* ARKODE prints its own messages by default; fdcrun words its own. */
@@ -133,6 +209,10 @@ static int create(run *r, double t0, const fdc_run_config *x) {
   if (SUNContext_Create(NULL, &r->ctx) != 0) return -1;
   r->y = N_VNew_Serial(m->nx, r->ctx);
   if (!r->y) return -1;
+  /* ARKODE's vectors are clones of y and take its operations. */
+  r->y->ops->nvlinearcombination = linear_combination;
+  r->y->ops->nvscale = scale;
+  r->y->ops->nvwrmsnorm = wrms_norm;
   memcpy(N_VGetArrayPointer(r->y), m->work_x, (size_t)m->nx * sizeof(double));
   r->implicit = x->method == FDC_METHOD_IMPLICIT;
   int rc = 0;
@@ -410,9 +490,16 @@ static int block_failure(const fdc_model *m, double t, fdc_run_result *res) {
   return res->status;
 }
 
-static int write_row(const fdc_sink *sink, fdc_model *m, double t, const double *x,
+/* Where the rows go, and what a row evaluates (NULL: every output). */
+typedef struct rows_to {
+  const fdc_sink *sink;
+  const fdc_calls *calls;
+} rows_to;
+
+static int write_row(const rows_to *to, fdc_model *m, double t, const double *x,
                      fdc_run_result *res) {
-  if (fdc_model_outputs(m, t, x) != FDC_BLOCK_OK) {
+  const fdc_sink *sink = to->sink;
+  if (fdc_model_outputs_of(m, to->calls, t, x) != FDC_BLOCK_OK) {
     block_failure(m, t, res);
     return -1;
   }
@@ -499,7 +586,7 @@ static double first_stop_between(fdc_model *m, double lo, double hi, int *which)
 /* A stop condition that first holds inside (lo, hi), where the sampled
    blocks hold their values: its row written and the run ended there. 1
    when the run ended (res says how), 0 when no condition held before hi. */
-static int stop_inside(fdc_model *m, const fdc_sink *sink, double lo, double hi,
+static int stop_inside(fdc_model *m, const rows_to *sink, double lo, double hi,
                        fdc_run_result *res) {
   if (m->nstops == 0) return 0;
   m->t_segment = lo;
@@ -510,7 +597,7 @@ static int stop_inside(fdc_model *m, const fdc_sink *sink, double lo, double hi,
   return 1;
 }
 
-static int simulate_algebraic(fdc_model *m, const fdc_sink *sink,
+static int simulate_algebraic(fdc_model *m, const rows_to *sink,
                               volatile sig_atomic_t *interrupt, fdc_run_result *res) {
   /* No states: evaluate at each output time after the start (whose row
      the caller wrote), and between two of them find a stop condition's
@@ -547,8 +634,9 @@ static int simulate_algebraic(fdc_model *m, const fdc_sink *sink,
   return FDC_OK;
 }
 
-static int simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
+static int simulate(fdc_model *m, const double *x0, const rows_to *to,
                     volatile sig_atomic_t *interrupt, fdc_run_result *res) {
+  const fdc_sink *sink = to->sink;
   memset(res, 0, sizeof *res);
   res->stop_fired = -1;
   const fdc_run_config *x = &m->run;
@@ -567,17 +655,18 @@ static int simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
   }
   if (m->nsampled > 0 && fdc_model_start_samples(m, x->start, m->work_x) != FDC_BLOCK_OK)
     return block_failure(m, x->start, res);
-  if (write_row(sink, m, x->start, m->work_x, res) != 0) return res->status;
+  if (write_row(to, m, x->start, m->work_x, res) != 0) return res->status;
   int s0 = initial_stop(m);
   if (s0 >= 0) {
     fired(m, s0, x->start, res);
     return res->status;
   }
-  if (m->nx == 0) return simulate_algebraic(m, sink, interrupt, res);
+  if (m->nx == 0) return simulate_algebraic(m, to, interrupt, res);
 
   run r;
   memset(&r, 0, sizeof r);
   r.m = m;
+  r.stop_calls = fdc_plan_stop_calls(m);
   r.interrupt = interrupt;
   r.retry_t = -INFINITY;
   if (create(&r, x->start, x) != 0) {
@@ -680,7 +769,7 @@ static int simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
       /* A crossing that lands on an output time is found a rounding error
          after the row written there: that row is the stop row. */
       int just_written = res->rows > 0 && t - res->t_end <= 1e-12 * fmax(1.0, fabs(t));
-      if (just_written || write_row(sink, m, t, y, res) == 0) fired(m, which, t, res);
+      if (just_written || write_row(to, m, t, y, res) == 0) fired(m, which, t, res);
       destroy(&r);
       return res->status;
     }
@@ -698,7 +787,7 @@ static int simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
       next_event = fdc_model_next_event(m, t);
     }
     if (t >= t_out) {
-      if (write_row(sink, m, t, y, res) != 0) break;
+      if (write_row(to, m, t, y, res) != 0) break;
       k_out++;
       if (t >= x->stop) break;
     }
@@ -712,12 +801,19 @@ static int simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
   return res->status;
 }
 
-int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
-                 volatile sig_atomic_t *interrupt, fdc_run_result *res) {
-  int status = simulate(m, x0, sink, interrupt, res);
+int fdc_simulate_rows(fdc_model *m, const double *x0, const fdc_sink *sink,
+                      const fdc_calls *rows, volatile sig_atomic_t *interrupt,
+                      fdc_run_result *res) {
+  rows_to to = {sink, rows};
+  int status = simulate(m, x0, &to, interrupt, res);
   /* The message may quote a block's words about a value from a file. */
   fdc_diag_sanitize(res->message);
   return status;
+}
+
+int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
+                 volatile sig_atomic_t *interrupt, fdc_run_result *res) {
+  return fdc_simulate_rows(m, x0, sink, NULL, interrupt, res);
 }
 
 /* ---- method names -------------------------------------------------------- */

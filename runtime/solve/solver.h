@@ -48,6 +48,16 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
                  volatile sig_atomic_t *interrupt, fdc_run_result *res);
 
 /*
+ * The same, where the sink reads only some signals: a row evaluates only
+ * the output calls rows lists (fdc_plan_calls_for those signals, which
+ * takes in the stop conditions' too), every output when rows is NULL.
+ * The run and the signals listed are exactly fdc_simulate's.
+ */
+int fdc_simulate_rows(fdc_model *m, const double *x0, const fdc_sink *sink,
+                      const fdc_calls *rows, volatile sig_atomic_t *interrupt,
+                      fdc_run_result *res);
+
+/*
  * Sets x->method and x->table from a method name: erk (explicit, the
  * default), implicit, or one of ARKODE's Butcher table names. -1 with a
  * message for a name fdc does not know.

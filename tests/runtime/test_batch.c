@@ -278,6 +278,68 @@ static void test_model_reset_between_cases(void **state) {
   free(t);
 }
 
+/* The last value of column col (0-based) of a CSV log, as written. */
+static void last_field(const char *csv, int col, char *out, size_t len) {
+  char line[4000];
+  assert_int_equal(rt_line(csv, rt_count_lines(csv) - 1, line, sizeof line), 0);
+  const char *c = line;
+  for (int i = 0; i < col; i++)
+    c = strchr(c, ',') + 1;
+  snprintf(out, len, "%.*s", (int)strcspn(c, ",\n"), c);
+}
+
+/* A summary row evaluates only the blocks its metrics read (here Vc and
+   Re from air-data blocks nothing else needs, Cm from the aerodynamics
+   the derivatives need, H a state); the same plan with every case's full
+   log evaluates every output at every row. The two tables agree byte for
+   byte after the identity line (which names each plan's own bytes), and
+   the final H of each case is the last H of its log. */
+static void test_summary_is_the_full_logs(void **state) {
+  (void)state;
+  const char *body =
+      "<batch diagram='%s/diagrams/beaver.xml' stop='4'><grid>"
+      "<values name='de' target='uaero.y.de' list='-0.1 -0.115 -0.13'/></grid>"
+      "<metric name='Vc_max' of='max' signal='beaver.yad2.Vc'/>"
+      "<metric name='Re_rms' of='rms' signal='beaver.yad3.Re'/>"
+      "<metric name='Cm_min' of='min' signal='beaver.Caero.Cm'/>"
+      "<metric name='q_rms' of='rms' signal='beaver.x.q'/>"
+      "<metric name='H' of='final' signal='beaver.x.H'/>%s</batch>";
+  char plan[3000], logs[1100], args[3000];
+  snprintf(logs, sizeof logs, "<case-log dir='%s/logs'/>", dir);
+  snprintf(args, sizeof args, "mkdir -p '%s/logs'", dir);
+  assert_int_equal(system(args), 0);
+  const char *names[2] = {"sum.xml", "full.xml"};
+  for (int k = 0; k < 2; k++) {
+    snprintf(plan, sizeof plan, body, FDC_SOURCE_DIR, k ? logs : "");
+    write_plan(names[k], plan);
+    snprintf(args, sizeof args, "'%s/%s' --threads 2 -o '%s/%s.csv'", dir, names[k], dir,
+             names[k]);
+    rt_run_result r = batch(args);
+    assert_int_equal(r.status, 0);
+    rt_run_free(&r);
+  }
+  char *sum = result("sum.xml.csv"), *full = result("full.xml.csv");
+  assert_non_null(sum);
+  assert_non_null(full);
+  assert_int_equal(rt_count_lines(sum), 2 + 3);
+  assert_string_equal(strchr(sum, '\n'), strchr(full, '\n'));
+  for (int c = 0; c < 3; c++) {
+    char name[64], line[2000], H[64], want[80];
+    snprintf(name, sizeof name, "logs/case-%06d.csv", c);
+    char *log = result(name);
+    assert_non_null(log);
+    /* the log: time, then beaver.x (V alpha beta p q r psi theta phi xe ye H) */
+    last_field(log, 12, H, sizeof H);
+    assert_int_equal(rt_line(sum, 2 + c, line, sizeof line), 0);
+    snprintf(want, sizeof want, ",%s", H);
+    size_t n = strlen(line), w = strlen(want);
+    assert_true(n > w && strcmp(line + n - w, want) == 0);
+    free(log);
+  }
+  free(sum);
+  free(full);
+}
+
 /* A case without a trim is a row with its status; the others go on. */
 static void test_failing_case(void **state) {
   (void)state;
@@ -383,6 +445,7 @@ int main(void) {
       cmocka_unit_test(test_threads_and_shards),
       cmocka_unit_test(test_case_is_the_single_run),
       cmocka_unit_test(test_model_reset_between_cases),
+      cmocka_unit_test(test_summary_is_the_full_logs),
       cmocka_unit_test(test_failing_case),
       cmocka_unit_test(test_bad_plans),
       cmocka_unit_test(test_merge_refuses_mixed_parts),
