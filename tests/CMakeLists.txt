@@ -49,9 +49,11 @@ foreach(t test_plot test_draw test_matfile test_progress)
   endif()
 endforeach()
 # ... and reads MAT files back with libmatio itself.
-if(TARGET test_matfile)
-  target_link_libraries(test_matfile PRIVATE PkgConfig::MATIO)
-endif()
+foreach(t test_matfile test_batch)
+  if(TARGET ${t})
+    target_link_libraries(${t} PRIVATE PkgConfig::MATIO)
+  endif()
+endforeach()
 
 # MAT files load with scipy.io.loadmat: the Python tests, with a python3 that
 # has scipy and pytest (Debian's python3-scipy and python3-pytest).

@@ -463,6 +463,7 @@ class Model:
 
 
 # Batch studies (python/fdc/batch.py, docs/batch.md).
-from .batch import BatchResult, batch, read_table  # noqa: E402
+from .batch import BatchResult, batch, read_mat, read_table  # noqa: E402
+from .plan import Plan  # noqa: E402
 
-__all__ += ["batch", "BatchResult", "read_table"]
+__all__ += ["batch", "BatchResult", "read_table", "read_mat", "Plan"]

@@ -82,14 +82,51 @@ def read_table(path):
     return BatchResult(identity, names, rows)
 
 
+def read_mat(path):
+    """Reads a results table that `fdcrun batch -o FILE.mat` wrote (needs
+    scipy): the same BatchResult as the CSV table gives."""
+    from scipy.io import loadmat
+    m = loadmat(path)
+
+    def words(cell):
+        return [str(c[0]) if c.size else "" for c in cell.ravel()]
+
+    columns, variables = words(m["columns"]), words(m["variables"])
+    r = BatchResult.__new__(BatchResult)
+    r.identity = "# " + str(m["study"][0])
+    r.columns = columns
+    r._data = {}
+    for name, var in zip(columns, variables):
+        if name in _TEXT_COLUMNS:
+            r._data[name] = np.array(words(m[var]), dtype=str)
+        elif name == "case":
+            r._data[name] = m[var].ravel().astype(np.int64)
+        else:
+            r._data[name] = m[var].ravel().astype(float)
+    return r
+
+
 def batch(plan, threads=None, shard=None, output=None):
-    """Runs the batch plan at path ``plan`` and returns its BatchResult.
+    """Runs a batch plan and returns its BatchResult: ``plan`` is the path
+    of a plan file, a Plan (fdc.Plan) or a dict (Plan.from_dict), which is
+    written as a plan file in a temporary directory for the run.
 
     threads: worker threads (default: the cores); shard: (K, N) runs only the
     K-th of N parts, as ``--shard K/N``; output: also keep the table there
-    (otherwise it is written to a temporary file and removed).
+    (otherwise it is written to a temporary file and removed); a name
+    ending in .mat writes the MAT file `fdcrun batch` writes, read back
+    with scipy.
     """
     from . import FdcError
+    from .plan import Plan
+    if isinstance(plan, dict):
+        plan = Plan.from_dict(plan)
+    if isinstance(plan, Plan):
+        with tempfile.TemporaryDirectory(prefix="fdc-plan-") as d:
+            path = os.path.join(d, "plan.xml")
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(plan.to_xml())
+            return batch(path, threads=threads, shard=shard, output=output)
     k, n = (0, 0) if shard is None else (int(shard[0]), int(shard[1]))
     keep = output is not None
     if not keep:
@@ -101,6 +138,8 @@ def batch(plan, threads=None, shard=None, output=None):
                       message, len(message))
         if status not in (0, 4):
             raise FdcError(status, message.value.decode(errors="replace"))
+        if str(output).lower().endswith(".mat"):
+            return read_mat(output)
         return read_table(output)
     finally:
         if not keep and os.path.exists(output):

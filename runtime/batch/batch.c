@@ -16,14 +16,17 @@
 #include "batch_runner.h"
 #include "batch_table.h"
 #include "fdc/status.h"
+#include "matfile.h"
 #include "numfmt.h"
+#include "outfile.h"
 
 static const char usage[] =
-    "usage: fdcrun batch PLAN.xml [-o RESULTS.csv] [options]\n"
+    "usage: fdcrun batch PLAN.xml [-o RESULTS.csv|RESULTS.mat] [options]\n"
     "       fdcrun batch merge -o RESULTS.csv PART.csv...\n"
     "\n"
     "Runs every case of a batch plan (docs/batch.md) and writes one row per case.\n"
-    "  -o FILE          the results table (default: standard output)\n"
+    "  -o FILE          the results table (default: standard output); a name\n"
+    "                   ending in .mat writes a MAT file (one variable a column)\n"
     "  --threads N      worker threads (default: the number of cores)\n"
     "  --shard K/N      run only the K-th of N equal parts of the cases (1 <= K <= N)\n"
     "  -I DIR           add DIR to the library path\n"
@@ -38,11 +41,29 @@ static void on_signal(int sig) {
   interrupted = 1;
 }
 
+/* A case that has run, on its way to the table: its CSV row, or, for a
+   MAT table, its numbers (index, values, metrics) and message. */
+typedef struct done_case {
+  int status;
+  char *row;
+  double *numbers;
+  char *message;
+} done_case;
+
+static void done_free(done_case *d) {
+  if (!d) return;
+  free(d->row);
+  free(d->numbers);
+  free(d->message);
+  free(d);
+}
+
 typedef struct study {
   const fdc_batch_plan *plan;
   fdc_batch_runner **runners;
+  int mat; /* the table is a MAT file */
   long long next_take, next_write, end;
-  char **ring; /* rows done but not yet written, by case % cap */
+  done_case **ring; /* cases done but not yet written, by case % cap */
   long long cap;
   pthread_mutex_t mu;
   pthread_cond_t taken, done;
@@ -132,15 +153,29 @@ static void *work(void *arg) {
     }
     long long i = s->next_take++;
     pthread_mutex_unlock(&s->mu);
-    char *row = NULL;
-    if (values && out.metrics) {
+    done_case *d = values && out.metrics ? calloc(1, sizeof *d) : NULL;
+    if (d) {
       fdc_batch_case_values(p, i, values);
       fdc_batch_runner_run(s->runners[wk->id], i, values, &out);
-      row = format_row(p, i, values, &out);
+      d->status = out.status;
+      if (!s->mat) {
+        d->row = format_row(p, i, values, &out);
+      } else {
+        d->numbers =
+            malloc(((size_t)p->nvars + (size_t)p->nmetrics + 1) * sizeof(double));
+        d->message = strdup(out.message);
+        if (d->numbers) {
+          d->numbers[0] = (double)i;
+          memcpy(d->numbers + 1, values, (size_t)p->nvars * sizeof(double));
+          memcpy(d->numbers + 1 + p->nvars, out.metrics,
+                 (size_t)p->nmetrics * sizeof(double));
+        }
+      }
     }
+    /* A case without its row or numbers (out of memory) ends the study. */
+    if (d && !d->row && !(d->numbers && d->message)) d->status = -1;
     pthread_mutex_lock(&s->mu);
-    /* An empty string marks a row that could not be made (out of memory). */
-    s->ring[i % s->cap] = row ? row : strdup("");
+    s->ring[i % s->cap] = d ? d : calloc(1, sizeof *d);
     pthread_cond_broadcast(&s->done);
     pthread_mutex_unlock(&s->mu);
   }
@@ -237,7 +272,25 @@ static void write_header(FILE *f, const fdc_batch_plan *p, const options *o) {
 
 /* Runs the cases with the runners made, writing rows in case order.
    Returns the number of failed cases, or -1 (out of memory). */
-static long long run_study(study *s, int nthreads, long long first, FILE *out,
+/* Where the rows go: a CSV file, or a MAT table's spools. */
+typedef struct table_out {
+  FILE *csv;
+  fdc_mat_table *mat;
+} table_out;
+
+/* One case into the table; 0, or -1 (out of memory, or a MAT spool
+   that could not be written). */
+static int write_case(const table_out *out, const done_case *d) {
+  if (d->status < 0) return -1;
+  if (out->csv) {
+    fputs(d->row, out->csv); /* an error shows when the file is closed */
+    return 0;
+  }
+  const char *words[2] = {status_word(d->status), d->message};
+  return fdc_mat_table_row(out->mat, d->numbers, words);
+}
+
+static long long run_study(study *s, int nthreads, long long first, const table_out *out,
                            fdc_progress *progress) {
   pthread_t *tid = calloc((size_t)nthreads, sizeof *tid);
   worker *wk = calloc((size_t)nthreads, sizeof *wk);
@@ -265,7 +318,7 @@ static long long run_study(study *s, int nthreads, long long first, FILE *out,
   long long failed = started ? 0 : -1;
   while (started && s->next_write < s->end) {
     pthread_mutex_lock(&s->mu);
-    char **slot = &s->ring[s->next_write % s->cap];
+    done_case **slot = &s->ring[s->next_write % s->cap];
     while (!*slot && !interrupted) {
       /* Woken by a finished case, or every 0.2 s to notice Ctrl-C. */
       struct timespec until;
@@ -277,24 +330,19 @@ static long long run_study(study *s, int nthreads, long long first, FILE *out,
       }
       pthread_cond_timedwait(&s->done, &s->mu, &until);
     }
-    char *row = *slot;
+    done_case *d = *slot;
     *slot = NULL;
-    if (row) s->next_write++;
+    if (d) s->next_write++;
     pthread_cond_broadcast(&s->taken);
     pthread_mutex_unlock(&s->mu);
-    if (!row) break; /* interrupted */
-    if (!row[0]) failed = -1;
-    if (failed < 0) {
-      free(row);
+    if (!d) break; /* interrupted */
+    if (write_case(out, d) != 0) {
+      failed = -1;
+      done_free(d);
       break;
     }
-    /* The status is the field after the values. */
-    const char *c = row;
-    for (int commas = 0; *c && commas <= s->plan->nvars; c++)
-      commas += *c == ',';
-    if (strncmp(c, "ok,", 3) != 0) failed++;
-    fputs(row, out);
-    free(row);
+    if (d->status != FDC_OK) failed++;
+    done_free(d);
     fdc_progress_cases(progress, s->next_write - first);
   }
   fdc_progress_done(progress);
@@ -307,7 +355,7 @@ static long long run_study(study *s, int nthreads, long long first, FILE *out,
   for (int t = 0; t < started; t++)
     pthread_join(tid[t], NULL);
   for (long long i = 0; i < s->cap; i++)
-    free(s->ring[i]);
+    done_free(s->ring[i]);
   free(s->ring);
   free(tid);
   free(wk);
@@ -315,6 +363,37 @@ static long long run_study(study *s, int nthreads, long long first, FILE *out,
   pthread_cond_destroy(&s->taken);
   pthread_cond_destroy(&s->done);
   return failed;
+}
+
+/* The MAT table's variables, named after the CSV header's columns. */
+static int finish_mat(fdc_mat_table *mat, const fdc_batch_plan *p, const options *o,
+                      FILE *err) {
+  char ident[200];
+  fdc_batch_identity(ident, sizeof ident, p->hash, p->seed, p->ncases, o->shard,
+                     o->nshards);
+  int n = 3 + p->nvars + p->nmetrics, k = 0;
+  char **columns = calloc((size_t)n, sizeof *columns);
+  int *is_word = calloc((size_t)n, sizeof *is_word);
+  int rc = -1;
+  if (columns && is_word) {
+    columns[k++] = "case";
+    for (int v = 0; v < p->nvars; v++)
+      columns[k++] = p->vars[v].name;
+    is_word[k] = is_word[k + 1] = 1;
+    columns[k++] = "status";
+    columns[k++] = "message";
+    for (int m = 0; m < p->nmetrics; m++)
+      columns[k++] = p->metrics[m].name;
+    /* "# fdc batch plan=..." without the comment mark */
+    rc = fdc_mat_table_finish(mat, ident + 2, columns, is_word, n);
+  } else {
+    fdc_mat_table_abandon(mat);
+    snprintf(mat->message, sizeof mat->message, "out of memory");
+  }
+  if (rc != 0) fprintf(err, "fdcrun: batch: %s; no results file written\n", mat->message);
+  free(columns);
+  free(is_word);
+  return rc;
 }
 
 /* Runs the study; messages go to err. catch_signals: Ctrl-C and SIGTERM
@@ -342,6 +421,7 @@ static int run_plan(const options *o, FILE *err, int catch_signals) {
              calloc((size_t)nthreads, sizeof(fdc_batch_runner *)),
              0,
              0,
+             0,
              end,
              NULL,
              0,
@@ -353,8 +433,20 @@ static int run_plan(const options *o, FILE *err, int catch_signals) {
     s.runners[t] = fdc_batch_runner_new(&plan, o->lib_dirs, o->nlib_dirs, &diag);
     if (!s.runners[t]) rc = diag.errors ? FDC_ERR_DIAGRAM : FDC_ERR_MEMORY;
   }
+  /* A MAT file by its name, as for a run; CSV otherwise. */
+  char ext[8];
+  s.mat = o->output && strcmp(fdc_file_extension(o->output, ext, sizeof ext), "mat") == 0;
   fdc_batch_file out;
-  if (rc == FDC_OK && fdc_batch_file_open(&out, o->output) != 0) rc = FDC_ERR_IO;
+  fdc_mat_table mat;
+  table_out to = {NULL, s.mat ? &mat : NULL};
+  if (rc == FDC_OK && s.mat) {
+    if (fdc_mat_table_begin(&mat, o->output, 1 + plan.nvars + plan.nmetrics, 2) != 0) {
+      fprintf(err, "fdcrun: batch: %s\n", mat.message);
+      rc = FDC_ERR_IO;
+    }
+  } else if (rc == FDC_OK && fdc_batch_file_open(&out, o->output) != 0) {
+    rc = FDC_ERR_IO;
+  }
   if (rc == FDC_OK) {
     if (catch_signals) {
       struct sigaction sa;
@@ -363,21 +455,30 @@ static int run_plan(const options *o, FILE *err, int catch_signals) {
       sigaction(SIGINT, &sa, NULL);
       sigaction(SIGTERM, &sa, NULL);
     }
-    write_header(out.f, &plan, o);
+    if (!s.mat) {
+      write_header(out.f, &plan, o);
+      to.csv = out.f;
+    }
     /* One progress line on fdcrun's terminal (not from the library call). */
     fdc_progress progress;
     fdc_progress_init_cases(&progress, catch_signals ? stderr : NULL, end - first,
                             o->quiet);
-    long long failed = run_study(&s, nthreads, first, out.f, &progress);
-    if (failed < 0) {
-      fprintf(err, "fdcrun: batch: out of memory; no results file written\n");
-      fdc_batch_file_abandon(&out);
-      rc = FDC_ERR_MEMORY;
-    } else if (interrupted) {
-      fprintf(err, "fdcrun: batch: interrupted; no results file written\n");
-      fdc_batch_file_abandon(&out);
-      rc = FDC_ERR_INTERRUPT;
-    } else if (fdc_batch_file_commit(&out) != 0) {
+    long long failed = run_study(&s, nthreads, first, &to, &progress);
+    if (failed < 0 || interrupted) {
+      if (s.mat && mat.err)
+        fprintf(err, "fdcrun: batch: %s; no results file written\n", mat.message);
+      else
+        fprintf(err, "fdcrun: batch: %s; no results file written\n",
+                failed < 0 ? "out of memory" : "interrupted");
+      if (s.mat)
+        fdc_mat_table_abandon(&mat);
+      else
+        fdc_batch_file_abandon(&out);
+      rc = s.mat && mat.err ? FDC_ERR_IO
+           : failed < 0     ? FDC_ERR_MEMORY
+                            : FDC_ERR_INTERRUPT;
+    } else if (s.mat ? finish_mat(&mat, &plan, o, err) != 0
+                     : fdc_batch_file_commit(&out) != 0) {
       rc = FDC_ERR_IO;
     } else {
       if (failed > 0)

@@ -401,3 +401,175 @@ int fdc_lin_write_mat(const fdc_linear *lin, const fdc_mode *modes, int nmodes,
   }
   return fdc_outfile_commit(&o, err, len);
 }
+
+/* ---- tables of results ---------------------------------------------------- */
+
+static int table_fail(fdc_mat_table *t, const char *what) {
+  if (!t->err) {
+    t->err = errno ? errno : EIO;
+    snprintf(t->message, sizeof t->message, "%s: %s: %s", t->file.path, what,
+             strerror(t->err));
+  }
+  return -1;
+}
+
+int fdc_mat_table_begin(fdc_mat_table *t, const char *path, int nnumbers, int nwords) {
+  memset(t, 0, sizeof *t);
+  t->nnumbers = nnumbers;
+  t->nwords = nwords;
+  if (load_matio(t->message, sizeof t->message) != 0) {
+    t->err = ENOSYS;
+    return -1;
+  }
+  if (fdc_outfile_begin(&t->file, path, t->message, sizeof t->message) != 0) {
+    t->err = EIO;
+    return -1;
+  }
+  t->numbers = tmpfile();
+  t->words = tmpfile();
+  if (!t->numbers || !t->words) {
+    table_fail(t, "cannot make a temporary file");
+    fdc_mat_table_abandon(t);
+    return -1;
+  }
+  return 0;
+}
+
+int fdc_mat_table_row(fdc_mat_table *t, const double *numbers, const char *const *words) {
+  if (t->err) return -1;
+  if (fwrite(numbers, sizeof *numbers, (size_t)t->nnumbers, t->numbers) !=
+      (size_t)t->nnumbers)
+    return table_fail(t, "temporary file");
+  for (int k = 0; k < t->nwords; k++)
+    if (fputs(words[k] ? words[k] : "", t->words) == EOF || fputc('\0', t->words) == EOF)
+      return table_fail(t, "temporary file");
+  t->rows++;
+  return 0;
+}
+
+/* Numeric column k of every spooled row, as one N x 1 variable. */
+static int table_numbers(fdc_mat_table *t, mat_t *f, const char *name, int k) {
+  size_t N = (size_t)t->rows, C = (size_t)t->nnumbers;
+  double *data = malloc((N + 1) * sizeof *data);
+  double *block = malloc((size_t)SPOOL_ROWS * C * sizeof *block);
+  int rc = -1;
+  if (!data || !block) {
+    errno = ENOMEM;
+  } else if (fseek(t->numbers, 0, SEEK_SET) == 0) {
+    rc = 0;
+    for (size_t r0 = 0; r0 < N && rc == 0; r0 += SPOOL_ROWS) {
+      size_t n = N - r0 < SPOOL_ROWS ? N - r0 : SPOOL_ROWS;
+      if (fread(block, sizeof *block * C, n, t->numbers) != n) rc = -1;
+      for (size_t r = 0; rc == 0 && r < n; r++)
+        data[r0 + r] = block[r * C + (size_t)k];
+    }
+  }
+  if (rc == 0) {
+    size_t dims[2] = {N, 1};
+    matvar_t *v = mio.VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, data, 0);
+    rc = v && mio.VarWrite(f, v, MAT_COMPRESSION_NONE) == 0 ? 0 : -1;
+    mio.VarFree(v);
+  }
+  free(block);
+  free(data);
+  return rc;
+}
+
+/* Text column k of every spooled row, as an N x 1 cell array of strings. */
+static int table_words(fdc_mat_table *t, mat_t *f, const char *name, int k) {
+  size_t N = (size_t)t->rows;
+  size_t dims[2] = {N, 1};
+  if (fseek(t->words, 0, SEEK_SET) != 0) return -1;
+  matvar_t *cell = mio.VarCreate(name, MAT_C_CELL, MAT_T_CELL, 2, dims, NULL, 0);
+  char *word = NULL;
+  size_t cap = 0;
+  int rc = cell ? 0 : -1;
+  for (size_t r = 0; rc == 0 && r < N; r++) {
+    for (int w = 0; rc == 0 && w < t->nwords; w++) {
+      ssize_t n = getdelim(&word, &cap, '\0', t->words);
+      if (n <= 0) {
+        rc = -1;
+        break;
+      }
+      if (w != k) continue;
+      size_t sd[2] = {1, strlen(word)};
+      matvar_t *str = mio.VarCreate(NULL, MAT_C_CHAR, MAT_T_UINT8, 2, sd, word, 0);
+      if (!str)
+        rc = -1;
+      else
+        mio.VarSetCell(cell, (int)r, str);
+    }
+  }
+  if (rc == 0 && mio.VarWrite(f, cell, MAT_COMPRESSION_NONE) != 0) rc = -1;
+  if (cell) mio.VarFree(cell);
+  free(word);
+  return rc;
+}
+
+int fdc_mat_table_finish(fdc_mat_table *t, const char *study, char *const *columns,
+                         const int *is_word, int ncolumns) {
+  int rc = t->err ? -1 : 0;
+  /* The variables' names: "columns", "variables" and "study" are the
+     file's own; a column whose name is taken gets _2, _3, ... */
+  char(*names)[64] = calloc((size_t)ncolumns + 3, sizeof *names);
+  char **vars = calloc((size_t)ncolumns + 1, sizeof *vars);
+  if (rc == 0 && (!names || !vars)) {
+    errno = ENOMEM;
+    rc = table_fail(t, "out of memory");
+  }
+  if (rc == 0) {
+    snprintf(names[0], sizeof names[0], "columns");
+    snprintf(names[1], sizeof names[1], "variables");
+    snprintf(names[2], sizeof names[2], "study");
+    for (int k = 0; k < ncolumns; k++) {
+      char base[64];
+      fdc_mat_name(columns[k], base, sizeof base);
+      snprintf(names[k + 3], sizeof names[k + 3], "%s", base);
+      for (int n = 2; taken(names, k + 3, names[k + 3]); n++)
+        snprintf(names[k + 3], sizeof names[k + 3], "%.50s_%d", base, n);
+      vars[k] = names[k + 3];
+    }
+  }
+  mat_t *f = NULL;
+  if (rc == 0 && (fflush(t->numbers) != 0 || fflush(t->words) != 0))
+    rc = table_fail(t, "temporary file");
+  if (rc == 0) {
+    f = mio.CreateVer(t->file.tmp,
+                      "fdcrun batch: a study's results, one variable a column",
+                      MAT_FT_MAT5);
+    if (!f) {
+      errno = EACCES;
+      rc = table_fail(t, "cannot write");
+    }
+  }
+  for (int k = 0, num = 0, word = 0; rc == 0 && k < ncolumns; k++) {
+    int bad = is_word[k] ? table_words(t, f, vars[k], word++)
+                         : table_numbers(t, f, vars[k], num++);
+    if (bad) rc = table_fail(t, "write failed");
+  }
+  if (rc == 0 && (write_cell(f, "columns", columns, ncolumns) != 0 ||
+                  write_cell(f, "variables", vars, ncolumns) != 0))
+    rc = table_fail(t, "write failed");
+  if (rc == 0) {
+    size_t sd[2] = {1, strlen(study)};
+    matvar_t *v =
+        mio.VarCreate("study", MAT_C_CHAR, MAT_T_UINT8, 2, sd, (void *)study, 0);
+    if (!v || mio.VarWrite(f, v, MAT_COMPRESSION_NONE) != 0)
+      rc = table_fail(t, "write failed");
+    mio.VarFree(v);
+  }
+  if (f && mio.Close(f) != 0 && rc == 0) rc = table_fail(t, "write failed");
+  if (rc == 0 && fdc_outfile_commit(&t->file, t->message, sizeof t->message) != 0)
+    rc = -1;
+  free(names);
+  free(vars);
+  fdc_mat_table_abandon(t);
+  return rc;
+}
+
+void fdc_mat_table_abandon(fdc_mat_table *t) {
+  if (t->numbers) fclose(t->numbers);
+  if (t->words) fclose(t->words);
+  t->numbers = t->words = NULL;
+  fdc_outfile_abandon(&t->file);
+}

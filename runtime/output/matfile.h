@@ -63,6 +63,37 @@ void fdc_mat_abandon(fdc_mat *mat);
 int fdc_lin_write_mat(const fdc_linear *lin, const fdc_mode *modes, int nmodes,
                       const char *path, char *err, size_t len);
 
+/*
+ * A table of results (fdcrun batch -o FILE.mat, MAT 5): one N x 1 double
+ * variable per numeric column, named after it (fdc_mat_name, made unique),
+ * the text columns (a batch table's status and message) as N x 1 cell
+ * arrays of strings, `columns` the table's column names in order (as the
+ * CSV header writes them), `variables` the variable holding each, and
+ * `study` a line naming the study. Rows are spooled to unnamed temporary
+ * files as they come; finish writes the variables one at a time (a text
+ * column's cell array is held whole while it is written) under a
+ * temporary name and renames the file into place.
+ */
+typedef struct fdc_mat_table {
+  fdc_outfile file;
+  FILE *numbers, *words; /* the spools: doubles, and NUL-ended strings */
+  int nnumbers, nwords;  /* numeric and text columns */
+  long rows;
+  int err;
+  char message[600];
+} fdc_mat_table;
+
+/* 0, or -1 with t->message (nothing left at path). */
+int fdc_mat_table_begin(fdc_mat_table *t, const char *path, int nnumbers, int nwords);
+/* One row: nnumbers numbers (NaN: empty) and nwords strings. */
+int fdc_mat_table_row(fdc_mat_table *t, const double *numbers, const char *const *words);
+/* columns: the ncolumns names in table order; is_word[k] tells a text
+   column (the others are numeric, in order). 0, or -1 with t->message and
+   nothing at the path. Frees the table either way. */
+int fdc_mat_table_finish(fdc_mat_table *t, const char *study, char *const *columns,
+                         const int *is_word, int ncolumns);
+void fdc_mat_table_abandon(fdc_mat_table *t);
+
 /* A MATLAB variable name for text: letters, digits and '_', starting with a
    letter, at most 63 characters. */
 void fdc_mat_name(const char *text, char *buf, size_t len);

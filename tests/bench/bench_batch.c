@@ -1,14 +1,19 @@
 /*
  * bench_batch: cases per second of `fdcrun batch` for 60 s Beaver flights
  * from a stored operating point with summary output only, on 1 and 2
- * threads, and with a level trim per case; and, for comparison, one
+ * threads (and the scaling from 1 to 2), and with a level trim per case;
+ * the peak memory of `fdcrun batch` for two plan sizes (flat in the number
+ * of cases: rows are written as they finish); and, for comparison, one
  * `fdcrun` process per flight (what a shell loop over --set costs).
  * Prints figures; asserts nothing about time.
  *
  *   bench_batch [CASES]     CASES per measurement (default 400)
  */
 #define _POSIX_C_SOURCE 200809L
+#define _DEFAULT_SOURCE /* wait4 */
 #include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -72,15 +77,15 @@ static double plain_flight_ms(const char *op, int n) {
 
 static char dir[] = "/tmp/fdc-bench-batch-XXXXXX";
 
-static void write_plan(const char *name, long cases, int trim) {
+static void write_plan(const char *name, long cases, int trim, double stop) {
   char path[256];
   snprintf(path, sizeof path, "%s/%s", dir, name);
   FILE *f = fopen(path, "w");
   if (!f) exit(1);
   fprintf(f,
-          "<batch diagram='%s/diagrams/beaver.xml' init='op.xml' seed='1' stop='60'>\n"
+          "<batch diagram='%s/diagrams/beaver.xml' init='op.xml' seed='1' stop='%g'>\n"
           "<random draws='%ld'>\n",
-          FDC_SOURCE_DIR, cases);
+          FDC_SOURCE_DIR, stop, cases);
   if (trim)
     fputs("<uniform name='V' target='trim.V' lo='35' hi='45'/>\n", f);
   else
@@ -112,6 +117,27 @@ static double run_batch(const char *plan, const char *threads) {
   return t;
 }
 
+/* Peak resident memory [MB] of `fdcrun batch PLAN` as a process of its own. */
+static double peak_rss_mb(const char *plan) {
+  char p[256], out[256];
+  snprintf(p, sizeof p, "%s/%s", dir, plan);
+  snprintf(out, sizeof out, "%s/rss.csv", dir);
+  fflush(stdout);
+  pid_t pid = fork();
+  if (pid < 0) exit(1);
+  if (pid == 0) {
+    execl(FDCRUN, "fdcrun", "batch", p, "--threads", "2", "-q", "-o", out, (char *)NULL);
+    _exit(127);
+  }
+  int st;
+  struct rusage ru;
+  if (wait4(pid, &st, 0, &ru) != pid || !WIFEXITED(st) || WEXITSTATUS(st) != 0) {
+    fprintf(stderr, "bench_batch: fdcrun batch %s failed\n", plan);
+    exit(1);
+  }
+  return (double)ru.ru_maxrss / 1024.0; /* kilobytes on Linux */
+}
+
 int main(int argc, char **argv) {
   long cases = argc > 1 ? atol(argv[1]) : 400;
   if (cases < 1 || !mkdtemp(dir)) return 1;
@@ -135,8 +161,12 @@ int main(int argc, char **argv) {
   close(null);
   close(saved);
   if (rc != 0) return 1;
-  write_plan("flights.xml", cases, 0);
-  write_plan("trims.xml", cases / 4 > 0 ? cases / 4 : 1, 1);
+  write_plan("flights.xml", cases, 0, 60);
+  write_plan("trims.xml", cases / 4 > 0 ? cases / 4 : 1, 1, 60);
+  /* Memory: 2 s flights, so that many cases take little time. */
+  const long small = 2000, large = 50000;
+  write_plan("small.xml", small, 0, 2);
+  write_plan("large.xml", large, 0, 2);
 
   double t1 = run_batch("flights.xml", "1"), c1 = last_cpu;
   double t2 = run_batch("flights.xml", "2"), c2 = last_cpu;
@@ -156,6 +186,7 @@ int main(int argc, char **argv) {
     if (system(cmd) != 0) return 1;
   double tp = (seconds() - p0) / nproc;
 
+  double rss_small = peak_rss_mb("small.xml"), rss_large = peak_rss_mb("large.xml");
   double plain = plain_flight_ms(op, 200);
   FILE *o = stdout;
   fprintf(o, "the same 60 s flight by fdc_simulate alone: %.2f ms CPU\n", plain);
@@ -163,10 +194,14 @@ int main(int argc, char **argv) {
           "60 s Beaver flights from a stored operating point, summary metrics only:\n");
   fprintf(o, "  1 thread : %ld cases in %.2f s = %.0f cases/s (%.2f ms CPU a case)\n",
           cases, t1, cases / t1, 1e3 * c1 / cases);
+  fprintf(o, "  2 threads: %ld cases in %.2f s = %.0f cases/s (%.2f ms CPU a case)\n",
+          cases, t2, cases / t2, 1e3 * c2 / cases);
   fprintf(o,
-          "  2 threads: %ld cases in %.2f s = %.0f cases/s (%.2f x 1 thread; %.2f ms CPU "
-          "a case)\n",
-          cases, t2, cases / t2, t1 / t2, 1e3 * c2 / cases);
+          "  scaling 1 -> 2 threads: %.2f x (linear 2; the goal, within 10 %%: at least "
+          "1.8)\n",
+          t1 / t2);
+  fprintf(o, "  goal: at least 1000 cases/s on 2 threads: %s\n",
+          cases / t2 >= 1000 ? "met" : "not met");
   fprintf(o, "with a level trim per case (V 35..45 m/s), then the flight:\n");
   fprintf(o, "  1 thread : %ld cases in %.2f s = %.0f cases/s (%.2f ms CPU a case)\n",
           ntrims, tt1, ntrims / tt1, 1e3 * ct1 / ntrims);
@@ -176,6 +211,11 @@ int main(int argc, char **argv) {
           ntrims, tt2, ntrims / tt2, tt1 / tt2, 1e3 * ct2 / ntrims);
   fprintf(o, "one fdcrun process per flight: %.1f ms a flight = %.0f flights/s\n",
           tp * 1e3, 1 / tp);
+  fprintf(o,
+          "peak memory of fdcrun batch (2 threads, 2 s flights): %ld cases %.1f MB, %ld "
+          "cases %.1f MB (%.2f x for %.0f x the cases)\n",
+          small, rss_small, large, rss_large, rss_large / rss_small,
+          (double)large / (double)small);
   char rm[300];
   snprintf(rm, sizeof rm, "rm -rf '%s'", dir);
   return system(rm) == 0 ? 0 : 1;

@@ -11,6 +11,8 @@
 
 #include <math.h>
 
+#include <matio.h>
+
 #include "batch_plan.h"
 
 static char dir[512];
@@ -367,6 +369,136 @@ static void test_failing_case(void **state) {
   rt_run_free(&r);
 }
 
+/* Field k (0-based) of a CSV line, unquoted ("" doubled inside quotes). */
+static void csv_field(const char *line, int k, char *out, size_t len) {
+  const char *c = line;
+  for (int f = 0;; f++) {
+    size_t n = 0;
+    if (*c == '"') {
+      for (c++; *c && !(*c == '"' && c[1] != '"'); c++) {
+        if (*c == '"') c++;
+        if (f == k && n + 1 < len) out[n++] = *c;
+      }
+      if (*c == '"') c++;
+    } else {
+      for (; *c && *c != ',' && *c != '\n'; c++)
+        if (f == k && n + 1 < len) out[n++] = *c;
+    }
+    if (f == k) {
+      out[n] = '\0';
+      return;
+    }
+    assert_true(*c == ',');
+    c++;
+  }
+}
+
+static void mat_string(matvar_t *cell, size_t i, char *out, size_t len) {
+  matvar_t *s = Mat_VarGetCell(cell, (int)i);
+  assert_non_null(s);
+  assert_int_equal(s->class_type, MAT_C_CHAR);
+  size_t n = s->dims[0] * s->dims[1];
+  assert_true(n < len);
+  memcpy(out, s->data, n);
+  out[n] = '\0';
+}
+
+/* -o FILE.mat: the table of -o FILE.csv as MAT variables, read back with
+   libmatio. Every column's name and every value agree: a drawn value
+   exactly (the CSV writes it so that it reads back exactly), a metric to
+   the CSV's 15 digits, an empty metric as NaN, status and message as
+   strings; a case without a trim is among them. */
+static void test_mat_table(void **state) {
+  (void)state;
+  char plan[2000], args[3000];
+  snprintf(plan, sizeof plan,
+           "<batch diagram='%s/diagrams/beaver.xml' seed='7' stop='1'><grid>"
+           "<values name='V' target='trim.V' list='35 8 40'/></grid>"
+           "<random draws='2'><uniform name='study' target='trim.H' lo='100' hi='2000'/>"
+           "</random><trim free='de,da,dr,pz'/>"
+           "<metric name='de' of='trim' var='de'/>"
+           "<metric name='_q' of='max' signal='beaver.x.q'/>"
+           "<metric name='H' of='final' signal='beaver.x.H'/></batch>",
+           FDC_SOURCE_DIR);
+  write_plan("mat.xml", plan);
+  const char *outs[2] = {"t.csv", "t.mat"};
+  for (int k = 0; k < 2; k++) {
+    snprintf(args, sizeof args, "'%s/mat.xml' -o '%s/%s'", dir, dir, outs[k]);
+    rt_run_result r = batch(args);
+    assert_int_equal(r.status, 4); /* the cases at 8 m/s have no trim */
+    rt_run_free(&r);
+  }
+  char *csv = result("t.csv");
+  assert_non_null(csv);
+  char path[1100], header[2000], ident[300], line[3000], want[1400], got[1400];
+  snprintf(path, sizeof path, "%s/t.mat", dir);
+  mat_t *f = Mat_Open(path, MAT_ACC_RDONLY);
+  assert_non_null(f);
+  /* the study: the CSV's first line without its "# " */
+  assert_int_equal(rt_line(csv, 0, ident, sizeof ident), 0);
+  matvar_t *study = Mat_VarRead(f, "study");
+  assert_non_null(study);
+  size_t n = study->dims[0] * study->dims[1];
+  assert_int_equal(n, strlen(ident) - 2);
+  assert_memory_equal(study->data, ident + 2, n);
+  Mat_VarFree(study);
+  assert_int_equal(rt_line(csv, 1, header, sizeof header), 0);
+  matvar_t *columns = Mat_VarRead(f, "columns"), *vars = Mat_VarRead(f, "variables");
+  assert_non_null(columns);
+  assert_non_null(vars);
+  const int ncol = 8; /* case V study status message de _q H */
+  assert_int_equal(columns->dims[1], ncol);
+  /* MATLAB names, unique: the file's own "study" is taken, a name begins
+     with a letter */
+  const char *want_vars[] = {"case",    "V",  "study_2", "status",
+                             "message", "de", "v_q",     "H"};
+  const int rows = 6;
+  for (int k = 0; k < ncol; k++) {
+    csv_field(header, k, want, sizeof want);
+    mat_string(columns, (size_t)k, got, sizeof got);
+    assert_string_equal(got, want);
+    mat_string(vars, (size_t)k, got, sizeof got);
+    assert_string_equal(got, want_vars[k]);
+    matvar_t *v = Mat_VarRead(f, want_vars[k]);
+    if (!v) fail_msg("no variable %s", want_vars[k]);
+    assert_int_equal(v->dims[0], rows);
+    assert_int_equal(v->dims[1], 1);
+    for (int r = 0; r < rows; r++) {
+      assert_int_equal(rt_line(csv, 2 + r, line, sizeof line), 0);
+      csv_field(line, k, want, sizeof want);
+      if (k == 3 || k == 4) {
+        assert_int_equal(v->class_type, MAT_C_CELL);
+        mat_string(v, (size_t)r, got, sizeof got);
+        assert_string_equal(got, want);
+        continue;
+      }
+      assert_int_equal(v->class_type, MAT_C_DOUBLE);
+      double x = ((const double *)v->data)[r];
+      if (!want[0]) {
+        assert_true(isnan(x));
+      } else if (k < 3) {
+        assert_true(x == strtod(want, NULL));
+      } else {
+        snprintf(got, sizeof got, "%.15g", x);
+        assert_string_equal(got, want);
+      }
+    }
+    Mat_VarFree(v);
+  }
+  /* the no-trim rows carry their reason */
+  assert_int_equal(rt_line(csv, 2 + 2, line, sizeof line), 0);
+  assert_non_null(strstr(line, ",no-trim,\""));
+  Mat_VarFree(columns);
+  Mat_VarFree(vars);
+  Mat_Close(f);
+  free(csv);
+  /* A MAT file that cannot be written: exit 5, nothing left. */
+  snprintf(args, sizeof args, "'%s/mat.xml' -o '%s/no/such/dir/t.mat'", dir, dir);
+  rt_run_result r = batch(args);
+  assert_int_equal(r.status, 5);
+  rt_run_free(&r);
+}
+
 static void refused(const char *plan_body, const char *extra, int status,
                     const char *message) {
   char plan[3000], args[2000], out[1100];
@@ -446,6 +578,7 @@ int main(void) {
       cmocka_unit_test(test_case_is_the_single_run),
       cmocka_unit_test(test_model_reset_between_cases),
       cmocka_unit_test(test_summary_is_the_full_logs),
+      cmocka_unit_test(test_mat_table),
       cmocka_unit_test(test_failing_case),
       cmocka_unit_test(test_bad_plans),
       cmocka_unit_test(test_merge_refuses_mixed_parts),
