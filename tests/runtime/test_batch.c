@@ -342,6 +342,46 @@ static void test_summary_is_the_full_logs(void **state) {
   free(full);
 }
 
+/* stop-time: when the diagram's stop condition (ground contact) ended
+   the case's flight; the root function evaluates only what the condition
+   reads, and the time and the last row are the ones `fdcrun --set` gives
+   for the same flight, to every printed digit. A flight that stays up
+   has no stop time. */
+static void test_stop_time(void **state) {
+  (void)state;
+  char plan[2000], args[2000], line[2000], last[300], want[400];
+  snprintf(plan, sizeof plan,
+           "<batch diagram='%s/diagrams/beaver.xml' stop='6'><grid>"
+           "<values name='H0' target='beaver.x.H' list='3 600'/>"
+           "<values name='de' target='uaero.y.de' list='-0.05'/></grid>"
+           "<metric name='t_ground' of='stop-time'/>"
+           "<metric name='H' of='final' signal='beaver.x.H'/></batch>",
+           FDC_SOURCE_DIR);
+  write_plan("stop.xml", plan);
+  snprintf(args, sizeof args, "'%s/stop.xml' -o '%s/stop.csv'", dir, dir);
+  rt_run_result r = batch(args);
+  assert_int_equal(r.status, 0);
+  rt_run_free(&r);
+  char *t = result("stop.csv");
+  assert_non_null(t);
+  rt_run_result f = rt_fdcrun(
+      dir, "diagrams/beaver.xml --stop 6 --log beaver.x.H "
+           "--set 'beaver.x0=35 0.21889310542981011 -0.02259560311541655 0 0 0 0 "
+           "0.21889310542981008 0 0 0 3' --set 'uaero.value=-0.05 0.0080946660498036269 "
+           "-0.06458331425498709 0'");
+  assert_int_equal(f.status, 0);
+  assert_non_null(strstr(f.err, "stop condition 'beaver.x.H below 0' reached"));
+  assert_int_equal(rt_line(f.out, rt_count_lines(f.out) - 1, last, sizeof last), 0);
+  assert_true(strtod(last, NULL) < 6);
+  snprintf(want, sizeof want, "0,3,-0.05,ok,,%s", last);
+  assert_int_equal(rt_line(t, 2, line, sizeof line), 0);
+  assert_string_equal(line, want);
+  assert_int_equal(rt_line(t, 3, line, sizeof line), 0);
+  assert_true(strncmp(line, "1,600,-0.05,ok,,,", 17) == 0);
+  free(t);
+  rt_run_free(&f);
+}
+
 /* A case without a trim is a row with its status; the others go on. */
 static void test_failing_case(void **state) {
   (void)state;
@@ -579,6 +619,7 @@ int main(void) {
       cmocka_unit_test(test_model_reset_between_cases),
       cmocka_unit_test(test_summary_is_the_full_logs),
       cmocka_unit_test(test_mat_table),
+      cmocka_unit_test(test_stop_time),
       cmocka_unit_test(test_failing_case),
       cmocka_unit_test(test_bad_plans),
       cmocka_unit_test(test_merge_refuses_mixed_parts),
