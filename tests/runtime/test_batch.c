@@ -35,6 +35,22 @@ static char *result(const char *name) {
   return rt_read_file(path);
 }
 
+/* Writes the plan plan_fmt (its %s: the source tree) as name, runs it with
+   opts into out, checks the exit status and returns the table. */
+static char *run_study(const char *name, const char *plan_fmt, const char *opts,
+                       const char *out, int status) {
+  char plan[4000], args[3000];
+  snprintf(plan, sizeof plan, plan_fmt, FDC_SOURCE_DIR);
+  write_plan(name, plan);
+  snprintf(args, sizeof args, "'%s/%s' %s -o '%s/%s'", dir, name, opts, dir, out);
+  rt_run_result r = batch(args);
+  assert_int_equal(r.status, status);
+  rt_run_free(&r);
+  char *t = result(out);
+  assert_non_null(t);
+  return t;
+}
+
 /* Field k (0-based) of CSV line text, unquoted fields only. */
 static double field(const char *line, int k) {
   for (int i = 0; i < k; i++) {
@@ -229,19 +245,13 @@ static void test_case_is_the_single_run(void **state) {
    makes afresh. */
 static void test_model_reset_between_cases(void **state) {
   (void)state;
-  char plan[2000], args[3000], line[2000], first[2000];
-  snprintf(plan, sizeof plan,
-           "<batch diagram='%s/diagrams/beaver.xml' stop='3'><grid>"
-           "<values name='de' target='uaero.y.de' list='-0.1 -0.12 -0.1'/></grid>"
-           "<metric name='q' of='final' signal='beaver.x.q'/>"
-           "<metric name='H' of='min' signal='beaver.x.H'/></batch>",
-           FDC_SOURCE_DIR);
-  write_plan("reset.xml", plan);
-  snprintf(args, sizeof args, "'%s/reset.xml' --threads 1 -o '%s/reset.csv'", dir, dir);
-  rt_run_result r = batch(args);
-  assert_int_equal(r.status, 0);
-  rt_run_free(&r);
-  char *t = result("reset.csv");
+  char line[2000], first[2000];
+  char *t = run_study("reset.xml",
+                      "<batch diagram='%s/diagrams/beaver.xml' stop='3'><grid>"
+                      "<values name='de' target='uaero.y.de' list='-0.1 -0.12 -0.1'/>"
+                      "</grid><metric name='q' of='final' signal='beaver.x.q'/>"
+                      "<metric name='H' of='min' signal='beaver.x.H'/></batch>",
+                      "--threads 1", "reset.csv", 0);
   assert_int_equal(rt_line(t, 2, first, sizeof first), 0);
   assert_int_equal(rt_line(t, 4, line, sizeof line), 0);
   assert_string_equal(strchr(first, ','), strchr(line, ','));
@@ -261,19 +271,13 @@ static void test_model_reset_between_cases(void **state) {
   rt_run_free(&f);
   /* With a trim per case (which writes the initial states and the inputs):
      the third case starts where the first did, not where the second ended. */
-  snprintf(plan, sizeof plan,
-           "<batch diagram='%s/diagrams/beaver.xml' stop='3'><grid>"
-           "<values name='V' target='trim.V' list='35 45 35'/></grid>"
-           "<trim free='de,da,dr,pz'/>"
-           "<metric name='de' of='trim' var='de'/>"
-           "<metric name='q' of='max' signal='beaver.x.q'/></batch>",
-           FDC_SOURCE_DIR);
-  write_plan("reset2.xml", plan);
-  snprintf(args, sizeof args, "'%s/reset2.xml' --threads 1 -o '%s/reset2.csv'", dir, dir);
-  r = batch(args);
-  assert_int_equal(r.status, 0);
-  rt_run_free(&r);
-  t = result("reset2.csv");
+  t = run_study("reset2.xml",
+                "<batch diagram='%s/diagrams/beaver.xml' stop='3'><grid>"
+                "<values name='V' target='trim.V' list='35 45 35'/></grid>"
+                "<trim free='de,da,dr,pz'/>"
+                "<metric name='de' of='trim' var='de'/>"
+                "<metric name='q' of='max' signal='beaver.x.q'/></batch>",
+                "--threads 1", "reset2.csv", 0);
   assert_int_equal(rt_line(t, 2, first, sizeof first), 0);
   assert_int_equal(rt_line(t, 4, line, sizeof line), 0);
   assert_string_equal(strchr(first, ','), strchr(line, ','));
@@ -349,21 +353,14 @@ static void test_summary_is_the_full_logs(void **state) {
    has no stop time. */
 static void test_stop_time(void **state) {
   (void)state;
-  char plan[2000], args[2000], line[2000], last[300], want[400];
-  snprintf(plan, sizeof plan,
-           "<batch diagram='%s/diagrams/beaver.xml' stop='6'><grid>"
-           "<values name='H0' target='beaver.x.H' list='3 600'/>"
-           "<values name='de' target='uaero.y.de' list='-0.05'/></grid>"
-           "<metric name='t_ground' of='stop-time'/>"
-           "<metric name='H' of='final' signal='beaver.x.H'/></batch>",
-           FDC_SOURCE_DIR);
-  write_plan("stop.xml", plan);
-  snprintf(args, sizeof args, "'%s/stop.xml' -o '%s/stop.csv'", dir, dir);
-  rt_run_result r = batch(args);
-  assert_int_equal(r.status, 0);
-  rt_run_free(&r);
-  char *t = result("stop.csv");
-  assert_non_null(t);
+  char line[2000], last[300], want[400];
+  char *t = run_study("stop.xml",
+                      "<batch diagram='%s/diagrams/beaver.xml' stop='6'><grid>"
+                      "<values name='H0' target='beaver.x.H' list='3 600'/>"
+                      "<values name='de' target='uaero.y.de' list='-0.05'/></grid>"
+                      "<metric name='t_ground' of='stop-time'/>"
+                      "<metric name='H' of='final' signal='beaver.x.H'/></batch>",
+                      "", "stop.csv", 0);
   rt_run_result f = rt_fdcrun(
       dir, "diagrams/beaver.xml --stop 6 --log beaver.x.H "
            "--set 'beaver.x0=35 0.21889310542981011 -0.02259560311541655 0 0 0 0 "
