@@ -176,7 +176,7 @@ file(RELATIVE_PATH FDC_PY_TO_LIBDIR ${CMAKE_INSTALL_PREFIX}/${FDC_PYTHON_DIR}/fd
 file(WRITE ${PROJECT_BINARY_DIR}/python/_install.py
      "# Written by cmake: the library directory, relative to this package.\n"
      "LIBDIR_FROM_PACKAGE = \"${FDC_PY_TO_LIBDIR}\"\n")
-install(FILES python/fdc/__init__.py python/fdc/_capi.py python/fdc/batch.py
+install(FILES python/fdc/__init__.py python/fdc/_capi.py python/fdc/batch.py python/fdc/plan.py
               ${PROJECT_BINARY_DIR}/python/_install.py
         DESTINATION ${FDC_PYTHON_DIR}/fdc)
 install(FILES python/examples/beaver_elevator_step.py
