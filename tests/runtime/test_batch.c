@@ -11,6 +11,8 @@
 
 #include <math.h>
 
+#include <matio.h>
+
 #include "batch_plan.h"
 
 static char dir[512];
@@ -31,6 +33,22 @@ static char *result(const char *name) {
   char path[1024];
   snprintf(path, sizeof path, "%s/%s", dir, name);
   return rt_read_file(path);
+}
+
+/* Writes the plan plan_fmt (its %s: the source tree) as name, runs it with
+   opts into out, checks the exit status and returns the table. */
+static char *run_study(const char *name, const char *plan_fmt, const char *opts,
+                       const char *out, int status) {
+  char plan[4000], args[3000];
+  snprintf(plan, sizeof plan, plan_fmt, FDC_SOURCE_DIR);
+  write_plan(name, plan);
+  snprintf(args, sizeof args, "'%s/%s' %s -o '%s/%s'", dir, name, opts, dir, out);
+  rt_run_result r = batch(args);
+  assert_int_equal(r.status, status);
+  rt_run_free(&r);
+  char *t = result(out);
+  assert_non_null(t);
+  return t;
 }
 
 /* Field k (0-based) of CSV line text, unquoted fields only. */
@@ -227,19 +245,13 @@ static void test_case_is_the_single_run(void **state) {
    makes afresh. */
 static void test_model_reset_between_cases(void **state) {
   (void)state;
-  char plan[2000], args[3000], line[2000], first[2000];
-  snprintf(plan, sizeof plan,
-           "<batch diagram='%s/diagrams/beaver.xml' stop='3'><grid>"
-           "<values name='de' target='uaero.y.de' list='-0.1 -0.12 -0.1'/></grid>"
-           "<metric name='q' of='final' signal='beaver.x.q'/>"
-           "<metric name='H' of='min' signal='beaver.x.H'/></batch>",
-           FDC_SOURCE_DIR);
-  write_plan("reset.xml", plan);
-  snprintf(args, sizeof args, "'%s/reset.xml' --threads 1 -o '%s/reset.csv'", dir, dir);
-  rt_run_result r = batch(args);
-  assert_int_equal(r.status, 0);
-  rt_run_free(&r);
-  char *t = result("reset.csv");
+  char line[2000], first[2000];
+  char *t = run_study("reset.xml",
+                      "<batch diagram='%s/diagrams/beaver.xml' stop='3'><grid>"
+                      "<values name='de' target='uaero.y.de' list='-0.1 -0.12 -0.1'/>"
+                      "</grid><metric name='q' of='final' signal='beaver.x.q'/>"
+                      "<metric name='H' of='min' signal='beaver.x.H'/></batch>",
+                      "--threads 1", "reset.csv", 0);
   assert_int_equal(rt_line(t, 2, first, sizeof first), 0);
   assert_int_equal(rt_line(t, 4, line, sizeof line), 0);
   assert_string_equal(strchr(first, ','), strchr(line, ','));
@@ -259,23 +271,112 @@ static void test_model_reset_between_cases(void **state) {
   rt_run_free(&f);
   /* With a trim per case (which writes the initial states and the inputs):
      the third case starts where the first did, not where the second ended. */
-  snprintf(plan, sizeof plan,
-           "<batch diagram='%s/diagrams/beaver.xml' stop='3'><grid>"
-           "<values name='V' target='trim.V' list='35 45 35'/></grid>"
-           "<trim free='de,da,dr,pz'/>"
-           "<metric name='de' of='trim' var='de'/>"
-           "<metric name='q' of='max' signal='beaver.x.q'/></batch>",
-           FDC_SOURCE_DIR);
-  write_plan("reset2.xml", plan);
-  snprintf(args, sizeof args, "'%s/reset2.xml' --threads 1 -o '%s/reset2.csv'", dir, dir);
-  r = batch(args);
-  assert_int_equal(r.status, 0);
-  rt_run_free(&r);
-  t = result("reset2.csv");
+  t = run_study("reset2.xml",
+                "<batch diagram='%s/diagrams/beaver.xml' stop='3'><grid>"
+                "<values name='V' target='trim.V' list='35 45 35'/></grid>"
+                "<trim free='de,da,dr,pz'/>"
+                "<metric name='de' of='trim' var='de'/>"
+                "<metric name='q' of='max' signal='beaver.x.q'/></batch>",
+                "--threads 1", "reset2.csv", 0);
   assert_int_equal(rt_line(t, 2, first, sizeof first), 0);
   assert_int_equal(rt_line(t, 4, line, sizeof line), 0);
   assert_string_equal(strchr(first, ','), strchr(line, ','));
   free(t);
+}
+
+/* The last value of column col (0-based) of a CSV log, as written. */
+static void last_field(const char *csv, int col, char *out, size_t len) {
+  char line[4000];
+  assert_int_equal(rt_line(csv, rt_count_lines(csv) - 1, line, sizeof line), 0);
+  const char *c = line;
+  for (int i = 0; i < col; i++)
+    c = strchr(c, ',') + 1;
+  snprintf(out, len, "%.*s", (int)strcspn(c, ",\n"), c);
+}
+
+/* A summary row evaluates only the blocks its metrics read (here Vc and
+   Re from air-data blocks nothing else needs, Cm from the aerodynamics
+   the derivatives need, H a state); the same plan with every case's full
+   log evaluates every output at every row. The two tables agree byte for
+   byte after the identity line (which names each plan's own bytes), and
+   the final H of each case is the last H of its log. */
+static void test_summary_is_the_full_logs(void **state) {
+  (void)state;
+  const char *body =
+      "<batch diagram='%s/diagrams/beaver.xml' stop='4'><grid>"
+      "<values name='de' target='uaero.y.de' list='-0.1 -0.115 -0.13'/></grid>"
+      "<metric name='Vc_max' of='max' signal='beaver.yad2.Vc'/>"
+      "<metric name='Re_rms' of='rms' signal='beaver.yad3.Re'/>"
+      "<metric name='Cm_min' of='min' signal='beaver.Caero.Cm'/>"
+      "<metric name='q_rms' of='rms' signal='beaver.x.q'/>"
+      "<metric name='H' of='final' signal='beaver.x.H'/>%s</batch>";
+  char plan[3000], logs[1100], args[3000];
+  snprintf(logs, sizeof logs, "<case-log dir='%s/logs'/>", dir);
+  snprintf(args, sizeof args, "mkdir -p '%s/logs'", dir);
+  assert_int_equal(system(args), 0);
+  const char *names[2] = {"sum.xml", "full.xml"};
+  for (int k = 0; k < 2; k++) {
+    snprintf(plan, sizeof plan, body, FDC_SOURCE_DIR, k ? logs : "");
+    write_plan(names[k], plan);
+    snprintf(args, sizeof args, "'%s/%s' --threads 2 -o '%s/%s.csv'", dir, names[k], dir,
+             names[k]);
+    rt_run_result r = batch(args);
+    assert_int_equal(r.status, 0);
+    rt_run_free(&r);
+  }
+  char *sum = result("sum.xml.csv"), *full = result("full.xml.csv");
+  assert_non_null(sum);
+  assert_non_null(full);
+  assert_int_equal(rt_count_lines(sum), 2 + 3);
+  assert_string_equal(strchr(sum, '\n'), strchr(full, '\n'));
+  for (int c = 0; c < 3; c++) {
+    char name[64], line[2000], H[64], want[80];
+    snprintf(name, sizeof name, "logs/case-%06d.csv", c);
+    char *log = result(name);
+    assert_non_null(log);
+    /* the log: time, then beaver.x (V alpha beta p q r psi theta phi xe ye H) */
+    last_field(log, 12, H, sizeof H);
+    assert_int_equal(rt_line(sum, 2 + c, line, sizeof line), 0);
+    snprintf(want, sizeof want, ",%s", H);
+    size_t n = strlen(line), w = strlen(want);
+    assert_true(n > w && strcmp(line + n - w, want) == 0);
+    free(log);
+  }
+  free(sum);
+  free(full);
+}
+
+/* stop-time: when the diagram's stop condition (ground contact) ended
+   the case's flight; the root function evaluates only what the condition
+   reads, and the time and the last row are the ones `fdcrun --set` gives
+   for the same flight, to every printed digit. A flight that stays up
+   has no stop time. */
+static void test_stop_time(void **state) {
+  (void)state;
+  char line[2000], last[300], want[400];
+  char *t = run_study("stop.xml",
+                      "<batch diagram='%s/diagrams/beaver.xml' stop='6'><grid>"
+                      "<values name='H0' target='beaver.x.H' list='3 600'/>"
+                      "<values name='de' target='uaero.y.de' list='-0.05'/></grid>"
+                      "<metric name='t_ground' of='stop-time'/>"
+                      "<metric name='H' of='final' signal='beaver.x.H'/></batch>",
+                      "", "stop.csv", 0);
+  rt_run_result f = rt_fdcrun(
+      dir, "diagrams/beaver.xml --stop 6 --log beaver.x.H "
+           "--set 'beaver.x0=35 0.21889310542981011 -0.02259560311541655 0 0 0 0 "
+           "0.21889310542981008 0 0 0 3' --set 'uaero.value=-0.05 0.0080946660498036269 "
+           "-0.06458331425498709 0'");
+  assert_int_equal(f.status, 0);
+  assert_non_null(strstr(f.err, "stop condition 'beaver.x.H below 0' reached"));
+  assert_int_equal(rt_line(f.out, rt_count_lines(f.out) - 1, last, sizeof last), 0);
+  assert_true(strtod(last, NULL) < 6);
+  snprintf(want, sizeof want, "0,3,-0.05,ok,,%s", last);
+  assert_int_equal(rt_line(t, 2, line, sizeof line), 0);
+  assert_string_equal(line, want);
+  assert_int_equal(rt_line(t, 3, line, sizeof line), 0);
+  assert_true(strncmp(line, "1,600,-0.05,ok,,,", 17) == 0);
+  free(t);
+  rt_run_free(&f);
 }
 
 /* A case without a trim is a row with its status; the others go on. */
@@ -302,6 +403,136 @@ static void test_failing_case(void **state) {
   assert_int_equal(rt_line(t, 4, line, sizeof line), 0);
   assert_true(strncmp(line, "2,40,ok,,", 9) == 0);
   free(t);
+  rt_run_free(&r);
+}
+
+/* Field k (0-based) of a CSV line, unquoted ("" doubled inside quotes). */
+static void csv_field(const char *line, int k, char *out, size_t len) {
+  const char *c = line;
+  for (int f = 0;; f++) {
+    size_t n = 0;
+    if (*c == '"') {
+      for (c++; *c && !(*c == '"' && c[1] != '"'); c++) {
+        if (*c == '"') c++;
+        if (f == k && n + 1 < len) out[n++] = *c;
+      }
+      if (*c == '"') c++;
+    } else {
+      for (; *c && *c != ',' && *c != '\n'; c++)
+        if (f == k && n + 1 < len) out[n++] = *c;
+    }
+    if (f == k) {
+      out[n] = '\0';
+      return;
+    }
+    assert_true(*c == ',');
+    c++;
+  }
+}
+
+static void mat_string(matvar_t *cell, size_t i, char *out, size_t len) {
+  matvar_t *s = Mat_VarGetCell(cell, (int)i);
+  assert_non_null(s);
+  assert_int_equal(s->class_type, MAT_C_CHAR);
+  size_t n = s->dims[0] * s->dims[1];
+  assert_true(n < len);
+  memcpy(out, s->data, n);
+  out[n] = '\0';
+}
+
+/* -o FILE.mat: the table of -o FILE.csv as MAT variables, read back with
+   libmatio. Every column's name and every value agree: a drawn value
+   exactly (the CSV writes it so that it reads back exactly), a metric to
+   the CSV's 15 digits, an empty metric as NaN, status and message as
+   strings; a case without a trim is among them. */
+static void test_mat_table(void **state) {
+  (void)state;
+  char plan[2000], args[3000];
+  snprintf(plan, sizeof plan,
+           "<batch diagram='%s/diagrams/beaver.xml' seed='7' stop='1'><grid>"
+           "<values name='V' target='trim.V' list='35 8 40'/></grid>"
+           "<random draws='2'><uniform name='study' target='trim.H' lo='100' hi='2000'/>"
+           "</random><trim free='de,da,dr,pz'/>"
+           "<metric name='de' of='trim' var='de'/>"
+           "<metric name='_q' of='max' signal='beaver.x.q'/>"
+           "<metric name='H' of='final' signal='beaver.x.H'/></batch>",
+           FDC_SOURCE_DIR);
+  write_plan("mat.xml", plan);
+  const char *outs[2] = {"t.csv", "t.mat"};
+  for (int k = 0; k < 2; k++) {
+    snprintf(args, sizeof args, "'%s/mat.xml' -o '%s/%s'", dir, dir, outs[k]);
+    rt_run_result r = batch(args);
+    assert_int_equal(r.status, 4); /* the cases at 8 m/s have no trim */
+    rt_run_free(&r);
+  }
+  char *csv = result("t.csv");
+  assert_non_null(csv);
+  char path[1100], header[2000], ident[300], line[3000], want[1400], got[1400];
+  snprintf(path, sizeof path, "%s/t.mat", dir);
+  mat_t *f = Mat_Open(path, MAT_ACC_RDONLY);
+  assert_non_null(f);
+  /* the study: the CSV's first line without its "# " */
+  assert_int_equal(rt_line(csv, 0, ident, sizeof ident), 0);
+  matvar_t *study = Mat_VarRead(f, "study");
+  assert_non_null(study);
+  size_t n = study->dims[0] * study->dims[1];
+  assert_int_equal(n, strlen(ident) - 2);
+  assert_memory_equal(study->data, ident + 2, n);
+  Mat_VarFree(study);
+  assert_int_equal(rt_line(csv, 1, header, sizeof header), 0);
+  matvar_t *columns = Mat_VarRead(f, "columns"), *vars = Mat_VarRead(f, "variables");
+  assert_non_null(columns);
+  assert_non_null(vars);
+  const int ncol = 8; /* case V study status message de _q H */
+  assert_int_equal(columns->dims[1], ncol);
+  /* MATLAB names, unique: the file's own "study" is taken, a name begins
+     with a letter */
+  const char *want_vars[] = {"case",    "V",  "study_2", "status",
+                             "message", "de", "v_q",     "H"};
+  const int rows = 6;
+  for (int k = 0; k < ncol; k++) {
+    csv_field(header, k, want, sizeof want);
+    mat_string(columns, (size_t)k, got, sizeof got);
+    assert_string_equal(got, want);
+    mat_string(vars, (size_t)k, got, sizeof got);
+    assert_string_equal(got, want_vars[k]);
+    matvar_t *v = Mat_VarRead(f, want_vars[k]);
+    if (!v) fail_msg("no variable %s", want_vars[k]);
+    assert_int_equal(v->dims[0], rows);
+    assert_int_equal(v->dims[1], 1);
+    for (int r = 0; r < rows; r++) {
+      assert_int_equal(rt_line(csv, 2 + r, line, sizeof line), 0);
+      csv_field(line, k, want, sizeof want);
+      if (k == 3 || k == 4) {
+        assert_int_equal(v->class_type, MAT_C_CELL);
+        mat_string(v, (size_t)r, got, sizeof got);
+        assert_string_equal(got, want);
+        continue;
+      }
+      assert_int_equal(v->class_type, MAT_C_DOUBLE);
+      double x = ((const double *)v->data)[r];
+      if (!want[0]) {
+        assert_true(isnan(x));
+      } else if (k < 3) {
+        assert_true(x == strtod(want, NULL));
+      } else {
+        snprintf(got, sizeof got, "%.15g", x);
+        assert_string_equal(got, want);
+      }
+    }
+    Mat_VarFree(v);
+  }
+  /* the no-trim rows carry their reason */
+  assert_int_equal(rt_line(csv, 2 + 2, line, sizeof line), 0);
+  assert_non_null(strstr(line, ",no-trim,\""));
+  Mat_VarFree(columns);
+  Mat_VarFree(vars);
+  Mat_Close(f);
+  free(csv);
+  /* A MAT file that cannot be written: exit 5, nothing left. */
+  snprintf(args, sizeof args, "'%s/mat.xml' -o '%s/no/such/dir/t.mat'", dir, dir);
+  rt_run_result r = batch(args);
+  assert_int_equal(r.status, 5);
   rt_run_free(&r);
 }
 
@@ -383,6 +614,9 @@ int main(void) {
       cmocka_unit_test(test_threads_and_shards),
       cmocka_unit_test(test_case_is_the_single_run),
       cmocka_unit_test(test_model_reset_between_cases),
+      cmocka_unit_test(test_summary_is_the_full_logs),
+      cmocka_unit_test(test_mat_table),
+      cmocka_unit_test(test_stop_time),
       cmocka_unit_test(test_failing_case),
       cmocka_unit_test(test_bad_plans),
       cmocka_unit_test(test_merge_refuses_mixed_parts),
