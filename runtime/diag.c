@@ -51,8 +51,27 @@ void fdc_diag_sanitize(char *text) {
   *out = 0;
 }
 
-static void emit(fdc_diag *d, const char *kind, const char *file, long line,
-                 const char *fmt, va_list ap) {
+/* FNV-1a: identical lines hash alike, so a repeat is recognised. */
+static unsigned long hash_line(const char *s) {
+  unsigned long h = 2166136261ul;
+  for (; *s; s++)
+    h = (h ^ (unsigned char)*s) * 16777619ul;
+  return h;
+}
+
+/* 1 if the line in d->last was reported before (and so is not shown). */
+static int seen_before(fdc_diag *d) {
+  unsigned long h = hash_line(d->last);
+  int kept = d->distinct < FDC_DIAG_REMEMBERED ? d->distinct : FDC_DIAG_REMEMBERED;
+  for (int i = 0; i < kept; i++)
+    if (d->remembered[i] == h) return 1;
+  if (d->distinct < FDC_DIAG_REMEMBERED) d->remembered[d->distinct] = h;
+  d->distinct++;
+  return 0;
+}
+
+static void format_line(fdc_diag *d, const char *kind, const char *file, long line,
+                        const char *fmt, va_list ap) {
   char msg[900];
   vsnprintf(msg, sizeof msg, fmt, ap);
   if (file && line > 0)
@@ -63,22 +82,24 @@ static void emit(fdc_diag *d, const char *kind, const char *file, long line,
     snprintf(d->last, sizeof d->last, "fdcrun: %s: %s", kind, msg);
   /* The file name is the user's, but it may have come from an include. */
   fdc_diag_sanitize(d->last);
-  if (d->stream && d->errors <= FDC_DIAG_SHOWN) fprintf(d->stream, "%s\n", d->last);
 }
 
 void fdc_error_at(fdc_diag *d, const char *file, long line, const char *fmt, ...) {
   va_list ap;
   va_start(ap, fmt);
   d->errors++;
-  emit(d, "error", file, line, fmt, ap);
+  format_line(d, "error", file, line, fmt, ap);
   va_end(ap);
+  d->repeating = seen_before(d);
+  if (d->stream && !d->repeating && d->distinct <= FDC_DIAG_SHOWN)
+    fprintf(d->stream, "%s\n", d->last);
   size_t n = strlen(d->last), oom = strlen(": out of memory");
   if (n >= oom && strcmp(d->last + n - oom, ": out of memory") == 0) d->out_of_memory = 1;
   if (d->errors == 1) {
     memcpy(d->first, d->last, sizeof d->first);
     d->first_is_command_line = file == NULL;
   }
-  if (d->errors == FDC_DIAG_SHOWN + 1 && d->stream)
+  if (d->distinct == FDC_DIAG_SHOWN + 1 && !d->repeating && d->stream)
     fprintf(d->stream, "fdcrun: too many errors; the rest are not shown\n");
 }
 
@@ -87,7 +108,9 @@ void fdc_note_at(fdc_diag *d, const char *file, long line, const char *fmt, ...)
   va_start(ap, fmt);
   char keep[1024];
   memcpy(keep, d->last, sizeof keep);
-  emit(d, "note", file, line, fmt, ap);
+  format_line(d, "note", file, line, fmt, ap);
+  if (d->stream && !d->repeating && d->distinct <= FDC_DIAG_SHOWN)
+    fprintf(d->stream, "%s\n", d->last);
   memcpy(d->last, keep, sizeof keep);
   va_end(ap);
 }
@@ -96,8 +119,13 @@ void fdc_diag_blame_command_line(fdc_diag *d) {
   if (d->errors == 1) d->first_is_command_line = 1;
 }
 
+void fdc_diag_blame_file(fdc_diag *d) {
+  if (d->errors == 1) d->first_is_file = 1;
+}
+
 int fdc_diag_status(const fdc_diag *d) {
   if (d->out_of_memory) return FDC_ERR_MEMORY;
+  if (d->first_is_file) return FDC_ERR_IO;
   return d->first_is_command_line ? FDC_ERR_USAGE : FDC_ERR_DIAGRAM;
 }
 

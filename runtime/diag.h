@@ -9,7 +9,7 @@
 
 #include <stdio.h>
 
-enum { FDC_DIAG_SHOWN = 20 };
+enum { FDC_DIAG_SHOWN = 20, FDC_DIAG_REMEMBERED = 64 };
 
 typedef struct fdc_diag {
   FILE *stream;              /* where lines go; NULL keeps them silent */
@@ -18,6 +18,13 @@ typedef struct fdc_diag {
   char first[1024];          /* the first message */
   int first_is_command_line; /* the first error is the command line's */
   int out_of_memory;         /* an error said "out of memory" */
+  int first_is_file;         /* the first error is a file that cannot be opened */
+  /* An error identical to one already reported (the same file, line and
+     words: one wrong value read by ten blocks) is counted in errors but
+     not shown again, nor are the notes that follow it. */
+  int distinct;                                  /* errors shown or showable */
+  unsigned long remembered[FDC_DIAG_REMEMBERED]; /* hashes of the first ones */
+  int repeating;                                 /* the last error was a repeat */
 } fdc_diag;
 
 void fdc_diag_init(fdc_diag *d, FILE *stream);
@@ -40,9 +47,14 @@ void fdc_error_at(fdc_diag *d, const char *file, long line, const char *fmt, ...
    are the command line's already. */
 void fdc_diag_blame_command_line(fdc_diag *d);
 
+/* Marks the error just reported, if it is the first, as a file that cannot
+   be opened (a missing diagram or --init file): the status is FDC_ERR_IO. */
+void fdc_diag_blame_file(fdc_diag *d);
+
 /* The exit status for a load that was refused: FDC_ERR_MEMORY if memory
    ran out, FDC_ERR_USAGE if the first error is the command line's,
-   FDC_ERR_DIAGRAM otherwise. */
+   FDC_ERR_IO if it is a file that cannot be opened, FDC_ERR_DIAGRAM
+   otherwise. */
 int fdc_diag_status(const fdc_diag *d);
 
 /* A note that follows an error (not counted). */

@@ -15,6 +15,7 @@
 
 #include "instance.h"
 #include "names.h"
+#include "origin.h"
 #include "settings_check.h"
 #include "solver.h"
 #include "value.h"
@@ -216,6 +217,17 @@ static void note_width_from_params(builder *bd, const fdc_model_block *mb, int i
               shapes);
 }
 
+/* After a width mismatch: the written value that gave the driver its
+   width, if one did (origin.h). */
+static void note_width_from_value(builder *bd, const fdc_signal *sg) {
+  fdc_width_source src;
+  if (!fdc_width_source_find(bd->m, bd->nl, sg->block, sg->port, sg->width, &src)) return;
+  fdc_note_at(bd->diag, src.origin->at.file, src.origin->at.line,
+              "the width %d of '%s' is that of '%s', written here", sg->width, sg->name,
+              src.origin->name);
+  fdc_net_origin_note_comma(src.origin, bd->diag);
+}
+
 /*
  * Every primitive input against the width of its driver. This runs after
  * the declared subsystem port widths are checked (make_aliases), so that a
@@ -244,6 +256,7 @@ static int check_input_widths(builder *bd) {
                      "width mismatch: '%s' has width %d but '%s' takes width %d",
                      m->signals[s].name, have, name, blk->in_width[i]);
         note_width_from_params(bd, mb, i);
+        note_width_from_value(bd, &m->signals[s]);
         rc = -1;
       }
     }
@@ -301,6 +314,21 @@ static int split_elements(const char *text, char ***out) {
   return n;
 }
 
+static int same_file(const char *a, const char *b) { return a && b && strcmp(a, b) == 0; }
+
+/* A width error whose cause is a written value (origin.h), reported where
+   the value was written, naming it and what it reaches. */
+static void report_width_at_value(builder *bd, const fdc_width_source *src,
+                                  const fdc_signal *sg, const char *taker, int wanted) {
+  const fdc_net_origin *o = src->origin;
+  fdc_error_at(bd->diag, o->at.file, o->at.line,
+               "'%s' has %d values, but '%s' takes width %d (the value sets the width of "
+               "'%s' as parameter '%s' of block '%s')",
+               o->name, sg->width, taker, wanted, sg->name, src->param,
+               bd->m->blocks[src->block].path);
+  fdc_net_origin_note_comma(o, bd->diag);
+}
+
 /* Subsystem ports become aliases of the signals they carry. */
 static int make_aliases(builder *bd) {
   fdc_model *m = bd->m;
@@ -321,16 +349,37 @@ static int make_aliases(builder *bd) {
   }
   const fdc_netlist *nl = bd->nl;
   m->aliases = calloc((size_t)nl->naliases + 1, sizeof *m->aliases);
-  if (!m->aliases) return out_of_memory(bd);
+  /* Per signal: a width error already said at the value behind it. */
+  unsigned char *said = calloc((size_t)m->nsignals + 1, 1);
+  if (!m->aliases || !said) {
+    free(said);
+    return out_of_memory(bd);
+  }
   for (int k = 0; k < nl->naliases; k++) {
     const fdc_net_alias *na = &nl->aliases[k];
     int s = m->blocks[na->block].signal0 + na->port;
     fdc_signal *sg = &m->signals[s];
     if (na->width > 0 && na->width != sg->width) {
+      rc = -1;
+      /* One error for one wrong signal, however many ports it passes. */
+      if (said[s]) continue;
+      said[s] = 1;
       /* An inport is given the wrong width by the connection that feeds it
          (where the subsystem is used); an outport by its definition. */
       int at_via = na->inport && na->via.file;
       const fdc_net_place *at = at_via ? &na->via : &na->decl;
+      /* A written value behind the width, in another file than that place
+         (an x0 in the user's diagram, a port in a library): the user's
+         mistake is the value, so that is where it is said. */
+      fdc_width_source src;
+      int valued =
+          fdc_width_source_find(bd->m, bd->nl, na->block, na->port, sg->width, &src);
+      if (valued && !same_file(at->file, src.origin->at.file)) {
+        report_width_at_value(bd, &src, sg, na->name, na->width);
+        fdc_note_at(bd->diag, na->decl.file, na->decl.line, "'%s' is declared here",
+                    na->name);
+        continue;
+      }
       ERR(at,
           "width mismatch: port '%s' is declared with width %d but carries '%s' of "
           "width %d",
@@ -338,13 +387,16 @@ static int make_aliases(builder *bd) {
       if (at_via)
         fdc_note_at(bd->diag, na->decl.file, na->decl.line, "'%s' is declared here",
                     na->name);
-      rc = -1;
+      if (valued) note_width_from_value(bd, sg);
       continue;
     }
     if (na->elements) {
       char **names;
       int n = split_elements(na->elements, &names);
-      if (n < 0) return out_of_memory(bd);
+      if (n < 0) {
+        free(said);
+        return out_of_memory(bd);
+      }
       if (n != sg->width) {
         ERR(&na->decl, "port '%s' names %d elements but carries width %d", na->name, n,
             sg->width);
@@ -357,10 +409,14 @@ static int make_aliases(builder *bd) {
       }
     }
     m->aliases[m->naliases].name = strdup(na->name);
-    if (!m->aliases[m->naliases].name) return out_of_memory(bd);
+    if (!m->aliases[m->naliases].name) {
+      free(said);
+      return out_of_memory(bd);
+    }
     m->aliases[m->naliases].signal = s;
     m->naliases++;
   }
+  free(said);
   /* Display name: the top-most alias (fewest dots, then shortest). */
   for (int a = 0; a < m->naliases; a++) {
     fdc_signal *sg = &m->signals[m->aliases[a].signal];

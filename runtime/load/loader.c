@@ -99,6 +99,7 @@ static int read_limited(const char *path, char **buf, size_t *len, fdc_diag *dia
   FILE *f = fd >= 0 ? fdopen(fd, "rb") : NULL;
   if (!f) {
     fdc_error_at(diag, path, 0, "cannot open: %s", path_problem(errno));
+    fdc_diag_blame_file(diag);
     if (fd >= 0) close(fd);
     return -1;
   }
@@ -547,6 +548,9 @@ static int load_file(fdc_loader *l, const char *path, const xmlNode *from,
   char real[PATH_MAX];
   if (!realpath(path, real)) {
     fdc_error_at(l->diag, path, 0, "cannot open: %s", path_problem(errno));
+    /* The diagram itself missing is a file error; a missing include is a
+       mistake in the diagram. */
+    if (!from) fdc_diag_blame_file(l->diag);
     return -1;
   }
   for (int i = 0; i < l->depth; i++) {
@@ -673,6 +677,7 @@ int fdc_loader_load(fdc_loader *l, const char *diagram_path,
   if (ok != 0 || !file_exists(diagram_path)) {
     fdc_error_at(diag, diagram_path, 0, "cannot open: %s",
                  path_problem(errno ? errno : ENOENT));
+    fdc_diag_blame_file(diag);
     return -1;
   }
   static const char *const top_roots[] = {"diagram", NULL};

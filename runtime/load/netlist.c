@@ -35,6 +35,11 @@ void fdc_netlist_free(fdc_netlist *nl) {
       for (int k = 0; k < nb->b.type->nparams; k++)
         fdc_value_free(&nb->values[k]);
     free(nb->values);
+    for (int k = 0; k < nb->norigins; k++) {
+      free(nb->origins[k].at.file);
+      free(nb->origins[k].name);
+    }
+    free(nb->origins);
     free(nb->path);
     free(nb->file);
     for (int k = 0; k < FDC_MAX_PORTS; k++)
@@ -277,4 +282,10 @@ int fdc_netlist_set(fdc_netlist *nl, const char *name, const char *text) {
 
 int fdc_netlist_log(fdc_netlist *nl, const char *ref) {
   return fdc_netlist_add_log(nl, ref, NULL, 0);
+}
+
+void fdc_net_origin_note_comma(const fdc_net_origin *o, fdc_diag *diag) {
+  if (o->comma)
+    fdc_note_at(diag, o->at.file, o->at.line,
+                "',' separates values, as a space does; a decimal point is '.'");
 }

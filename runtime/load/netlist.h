@@ -42,13 +42,24 @@ typedef struct fdc_net_input {
   fdc_net_place via; /* the connection that feeds the input */
 } fdc_net_input;
 
+/* Where a parameter's value was written, following ref= to the <param>
+   of a diagram, a subsystem use or a data file; at.file NULL for a
+   default or a --set. Messages about the value go there. */
+typedef struct fdc_net_origin {
+  fdc_net_place at;
+  char *name; /* the name it was written under ("x0", "GM1") */
+  int comma;  /* the text separates numbers with ',' (a decimal comma?) */
+} fdc_net_origin;
+
 typedef struct fdc_net_block {
   fdc_block b; /* set up; b.path and b.p point at path and values */
   char *path;
   char *file; /* where the block is written */
   long line;
-  fdc_value *values; /* b.type->nparams of them */
-  int scope;         /* index in scopes, or -1 */
+  fdc_value *values;       /* b.type->nparams of them */
+  fdc_net_origin *origins; /* norigins (b.type->nparams) of them, or NULL */
+  int norigins;
+  int scope; /* index in scopes, or -1 */
   fdc_net_input in[FDC_MAX_PORTS];
 } fdc_net_block;
 
@@ -148,6 +159,10 @@ int fdc_netlist_add_log(fdc_netlist *nl, const char *ref, const char *file, long
 
 /* The notes that say which subsystem instance scope is, out to the top. */
 void fdc_netlist_note_scope(const fdc_netlist *nl, fdc_diag *diag, int scope);
+
+/* After an error about the value written at o: if its text has a ','
+   (a decimal comma, as in "21,3996"?), a note that ',' separates values. */
+void fdc_net_origin_note_comma(const fdc_net_origin *o, fdc_diag *diag);
 
 /* Index of input/output called name of block b, or -1. */
 int fdc_net_input_index(const fdc_block *b, const char *name);

@@ -188,6 +188,31 @@ static int overrides_of_defaults(builder *bd, const xmlNode *el, fdc_net_block *
   return rc;
 }
 
+/* Remembers where a parameter's text was written (see fdc_net_origin).
+   0, or -1 after reporting. */
+static int note_origin(builder *bd, fdc_net_origin *o, const xmlNode *where,
+                       const char *text) {
+  o->at.file = strdup(fdc_node_file(where));
+  o->at.line = fdc_node_line(where);
+  char *name = fdc_attr(where, "name");
+  o->name = strdup(name ? name : "");
+  xmlFree(name);
+  o->comma = strchr(text, ',') != NULL;
+  return o->at.file && o->name ? 0 : nx_out_of_memory(bd);
+}
+
+/* A value's fault, located where the value was written; what (a message
+   that names the block's parameter) is kept word for word so that every
+   block that reads the value says the same, and is shown once. */
+static void report_at_origin(builder *bd, const fdc_net_origin *o, const char *pname,
+                             const char *what) {
+  if (strcmp(o->name, pname) != 0)
+    fdc_error_at(bd->diag, o->at.file, o->at.line, "'%s': %s", o->name, what);
+  else
+    fdc_error_at(bd->diag, o->at.file, o->at.line, "%s", what);
+  fdc_net_origin_note_comma(o, bd->diag);
+}
+
 static int make_primitive(builder *bd, int s, const xmlNode *el,
                           const fdc_block_type *type, const char *name) {
   scope *sc = &bd->scopes[s];
@@ -206,12 +231,21 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
   mb->file = strdup(fdc_node_file(el));
   mb->line = fdc_node_line(el);
   mb->values = calloc((size_t)type->nparams + 1, sizeof *mb->values);
+  mb->origins = calloc((size_t)type->nparams + 1, sizeof *mb->origins);
+  mb->norigins = mb->origins ? type->nparams : 0;
   unsigned char *given = calloc((size_t)type->nparams + 1, 1);
-  if (!mb->path || !mb->file || !mb->values || !given) {
+  /* Per parameter: its <param> element here, and the element its text
+     came from (the same, or the end of a ref= chain). */
+  const xmlNode **written = calloc((size_t)type->nparams + 1, sizeof *written);
+  const xmlNode **from = calloc((size_t)type->nparams + 1, sizeof *from);
+  if (!mb->path || !mb->file || !mb->values || !mb->origins || !given || !written ||
+      !from) {
     /* The model frees values through the block's type, not set yet. */
     free(mb->values);
     mb->values = NULL;
     free(given);
+    free(written);
+    free(from);
     return nx_out_of_memory(bd);
   }
   int rc = 0;
@@ -261,6 +295,11 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
         rc = -1;
       } else {
         given[k] = 1;
+        written[k] = p;
+        if (!ov) {
+          from[k] = where;
+          if (note_origin(bd, &mb->origins[k], where, text) != 0) rc = -1;
+        }
       }
       free(text);
     }
@@ -270,7 +309,14 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
   if (rc == 0) {
     char err[300];
     int bad = fdc_params_complete(type, mb->values, given, err, sizeof err);
-    if (bad >= 0) {
+    if (bad >= 0 && from[bad] && from[bad] != written[bad]) {
+      /* A value written elsewhere (a data file, the diagram's use of a
+         subsystem): said once there, however many blocks read it. */
+      report_at_origin(bd, &mb->origins[bad], type->params[bad].name, err);
+      fdc_note_at(bd->diag, fdc_node_file(written[bad]), fdc_node_line(written[bad]),
+                  "read by block '%s' (%s) here", mb->path, type->name);
+      rc = -1;
+    } else if (bad >= 0) {
       ERR(el, "block '%s': %s", mb->path, err);
       rc = -1;
     }
@@ -283,6 +329,8 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
   }
   /* Missing values stay zeroed so that freeing is uniform. */
   free(given);
+  free(written);
+  free(from);
   fdc_block_begin(&mb->b, type, mb->path);
   mb->b.p = mb->values;
   if (rc == 0 && fdc_block_setup(&mb->b) != 0) {

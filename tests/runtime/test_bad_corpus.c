@@ -5,9 +5,12 @@
  *     <!-- expect: OTHER:LINE: FRAGMENT -->      error in tests/bad/OTHER
  *     <!-- expect: -: FRAGMENT -->               error without a line
  *     <!-- expect: OTHER:-: FRAGMENT -->         ... in another file
+ *     <!-- expect once: LINE: FRAGMENT -->       ... and it is the only error
  * is a case: loading it must fail, and the FIRST error reported must be
  *     tests/bad/<name>.xml:LINE: error: ...FRAGMENT...
- * (or tests/bad/<name>.xml: error: ... for "-"). Helper files the cases
+ * (or tests/bad/<name>.xml: error: ... for "-"). With "once", every other
+ * error reported must repeat it word for word (one wrong value read by many
+ * blocks is shown once). Helper files the cases
  * include live in subdirectories (tests/bad/inc/) and are not cases.
  *
  * Also: a few cases through the real fdcrun (exit code 3, nothing on
@@ -22,7 +25,7 @@
 
 /* The number of cases the corpus had when this test was written; more
    may be added, none should disappear. */
-#define MIN_CASES 114
+#define MIN_CASES 117
 
 #define CORPUS "tests/bad"
 
@@ -30,6 +33,7 @@ typedef struct expectation {
   char file[512];     /* the file the error must be located in */
   long line;          /* 0: no line */
   char fragment[600]; /* must appear in the message */
+  int once;           /* no other distinct error may be reported */
 } expectation;
 
 /*
@@ -39,9 +43,10 @@ typedef struct expectation {
  */
 static int parse_expectation(const char *name, const char *first_line, expectation *ex,
                              char *err, size_t errlen) {
-  static const char head[] = "<!-- expect:";
-  if (strncmp(first_line, head, strlen(head)) != 0) return 0;
-  const char *s = first_line + strlen(head);
+  static const char head[] = "<!-- expect:", head_once[] = "<!-- expect once:";
+  ex->once = strncmp(first_line, head_once, strlen(head_once)) == 0;
+  if (!ex->once && strncmp(first_line, head, strlen(head)) != 0) return 0;
+  const char *s = first_line + strlen(ex->once ? head_once : head);
   while (*s == ' ')
     s++;
   const char *tail = strstr(s, " -->");
@@ -163,6 +168,10 @@ static void test_corpus(void **state) {
       fprintf(stderr, "MISMATCH %s:\n  expected: %s...%s...\n  reported: %s\n", path,
               prefix, ex.fragment, d.first);
       bad++;
+    } else if (ex.once && d.distinct != 1) {
+      fprintf(stderr, "MISMATCH %s: %d distinct errors reported, not 1 (the last: %s)\n",
+              path, d.distinct, d.last);
+      bad++;
     }
   }
   for (int i = 0; i < nfiles; i++)
@@ -197,6 +206,13 @@ static void test_expectation_syntax(void **state) {
   assert_string_equal(ex.file, "tests/bad/a.xml");
   assert_int_equal(ex.line, 0);
   assert_int_equal(parse_expectation("a.xml", "<diagram>", &ex, err, sizeof err), 0);
+  assert_int_equal(
+      parse_expectation("a.xml", "<!-- expect once: 4: x -->", &ex, err, sizeof err), 1);
+  assert_int_equal(ex.once, 1);
+  assert_int_equal(ex.line, 4);
+  assert_int_equal(
+      parse_expectation("a.xml", "<!-- expect: 4: x -->", &ex, err, sizeof err), 1);
+  assert_int_equal(ex.once, 0);
   assert_int_equal(
       parse_expectation("a.xml", "<!-- expect: twelve: x -->", &ex, err, sizeof err), -1);
   assert_int_equal(parse_expectation("a.xml", "<!-- expect: 3: x", &ex, err, sizeof err),
@@ -251,6 +267,75 @@ static void test_fdcrun_refuses(void **state) {
   rt_rm_rf(dir);
 }
 
+static int count_of(const char *text, const char *what) {
+  int n = 0;
+  for (const char *c = text; (c = strstr(c, what)) != NULL; c += strlen(what))
+    n++;
+  return n;
+}
+
+/*
+ * A value with the wrong number of numbers is reported once, at the line
+ * the user wrote it on, naming it, on fdcrun's standard error too: an x0
+ * of 11 numbers for the Beaver's 12 states (which once gave seven width
+ * errors inside lib/beaver.xml), a GM1 of 9 in a data file (once ten
+ * errors, none at the data file), a decimal comma (with a hint).
+ */
+static void test_value_errors_once_at_the_value(void **state) {
+  (void)state;
+  char dir[1024];
+  rt_tmpdir("bad_corpus_once", dir, sizeof dir);
+  rt_run_result r = rt_fdcrun(dir, "check " CORPUS "/beaver_x0_short.xml");
+  assert_int_equal(r.status, 3);
+  assert_int_equal(count_of(r.err, ": error: "), 1);
+  assert_non_null(
+      strstr(r.err, CORPUS "/beaver_x0_short.xml:11: error: 'x0' has 11 values"));
+  rt_run_free(&r);
+
+  r = rt_fdcrun(dir, "check " CORPUS "/beaver_gm1_short.xml");
+  assert_int_equal(r.status, 3);
+  assert_int_equal(count_of(r.err, ": error: "), 1);
+  assert_non_null(
+      strstr(r.err, CORPUS "/inc/gm1_nine_values.xml:4: error: parameter 'GM1'"));
+  rt_run_free(&r);
+
+  r = rt_fdcrun(dir, "check " CORPUS "/decimal_comma.xml");
+  assert_int_equal(r.status, 3);
+  assert_int_equal(count_of(r.err, ": error: "), 1);
+  assert_non_null(
+      strstr(r.err, CORPUS "/decimal_comma.xml:14: note: ',' separates values"));
+  rt_run_free(&r);
+  rt_rm_rf(dir);
+}
+
+/* A diagram or --init file that is not there is a file error, exit 5 (as
+   the README's exit codes say), not an invalid diagram. */
+static void test_missing_files_exit_5(void **state) {
+  (void)state;
+  char dir[1024];
+  rt_tmpdir("bad_corpus_missing", dir, sizeof dir);
+  static const char *const runs[] = {
+      CORPUS "/no_such_case.xml",
+      "check " CORPUS "/no_such_case.xml",
+      "trim " CORPUS "/no_such_case.xml",
+      "diagrams/beaver.xml --stop 1 --init " CORPUS "/no_such_op.xml",
+  };
+  for (size_t i = 0; i < sizeof runs / sizeof runs[0]; i++) {
+    rt_run_result r = rt_fdcrun(dir, runs[i]);
+    if (r.status != 5)
+      fprintf(stderr, "fdcrun %s: exit %d: %s\n", runs[i], r.status, r.err);
+    assert_int_equal(r.status, 5);
+    assert_non_null(strstr(r.err, "no_such_"));
+    assert_non_null(strstr(r.err, "cannot open"));
+    rt_run_free(&r);
+  }
+  /* A missing include is a mistake in the diagram: still 3. */
+  rt_run_result r = rt_fdcrun(dir, "check " CORPUS "/missing_include.xml");
+  assert_int_equal(r.status, 3);
+  rt_run_free(&r);
+  rt_rm_rf(dir);
+}
+
 /* A file of zero bytes cannot carry an expect comment: made here. */
 static void test_empty_file(void **state) {
   (void)state;
@@ -278,9 +363,13 @@ static void test_missing_file(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_expectation_syntax), cmocka_unit_test(test_corpus),
-      cmocka_unit_test(test_fdcrun_refuses),     cmocka_unit_test(test_empty_file),
+      cmocka_unit_test(test_expectation_syntax),
+      cmocka_unit_test(test_corpus),
+      cmocka_unit_test(test_fdcrun_refuses),
+      cmocka_unit_test(test_empty_file),
       cmocka_unit_test(test_missing_file),
+      cmocka_unit_test(test_value_errors_once_at_the_value),
+      cmocka_unit_test(test_missing_files_exit_5),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
