@@ -5,7 +5,7 @@ logged signal's columns, their names as the CSV header has them. A linear
 model's MAT file must give the matrices the --txt files hold (both written
 with every digit) and its names and modes.
 
-Run: FDCRUN=build/fdcrun python3 -m pytest tests/python (from the source
+Run: FDCRUN=build/fdcrun python3 -m pytest python/tests (from the source
 tree); skipped when scipy is not installed.
 """
 import os
