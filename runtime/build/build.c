@@ -318,6 +318,54 @@ static void report_width_at_value(builder *bd, const fdc_width_source *src,
   fdc_net_origin_note_comma(o, bd->diag);
 }
 
+/* A copy of from's n element names into *to; 0, or -1 out of memory. */
+static int copy_elements(char **from, int n, char ***to) {
+  char **list = calloc((size_t)n + 1, sizeof *list);
+  if (!list) return -1;
+  for (int k = 0; k < n; k++)
+    if (from[k] && !(list[k] = strdup(from[k]))) {
+      free_list(list, k);
+      return -1;
+    }
+  *to = list;
+  return 0;
+}
+
+/*
+ * Element names carry through blocks whose output keeps an input's width
+ * (Sum, Gain, Saturation, Product, ZeroOrderHold, UnitDelay, ...: types
+ * whose output is FDC_SAME_AS_INPUT, at equal widths), both ways: the
+ * trim value and the step summed into beaver.uaero are named de da dr df
+ * as beaver.uaero is, so `--free de` and uaero.y.de mean the same on
+ * every diagram of the aircraft. Repeated until nothing changes.
+ */
+static int carry_elements(builder *bd) {
+  fdc_model *m = bd->m;
+  for (int changed = 1, pass = 0; changed && pass <= m->nsignals; pass++) {
+    changed = 0;
+    for (int b = 0; b < m->nblocks; b++) {
+      const fdc_model_block *mb = &m->blocks[b];
+      const fdc_block_type *t = mb->b.type;
+      for (int o = 0; o < mb->b.nout && o < t->noutputs; o++) {
+        if (!FDC_IS_SAME_AS_INPUT(t->outputs[o].width)) continue;
+        int first = FDC_SAME_AS_INPUT_INDEX(t->outputs[o].width), last = first;
+        if (t->flags & FDC_VARIADIC_INPUTS) first = 0, last = mb->b.nin - 1;
+        fdc_signal *out = &m->signals[mb->signal0 + o];
+        for (int i = first; i <= last && i < mb->b.nin; i++) {
+          if (mb->driver[i] < 0) continue;
+          fdc_signal *in = &m->signals[mb->driver[i]];
+          if (in->width != out->width || !in->elements == !out->elements) continue;
+          fdc_signal *from = in->elements ? in : out, *to = in->elements ? out : in;
+          if (copy_elements(from->elements, from->width, &to->elements) != 0)
+            return builder_out_of_memory(bd);
+          changed = 1;
+        }
+      }
+    }
+  }
+  return 0;
+}
+
 /* Subsystem ports become aliases of the signals they carry. */
 static int make_aliases(builder *bd) {
   fdc_model *m = bd->m;
@@ -406,6 +454,7 @@ static int make_aliases(builder *bd) {
     m->naliases++;
   }
   free(said);
+  if (rc == 0 && carry_elements(bd) != 0) return -1;
   /* Display name: the top-most alias (fewest dots, then shortest). */
   for (int a = 0; a < m->naliases; a++) {
     fdc_signal *sg = &m->signals[m->aliases[a].signal];

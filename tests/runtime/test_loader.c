@@ -247,6 +247,63 @@ static void test_set_element_on_the_command_line(void **state) {
   rt_rm_rf(dir);
 }
 
+/*
+ * Element names carry through blocks that keep a width: in
+ * elevator_step.xml the trim value uaero and the step are summed into
+ * beaver.uaero, so uaero.y is named de da dr df as beaver.uaero is. The
+ * trim frees de by name and finds FDC 1.4's published elevator,
+ * -0.108711003 rad (the diagram's own comment and shared/beaver-model.md),
+ * and an operating point made from beaver.xml applies to elevator_step.xml.
+ */
+static void test_elements_carry_through_sum(void **state) {
+  (void)state;
+  char dir[1024], args[3000];
+  rt_tmpdir("loader_carry", dir, sizeof dir);
+  snprintf(args, sizeof args,
+           "trim diagrams/examples/elevator_step.xml --V 35 --H 609.6 --free de,da,dr,pz "
+           "-o '%s/step_op.xml'",
+           dir);
+  rt_run_result r = rt_fdcrun(dir, args);
+  if (r.status != 0) fprintf(stderr, "%s\n", r.err);
+  assert_int_equal(r.status, 0);
+  rt_run_free(&r);
+  char path[1200];
+  snprintf(path, sizeof path, "%s/step_op.xml", dir);
+  char *op = rt_read_file(path);
+  assert_non_null(op);
+  const char *de = strstr(op, "<input name=\"uaero.y.de\" value=\"");
+  assert_non_null(de);
+  assert_near(strtod(de + strlen("<input name=\"uaero.y.de\" value=\""), NULL),
+              -0.108711003, 1e-6);
+  free(op);
+
+  snprintf(args, sizeof args,
+           "trim diagrams/beaver.xml --V 35 --H 609.6 --free de,da,dr,pz -o '%s/op.xml'",
+           dir);
+  r = rt_fdcrun(dir, args);
+  assert_int_equal(r.status, 0);
+  rt_run_free(&r);
+  snprintf(
+      args, sizeof args,
+      "diagrams/examples/elevator_step.xml --stop 0.5 --init '%s/op.xml' -o '%s/s.csv'",
+      dir, dir);
+  r = rt_fdcrun(dir, args);
+  if (r.status != 0) fprintf(stderr, "%s\n", r.err);
+  assert_int_equal(r.status, 0);
+  rt_run_free(&r);
+  /* By name in the library too: uaero.y.de is an input of elevator_step. */
+  fdc_model *m = rt_load("diagrams/examples/elevator_step.xml", NULL);
+  assert_non_null(m);
+  int sg, el;
+  char err[600];
+  assert_int_equal(fdc_model_find_signal(m, "uaero.y.de", &sg, &el, err, sizeof err), 0);
+  assert_int_equal(el, 0);
+  assert_int_equal(fdc_model_find_signal(m, "de_step.y.de", &sg, &el, err, sizeof err),
+                   0);
+  fdc_model_free(m);
+  rt_rm_rf(dir);
+}
+
 /* ---- names ---------------------------------------------------------------- */
 
 static void test_element_names(void **state) {
@@ -912,6 +969,7 @@ int main(void) {
       cmocka_unit_test(test_lin_without_outputs),
       cmocka_unit_test(test_set_elements_and_data),
       cmocka_unit_test(test_set_element_on_the_command_line),
+      cmocka_unit_test(test_elements_carry_through_sum),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
