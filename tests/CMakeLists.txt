@@ -49,9 +49,11 @@ foreach(t test_plot test_draw test_matfile test_progress)
   endif()
 endforeach()
 # ... and reads MAT files back with libmatio itself.
-if(TARGET test_matfile)
-  target_link_libraries(test_matfile PRIVATE PkgConfig::MATIO)
-endif()
+foreach(t test_matfile test_batch)
+  if(TARGET ${t})
+    target_link_libraries(${t} PRIVATE PkgConfig::MATIO)
+  endif()
+endforeach()
 
 # Hardening: fuzz regressions replay and fdcrun under valgrind.
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/tests.cmake)
