@@ -168,12 +168,19 @@ static int overrides_of_defaults(builder *bd, const xmlNode *el, fdc_net_block *
   int rc = 0;
   for (int k = 0; k < type->nparams && rc == 0; k++) {
     if (given[k]) continue;
-    fdc_override *ov = nx_find_override(bd, mb->path, type->params[k].name);
-    if (!ov) continue;
+    const char *def = type->params[k].default_value;
+    char *text = def ? strdup(def) : NULL;
+    if (def && !text) return nx_out_of_memory(bd);
+    fdc_override *ov = nx_apply_overrides(bd, mb->path, type->params[k].name, &text);
+    if (!ov) {
+      free(text);
+      continue;
+    }
     char err[300];
-    ov->used = 1;
-    if (fdc_value_parse(ov->value, type->params[k].kind, &mb->values[k], err,
-                        sizeof err) != 0) {
+    if (!text) {
+      rc = -1;
+    } else if (fdc_value_parse(text, type->params[k].kind, &mb->values[k], err,
+                               sizeof err) != 0) {
       ERR(el, "block '%s': --set %s: %s", mb->path, ov->key, err);
       fdc_diag_blame_command_line(bd->diag);
       rc = -1;
@@ -184,8 +191,34 @@ static int overrides_of_defaults(builder *bd, const xmlNode *el, fdc_net_block *
     } else {
       given[k] = 1;
     }
+    free(text);
   }
   return rc;
+}
+
+/* Remembers where a parameter's text was written (see fdc_net_origin).
+   0, or -1 after reporting. */
+static int note_origin(builder *bd, fdc_net_origin *o, const xmlNode *where,
+                       const char *text) {
+  o->at.file = strdup(fdc_node_file(where));
+  o->at.line = fdc_node_line(where);
+  char *name = fdc_attr(where, "name");
+  o->name = strdup(name ? name : "");
+  xmlFree(name);
+  o->comma = strchr(text, ',') != NULL;
+  return o->at.file && o->name ? 0 : nx_out_of_memory(bd);
+}
+
+/* A value's fault, located where the value was written; what (a message
+   that names the block's parameter) is kept word for word so that every
+   block that reads the value says the same, and is shown once. */
+static void report_at_origin(builder *bd, const fdc_net_origin *o, const char *pname,
+                             const char *what) {
+  if (strcmp(o->name, pname) != 0)
+    fdc_error_at(bd->diag, o->at.file, o->at.line, "'%s': %s", o->name, what);
+  else
+    fdc_error_at(bd->diag, o->at.file, o->at.line, "%s", what);
+  fdc_net_origin_note_comma(o, bd->diag);
 }
 
 static int make_primitive(builder *bd, int s, const xmlNode *el,
@@ -206,12 +239,21 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
   mb->file = strdup(fdc_node_file(el));
   mb->line = fdc_node_line(el);
   mb->values = calloc((size_t)type->nparams + 1, sizeof *mb->values);
+  mb->origins = calloc((size_t)type->nparams + 1, sizeof *mb->origins);
+  mb->norigins = mb->origins ? type->nparams : 0;
   unsigned char *given = calloc((size_t)type->nparams + 1, 1);
-  if (!mb->path || !mb->file || !mb->values || !given) {
+  /* Per parameter: its <param> element here, and the element its text
+     came from (the same, or the end of a ref= chain). */
+  const xmlNode **written = calloc((size_t)type->nparams + 1, sizeof *written);
+  const xmlNode **from = calloc((size_t)type->nparams + 1, sizeof *from);
+  if (!mb->path || !mb->file || !mb->values || !mb->origins || !given || !written ||
+      !from) {
     /* The model frees values through the block's type, not set yet. */
     free(mb->values);
     mb->values = NULL;
     free(given);
+    free(written);
+    free(from);
     return nx_out_of_memory(bd);
   }
   int rc = 0;
@@ -233,14 +275,8 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
     } else {
       const xmlNode *where;
       char *text = nx_param_text(bd, s, p, &where);
-      fdc_override *ov = nx_find_override(bd, mb->path, pname);
-      if (ov) {
-        free(text);
-        text = strdup(ov->value);
-        if (!text) nx_out_of_memory(bd);
-        ov->used = 1;
-        where = p;
-      }
+      fdc_override *ov = text ? nx_apply_overrides(bd, mb->path, pname, &text) : NULL;
+      if (ov) where = p;
       char err[300];
       if (!text || take_text(bd, p, text) != 0) {
         rc = -1;
@@ -261,6 +297,11 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
         rc = -1;
       } else {
         given[k] = 1;
+        written[k] = p;
+        if (!ov) {
+          from[k] = where;
+          if (note_origin(bd, &mb->origins[k], where, text) != 0) rc = -1;
+        }
       }
       free(text);
     }
@@ -270,7 +311,14 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
   if (rc == 0) {
     char err[300];
     int bad = fdc_params_complete(type, mb->values, given, err, sizeof err);
-    if (bad >= 0) {
+    if (bad >= 0 && from[bad] && from[bad] != written[bad]) {
+      /* A value written elsewhere (a data file, the diagram's use of a
+         subsystem): said once there, however many blocks read it. */
+      report_at_origin(bd, &mb->origins[bad], type->params[bad].name, err);
+      fdc_note_at(bd->diag, fdc_node_file(written[bad]), fdc_node_line(written[bad]),
+                  "read by block '%s' (%s) here", mb->path, type->name);
+      rc = -1;
+    } else if (bad >= 0) {
       ERR(el, "block '%s': %s", mb->path, err);
       rc = -1;
     }
@@ -283,6 +331,8 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
   }
   /* Missing values stay zeroed so that freeing is uniform. */
   free(given);
+  free(written);
+  free(from);
   fdc_block_begin(&mb->b, type, mb->path);
   mb->b.p = mb->values;
   if (rc == 0 && fdc_block_setup(&mb->b) != 0) {
@@ -500,13 +550,11 @@ static int make_subsystem(builder *bd, int s, const xmlNode *el, const xmlNode *
   }
   cs = &bd->scopes[c];
   for (int i = 0; i < cs->nparams; i++) {
-    fdc_override *ov = nx_find_override(bd, cs->path, cs->params[i].name);
+    fdc_override *ov =
+        nx_apply_overrides(bd, cs->path, cs->params[i].name, &cs->params[i].text);
     if (ov) {
-      free(cs->params[i].text);
-      cs->params[i].text = strdup(ov->value);
       cs->params[i].where = el;
-      ov->used = 1;
-      if (!cs->params[i].text) rc = nx_out_of_memory(bd);
+      if (!cs->params[i].text) rc = -1;
     }
     if (!cs->params[i].text && rc == 0) {
       ERR(el, "block '%s': subsystem %s needs parameter '%s'", cs->path, type,
@@ -746,6 +794,58 @@ static void free_builder(builder *bd) {
   free(bd->drv_memo);
 }
 
+/* Every name --set could take: block and subsystem parameters, data. */
+typedef struct settable_names {
+  char **names;
+  int n;
+} settable_names;
+
+static const char *settable_at(int i, const void *ctx) {
+  return ((const settable_names *)ctx)->names[i];
+}
+
+static int add_settable(settable_names *sn, const char *path, const char *name) {
+  size_t len = strlen(path) + strlen(name) + 2;
+  char *full = malloc(len);
+  if (!full) return -1;
+  snprintf(full, len, "%s%s%s", path, path[0] ? "." : "", name);
+  sn->names[sn->n++] = full;
+  return 0;
+}
+
+/* The settable name nearest to key (its subscript left out); NULL when
+   none is near, or memory ran out. Kept in bd->near_set until freed. */
+static const char *nearest_settable(builder *bd, const char *key) {
+  int cap = bd->l->ndata;
+  for (int b = 0; b < bd->nl->nblocks; b++)
+    cap += bd->nl->blocks[b].b.type ? bd->nl->blocks[b].b.type->nparams : 0;
+  for (int k = 0; k < bd->nscopes; k++)
+    cap += bd->scopes[k].nparams;
+  settable_names sn = {malloc(((size_t)cap + 1) * sizeof(char *)), 0};
+  if (!sn.names) return NULL;
+  int ok = 0;
+  for (int b = 0; b < bd->nl->nblocks && ok == 0; b++) {
+    const fdc_net_block *nb = &bd->nl->blocks[b];
+    for (int k = 0; nb->b.type && k < nb->b.type->nparams && ok == 0; k++)
+      ok = add_settable(&sn, nb->path, nb->b.type->params[k].name);
+  }
+  for (int k = 0; k < bd->nscopes && ok == 0; k++)
+    for (int i = 0; i < bd->scopes[k].nparams && ok == 0; i++)
+      ok = add_settable(&sn, bd->scopes[k].path, bd->scopes[k].params[i].name);
+  for (int i = 0; i < bd->l->ndata && ok == 0; i++)
+    ok = add_settable(&sn, "", bd->l->data[i].name);
+  char base[600];
+  snprintf(base, sizeof base, "%s", key);
+  char *open = strchr(base, '[');
+  if (open) *open = '\0';
+  const char *best = ok == 0 ? fdc_nearest_name(base, sn.n, settable_at, &sn) : NULL;
+  if (best) snprintf(bd->near_set, sizeof bd->near_set, "%s", best);
+  for (int i = 0; i < sn.n; i++)
+    free(sn.names[i]);
+  free(sn.names);
+  return best ? bd->near_set : NULL;
+}
+
 int fdc_netlist_from_xml(fdc_netlist *nl, const fdc_loader *l, fdc_override *overrides,
                          int noverrides, fdc_diag *diag) {
   builder bdv;
@@ -770,9 +870,12 @@ int fdc_netlist_from_xml(fdc_netlist *nl, const fdc_loader *l, fdc_override *ove
   }
   for (int i = 0; rc == 0 && i < noverrides; i++) {
     if (!overrides[i].used) {
+      const char *near = nearest_settable(bd, overrides[i].key);
       fdc_error_at(diag, NULL, 0,
-                   "--set %s: no block or subsystem parameter of that name",
-                   overrides[i].key);
+                   "--set %s: no block or subsystem parameter of that name, nor a data "
+                   "entry%s%s%s",
+                   overrides[i].key, near ? " (did you mean '" : "", near ? near : "",
+                   near ? "'?)" : "");
       rc = -1;
     }
   }
