@@ -8,7 +8,8 @@
  * column is the time [s], strictly increasing, the other columns are the
  * signal. A first line in which no cell is a number is a header of names
  * and is skipped, as are empty lines and lines starting with '#'. The file
- * is read once, when the block is set up. The rows are not events: the
+ * is read once per model, when the first block naming it is set up: every
+ * instance that names the same file shares that one table. The rows are not events: the
  * signal is continuous, only its slope changes at a row.
  *
  * Ports
@@ -195,12 +196,18 @@ static int read_table(fdc_block *b, const char *path, table **out) {
   return 0;
 }
 
+static void *make_table(fdc_block *b, const char *path) {
+  table *tab = NULL;
+  return read_table(b, path, &tab) == 0 ? tab : NULL;
+}
+
 static int setup(fdc_block *b) {
   const char *file = b->p[P_FILE].text;
   if (!file[0]) return fdc_block_fail(b, "file is empty; give the path of a CSV file");
-  table *tab = NULL;
-  if (read_table(b, file, &tab) != 0) return -1;
-  b->work = tab;
+  /* The model owns the table (shared by every block naming the file). */
+  const table *tab = fdc_block_shared(b, file, make_table, free);
+  if (!tab) return -1;
+  b->work = (void *)tab;
   b->out_width[OUT_Y] = tab->cols - 1;
   return 0;
 }
@@ -227,11 +234,6 @@ static fdc_block_status output(fdc_block *b, double t) {
   return FDC_BLOCK_OK;
 }
 
-static void release(fdc_block *b) {
-  free(b->work);
-  b->work = NULL;
-}
-
 const fdc_block_type fdc_block_FromFile = {
     .name = "FromFile",
     .summary = "time series from a CSV file, linearly interpolated",
@@ -241,5 +243,4 @@ const fdc_block_type fdc_block_FromFile = {
     .nparams = FDC_COUNT(params),
     .setup = setup,
     .output = output,
-    .release = release,
 };

@@ -205,6 +205,9 @@ struct fdc_block {
      blocks: read it at run time (in output or update), not in setup or
      init, which run before the command line's seed is known. */
   const unsigned long long *seed;
+  /* The model's store of shared data (fdc_block_shared), set by the
+     runtime before setup. */
+  struct fdc_shared_store *shared;
 
   char message[256]; /* set by fdc_block_fail and fdc_block_retry */
 };
@@ -287,6 +290,21 @@ int fdc_block_retry(fdc_block *b, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)))
 #endif
     ;
+
+/*
+ * Read-only data that many instances share, such as the parsed table of
+ * a data file that every instance of a subsystem reads: the first block
+ * of a model asking with this key and make function gets what make(b,
+ * key) returns; every later one gets the same pointer without make being
+ * called again (or, when make failed, NULL with the same b->message). The
+ * model owns the data: it calls drop(data) after every block's release,
+ * so a block may keep the pointer in b->work but never frees it. make
+ * returns NULL after fdc_block_fail. Call it from setup or init; a
+ * FDC_FILE parameter's text (the file's real path) makes a good key.
+ */
+const void *fdc_block_shared(fdc_block *b, const char *key,
+                             void *(*make)(fdc_block *b, const char *key),
+                             void (*drop)(void *data));
 
 #ifdef __cplusplus
 }

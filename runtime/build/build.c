@@ -83,6 +83,8 @@ static int take_blocks(builder *bd) {
     nb->b.type = NULL; /* the model releases it now */
   }
   m->nblocks = nl->nblocks;
+  m->shared = nl->shared; /* the blocks' shared data goes with them */
+  nl->shared = NULL;
   m->signals = calloc((size_t)nsig + 1, sizeof *m->signals);
   if (!m->signals) return out_of_memory(bd);
   m->nsignals = nsig;

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "suggest.h"
+#include "shared.h"
 #include "value.h"
 
 void fdc_model_bind_ports(fdc_model *m) {
@@ -341,6 +342,7 @@ void fdc_model_free(fdc_model *m) {
     free(mb->file);
   }
   free(m->blocks);
+  fdc_shared_store_free(m->shared);
   for (int i = 0; i < m->nsignals; i++) {
     free(m->signals[i].name);
     if (m->signals[i].elements)

@@ -107,6 +107,8 @@ typedef struct fdc_model {
   fdc_stop_condition *stops;
   int nstops;
   char *diagram_path;
+  /* The blocks' shared data (shared.h), freed after their release. */
+  struct fdc_shared_store *shared;
   /* Name lookups, made once the names are final (fdc_model_index_names). */
   fdc_name_index signal_ix; /* aliases, then signal names -> signal */
   fdc_name_index state_ix;  /* state names -> state */

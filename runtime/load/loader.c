@@ -473,10 +473,11 @@ static int keep_doc(fdc_loader *l, xmlDoc *doc, const char *real) {
   return 0;
 }
 
+/* The index of the document read from real, or -1. */
 static int loaded(const fdc_loader *l, const char *real) {
   for (int i = 0; i < l->ndocs; i++)
-    if (strcmp(l->doc_real[i], real) == 0) return 1;
-  return 0;
+    if (strcmp(l->doc_real[i], real) == 0) return i;
+  return -1;
 }
 
 static int load_file(fdc_loader *l, const char *path, const xmlNode *from,
@@ -564,7 +565,8 @@ static int load_file(fdc_loader *l, const char *path, const xmlNode *from,
       return -1;
     }
   }
-  if (prefix == NULL && loaded(l, real)) return 0; /* included once already */
+  int before = loaded(l, real);
+  if (prefix == NULL && before >= 0) return 0; /* included once already */
   if (l->depth >= FDC_MAX_INCLUDE_DEPTH) {
     fdc_error_at(l->diag, fdc_node_file(from), fdc_node_line(from),
                  "includes nested more than %d deep", FDC_MAX_INCLUDE_DEPTH);
@@ -585,6 +587,18 @@ static int load_file(fdc_loader *l, const char *path, const xmlNode *from,
       return -1;
     }
     l->bytes += st.st_size;
+  }
+  /* A data file read again under another name (as=): its entries are
+     registered again from the one parsed copy. A <parameters> file holds
+     only <param> elements, so nothing is included from it. */
+  if (before >= 0) {
+    xmlNode *root = xmlDocGetRootElement(l->docs[before]);
+    if (!is_element(root, "parameters")) {
+      fdc_error_at(l->diag, fdc_node_file(from), fdc_node_line(from),
+                   "'%s' is read as data but is not a <parameters> file", path);
+      return -1;
+    }
+    return register_contents(l, root, prefix);
   }
   xmlDoc *doc = parse_file(path, roots, l->diag);
   if (!doc) return -1;

@@ -10,12 +10,14 @@
 #include "fdc/registry.h"
 #include "instance.h"
 #include "number.h"
+#include "shared.h"
 #include "value.h"
 
 int fdc_netlist_init(fdc_netlist *nl, const char *name) {
   memset(nl, 0, sizeof *nl);
   nl->path = strdup(name ? name : "");
-  return nl->path ? 0 : -1;
+  nl->shared = fdc_shared_store_new();
+  return nl->path && nl->shared ? 0 : -1;
 }
 
 static void free_setting(fdc_net_setting *s) {
@@ -41,6 +43,7 @@ void fdc_netlist_free(fdc_netlist *nl) {
       free(nb->in[k].via.file);
   }
   free(nl->blocks);
+  fdc_shared_store_free(nl->shared);
   for (int i = 0; i < nl->nscopes; i++) {
     free(nl->scopes[i].path);
     free(nl->scopes[i].type);
@@ -238,6 +241,7 @@ int fdc_netlist_add_block(fdc_netlist *nl, const char *type, const char *path,
   int rc = api_params(nb, names, texts, n, diag);
   fdc_block_begin(&nb->b, t, nb->path);
   nb->b.p = nb->values;
+  nb->b.shared = nl->shared;
   if (rc == 0 && fdc_block_setup(&nb->b) != 0) {
     API_ERR(diag, "block '%s' (%s): %s", nb->path, t->name, nb->b.message);
     rc = -1;

@@ -96,6 +96,9 @@ typedef struct fdc_netlist {
   fdc_net_log *log;
   int nlog;
   int has_log; /* a log section was written (possibly empty) */
+  /* The data the blocks share (fdc_block_shared): one parsed copy of a
+     file however many instances read it. The model takes it over. */
+  struct fdc_shared_store *shared;
 } fdc_netlist;
 
 /* An empty netlist; name is used for messages about the whole. 0, or -1

@@ -285,6 +285,7 @@ static int make_primitive(builder *bd, int s, const xmlNode *el,
   free(given);
   fdc_block_begin(&mb->b, type, mb->path);
   mb->b.p = mb->values;
+  mb->b.shared = bd->nl->shared;
   if (rc == 0 && fdc_block_setup(&mb->b) != 0) {
     ERR(el, "block '%s' (%s): %s", mb->path, type->name, mb->b.message);
     rc = -1;

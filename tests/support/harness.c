@@ -8,6 +8,7 @@
 
 #include "fdc/registry.h"
 #include "instance.h"
+#include "shared.h"
 #include "value.h"
 
 fdc_test_block *tb_try_new(const char *type_name, const char *const *params, char *err,
@@ -18,6 +19,7 @@ fdc_test_block *tb_try_new(const char *type_name, const char *const *params, cha
     return NULL;
   }
   fdc_test_block *tb = calloc(1, sizeof *tb);
+  tb->shared = fdc_shared_store_new();
   tb->values = calloc((size_t)type->nparams + 1, sizeof *tb->values);
   tb->nvalues = type->nparams;
   unsigned char *given = calloc((size_t)type->nparams + 1, 1);
@@ -56,6 +58,7 @@ fdc_test_block *tb_try_new(const char *type_name, const char *const *params, cha
   tb->b.p = tb->values;
   tb->b.t_segment = &tb->t_segment;
   tb->b.seed = &tb->seed;
+  tb->b.shared = tb->shared;
   if (fdc_block_setup(&tb->b) != 0) {
     snprintf(err, errlen, "%s", tb->b.message);
     tb_free(tb);
@@ -167,6 +170,7 @@ void tb_free(fdc_test_block *tb) {
   free(tb->x);
   free(tb->dx);
   free(tb->z);
+  fdc_shared_store_free(tb->shared);
   free(tb);
 }
 

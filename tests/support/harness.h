@@ -33,7 +33,8 @@ typedef struct fdc_test_block {
   double *dx;
   double *z;
   double t_segment;
-  unsigned long long seed; /* the experiment's seed the block sees (0) */
+  unsigned long long seed;         /* the experiment's seed the block sees (0) */
+  struct fdc_shared_store *shared; /* the block's own, as a model's */
   int set_up;
   int started;
 } fdc_test_block;
