@@ -301,8 +301,10 @@ static double levenberg_marquardt(problem *P, double *z) {
   double *Fa = calloc(sz, sizeof(double)), *Fb = calloc(sz, sizeof(double));
   double *M = calloc(sz * sz, sizeof(double));
   lapack_int *ipiv = calloc(sz, sizeof *ipiv);
+  unsigned char *held = calloc(sz, 1);
   double c = INFINITY;
-  if (!F || !Fn || !J || !H || !g || !d || !zn || !zt || !Fa || !Fb || !M || !ipiv)
+  if (!F || !Fn || !J || !H || !g || !d || !zn || !zt || !Fa || !Fb || !M || !ipiv ||
+      !held)
     goto done;
   for (int k = 0; k < n; k++)
     z[k] = fmin(fmax(z[k], P->u[k].lo), P->u[k].hi);
@@ -328,12 +330,26 @@ static double levenberg_marquardt(problem *P, double *z) {
     double hmax = 0;
     for (int j = 0; j < n; j++)
       hmax = fmax(hmax, H[j * n + j]);
+    /* A variable at a bound that the cost would push further out is held
+       there, and the step is solved for the others: a step solved for all
+       and then cut at the bound is not the best step of the others, and
+       from such steps the minimum on a bound is reached only in tiny
+       gradient-like steps, if at all. */
+    for (int j = 0; j < n; j++)
+      held[j] = (z[j] <= P->u[j].lo && g[j] > 0) || (z[j] >= P->u[j].hi && g[j] < 0);
     int improved = 0;
     while (lambda < 1e16) {
       memcpy(M, H, (size_t)n * n * sizeof(double));
       for (int j = 0; j < n; j++) {
         M[j * n + j] += lambda * fmax(H[j * n + j], 1e-12 * hmax + 1e-300);
         d[j] = -g[j];
+      }
+      for (int j = 0; j < n; j++) {
+        if (!held[j]) continue;
+        for (int k = 0; k < n; k++)
+          M[j * n + k] = M[k * n + j] = 0;
+        M[j * n + j] = 1;
+        d[j] = 0;
       }
       if (solve_dense(n, M, d, ipiv) != 0) {
         lambda *= 10;
@@ -358,7 +374,7 @@ static double levenberg_marquardt(problem *P, double *z) {
   }
 done:
   free(F), free(Fn), free(J), free(H), free(g), free(d), free(zn), free(zt), free(Fa);
-  free(Fb), free(M), free(ipiv);
+  free(Fb), free(M), free(ipiv), free(held);
   return c;
 }
 

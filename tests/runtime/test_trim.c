@@ -39,6 +39,10 @@ static int state(const fdc_model *m, const char *name) {
   return k;
 }
 
+static double x0_of(const fdc_model *m, const char *name) {
+  return m->x0[state(m, name)];
+}
+
 static double x0(const fdc_model *m, const char *element) {
   char name[64];
   snprintf(name, sizeof name, "beaver.x.%s", element);
@@ -609,6 +613,200 @@ static void test_steady_state_space(void **st) {
   assert_non_null(strstr(read_all(csv), "\n5,0.66666666666666"));
 }
 
+/*
+ * A flight model whose forces cannot balance: the six rates below (the
+ * Fcn's text, the same formulas as toy_rates) have no common root, since
+ * Vdot = adot = pdot = 0 asks for sin(alpha) = 1.7/1.5 > 1. The trim
+ * reports its closest point, which must be the minimum of FDC's cost
+ *   J = Vdot^2 + 2 (alphadot^2 + betadot^2) + 5 (pdot^2 + qdot^2 + rdot^2)
+ * (docs/trim-lin.md) over the trim variables alpha, beta and the four
+ * inputs within their ranges, found here by a search of the test's own.
+ */
+static const char *const toy_flight_diagram =
+    "<diagram>\n"
+    "  <subsystem type=\"Toy\">\n"
+    "    <inport name=\"u\" width=\"4\" elements=\"d1 d2 d3 d4\"/>\n"
+    "    <outport name=\"x\" width=\"12\"\n"
+    "             elements=\"V alpha beta p q r psi theta phi xe ye H\"/>\n"
+    "    <block type=\"Integrator\" name=\"int\">\n"
+    "      <param name=\"x0\">20 0 0 0 0 0 0 0 0 0 0 100</param>\n"
+    "    </block>\n"
+    "    <block type=\"Fcn\" name=\"f\">\n"
+    "      <param name=\"inputs\">V alpha beta p q r psi theta phi xe ye H; d1 d2 d3 "
+    "d4</param>\n"
+    "      <param name=\"y\">Vdot = d1 - 1 + 0.5*sin(alpha); adot = sin(alpha) - 0.2 + "
+    "d2;\n"
+    "        bdot = beta - 0.1*d3; pdot = d1 + d2 + 0.5; qdot = d3 - d4;\n"
+    "        rdot = d4 + 0.3*beta - 0.2; z1 = 0; z2 = 0; z3 = 0; z4 = 0; z5 = 0; z6 = "
+    "0</param>\n"
+    "      <param name=\"outputs\">Vdot adot bdot pdot qdot rdot z1 z2 z3 z4 z5 "
+    "z6</param>\n"
+    "    </block>\n"
+    "    <connect from=\"int.y\" to=\"f.u1\"/>\n"
+    "    <connect from=\"u\" to=\"f.u2\"/>\n"
+    "    <connect from=\"f.y1\" to=\"int.u\"/>\n"
+    "    <connect from=\"int.y\" to=\"x\"/>\n"
+    "  </subsystem>\n"
+    "  <block type=\"Constant\" name=\"u\"><param name=\"value\">0 0 0 "
+    "0</param></block>\n"
+    "  <block type=\"Toy\" name=\"ac\"/>\n"
+    "  <connect from=\"u.y\" to=\"ac.u\"/>\n"
+    "</diagram>\n";
+
+/* The toy's rates at z = (alpha, beta, d1, d2, d3, d4). */
+static void toy_rates(const double *z, double *f) {
+  double s = sin(z[0]);
+  f[0] = z[2] - 1 + 0.5 * s;
+  f[1] = s - 0.2 + z[3];
+  f[2] = z[1] - 0.1 * z[4];
+  f[3] = z[2] + z[3] + 0.5;
+  f[4] = z[4] - z[5];
+  f[5] = z[5] + 0.3 * z[1] - 0.2;
+}
+
+/* FDC's weights squared, V alpha beta p q r. */
+static const double toy_w2[6] = {1, 2, 2, 5, 5, 5};
+
+static double toy_cost_of_rates(const double *f) {
+  double j = 0;
+  for (int i = 0; i < 6; i++)
+    j += toy_w2[i] * f[i] * f[i];
+  return j;
+}
+
+/* J at z, z clamped into the box [lo, hi] first. */
+static double toy_cost(double *z, const double *lo, const double *hi) {
+  for (int k = 0; k < 6; k++)
+    z[k] = fmin(fmax(z[k], lo[k]), hi[k]);
+  double f[6];
+  toy_rates(z, f);
+  return toy_cost_of_rates(f);
+}
+
+/* Nelder-Mead over the box (points clamped into it), restarted around its
+   best point until a restart no longer improves J. */
+static double nelder_mead(double *best, const double *lo, const double *hi) {
+  enum { N = 6 };
+  double p[N + 1][N], c[N + 1];
+  double jbest = toy_cost(best, lo, hi);
+  for (int restart = 0; restart < 50; restart++) {
+    for (int i = 0; i <= N; i++) {
+      memcpy(p[i], best, sizeof p[i]);
+      if (i > 0) p[i][i - 1] += 0.1;
+      c[i] = toy_cost(p[i], lo, hi);
+    }
+    for (int it = 0; it < 20000; it++) {
+      /* Order: p[0] best, p[N] worst. */
+      for (int i = 1; i <= N; i++)
+        for (int k = i; k > 0 && c[k] < c[k - 1]; k--) {
+          double t = c[k];
+          c[k] = c[k - 1], c[k - 1] = t;
+          for (int e = 0; e < N; e++) {
+            t = p[k][e];
+            p[k][e] = p[k - 1][e], p[k - 1][e] = t;
+          }
+        }
+      if (c[N] - c[0] <= 1e-16 * (1 + c[0])) break;
+      double mid[N], xr[N], xe[N], xc[N];
+      for (int e = 0; e < N; e++) {
+        mid[e] = 0;
+        for (int i = 0; i < N; i++)
+          mid[e] += p[i][e] / N;
+        xr[e] = 2 * mid[e] - p[N][e];
+      }
+      double cr = toy_cost(xr, lo, hi);
+      if (cr < c[0]) {
+        for (int e = 0; e < N; e++)
+          xe[e] = 3 * mid[e] - 2 * p[N][e];
+        double ce = toy_cost(xe, lo, hi);
+        memcpy(p[N], ce < cr ? xe : xr, sizeof p[N]);
+        c[N] = ce < cr ? ce : cr;
+      } else if (cr < c[N - 1]) {
+        memcpy(p[N], xr, sizeof p[N]);
+        c[N] = cr;
+      } else {
+        for (int e = 0; e < N; e++)
+          xc[e] = 0.5 * (mid[e] + p[N][e]);
+        double cc = toy_cost(xc, lo, hi);
+        if (cc < c[N]) {
+          memcpy(p[N], xc, sizeof p[N]);
+          c[N] = cc;
+        } else {
+          for (int i = 1; i <= N; i++) {
+            for (int e = 0; e < N; e++)
+              p[i][e] = 0.5 * (p[0][e] + p[i][e]);
+            c[i] = toy_cost(p[i], lo, hi);
+          }
+        }
+      }
+    }
+    int k0 = 0;
+    for (int i = 1; i <= N; i++)
+      if (c[i] < c[k0]) k0 = i;
+    if (!(c[k0] < jbest * (1 - 1e-15))) break;
+    jbest = c[k0];
+    memcpy(best, p[k0], sizeof p[k0]);
+  }
+  return jbest;
+}
+
+static void test_no_trim_closest_point_is_min_of_cost(void **st) {
+  (void)st;
+  char path[TMP_PATH_MAX];
+  tmp_path(path, "toy_flight.xml");
+  rt_write_file(path, toy_flight_diagram);
+  fdc_model *m = rt_load(path, NULL);
+  fdc_trim_spec spec;
+  fdc_trim_spec_init(&spec);
+  spec.V = 20, spec.has_V = 1;
+  char *free_u[] = {"u.y.d1", "u.y.d2", "u.y.d3", "u.y.d4"};
+  spec.free_names = free_u;
+  spec.nfree = 4;
+  fdc_trim_result r;
+  assert_int_equal(fdc_trim(m, &spec, &r), FDC_ERR_NO_TRIM);
+  assert_int_equal(r.neq, 6);
+  double J = toy_cost_of_rates(r.residual);
+
+  /* The same cost of the point the model is left with, by the formulas. */
+  double z[6] = {x0_of(m, "ac.x.alpha"), x0_of(m, "ac.x.beta"), *input(m, "u.y.d1"),
+                 *input(m, "u.y.d2"),    *input(m, "u.y.d3"),   *input(m, "u.y.d4")};
+  double f[6];
+  toy_rates(z, f);
+  for (int i = 0; i < 6; i++)
+    assert_near(f[i], r.residual[i], 1e-12);
+
+  /* The search of our own, over alpha in -15..30 deg, beta in -30..30
+     deg (the documented default ranges), the inputs unbounded, from a
+     start unlike the trim's. */
+  const double lo[6] = {-15 * DEG, -30 * DEG, -1e9, -1e9, -1e9, -1e9};
+  const double hi[6] = {30 * DEG, 30 * DEG, 1e9, 1e9, 1e9, 1e9};
+  double zs[6] = {0.1, -0.2, 1, 1, -1, 1};
+  double Jmin = nelder_mead(zs, lo, hi);
+  /* By hand: beta, d3, d4 zero their three rates (d3 = d4 = 0.2/1.03,
+     beta = d3/10). With s = sin(alpha), c = 1.7 - 1.5 s, pdot = Vdot +
+     adot + c, and the minimum of Vdot^2 + 2 adot^2 + 5 pdot^2 over d1, d2 is
+     c^2 / (1/1 + 1/2 + 1/5) = c^2 / 1.7, least at the largest s: alpha
+     at its upper limit 30 deg, s = 0.5, c = 0.95, J = 0.9025 / 1.7. There
+     Vdot = -c/1.7, adot = -c/3.4, so d1 = 0.75 - 0.95/1.7 and
+     d2 = -0.3 - 0.95/3.4. */
+  assert_near(Jmin, 0.9025 / 1.7, 1e-9);
+  assert_near(zs[0], 30 * DEG, 1e-9);
+  assert_near(zs[2], 0.75 - 0.95 / 1.7, 1e-5);
+
+  /* The trim's closest point is that minimum: its cost, and the point. */
+  if (!(fabs(J - Jmin) <= 1e-9 * Jmin))
+    fail_msg("trim's closest point has J = %.12g; the least J is %.12g", J, Jmin);
+  assert_near(z[0], 30 * DEG, 1e-9);
+  assert_near(z[2], zs[2], 1e-5);
+  assert_near(z[3], zs[3], 1e-5);
+  assert_near(z[3], -0.3 - 0.95 / 3.4, 1e-5);
+  assert_near(z[1], zs[1], 1e-5);
+  assert_near(z[5], 0.2 / 1.03, 1e-5);
+  assert_non_null(strstr(r.message, "no steady state"));
+  fdc_trim_result_free(&r);
+  fdc_model_free(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_published_level_trim),
@@ -623,6 +821,7 @@ int main(void) {
       cmocka_unit_test(test_no_trim_from_nan),
       cmocka_unit_test(test_bad_requests),
       cmocka_unit_test(test_steady_state_space),
+      cmocka_unit_test(test_no_trim_closest_point_is_min_of_cost),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
