@@ -3,7 +3,8 @@
  * (test_untrusted_*.c, test_run_endings.c), on top of rt_common.h (whose
  * rt_tmpdir and rt_rm_rf give them a private scratch directory): files
  * written into a directory by name, a diagram loaded with its first error
- * kept, and fdcrun run as a child process with its output captured.
+ * kept, generated texts (hs_text), and fdcrun run as a child process
+ * with its output captured.
  */
 #ifndef FDC_HARD_SUPPORT_H
 #define FDC_HARD_SUPPORT_H
@@ -71,49 +72,148 @@ static inline void hs_refused_at(const char *dir, const char *name, const char *
   }
 }
 
+/* A growing text buffer for generated files: hs_put appends printf-style,
+   hs_repeat appends text n times. Free t->s. */
+typedef struct hs_text {
+  char *s;
+  size_t n, cap;
+} hs_text;
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 2, 3)))
+#endif
+static inline void
+hs_put(hs_text *t, const char *fmt, ...) {
+  va_list ap;
+  for (;;) {
+    va_start(ap, fmt);
+    size_t room = t->cap - t->n;
+    int k = vsnprintf(t->s ? t->s + t->n : NULL, t->s ? room : 0, fmt, ap);
+    va_end(ap);
+    if (t->s && (size_t)k < room) {
+      t->n += (size_t)k;
+      return;
+    }
+    t->cap = t->cap * 2 + (size_t)k + 4096;
+    t->s = realloc(t->s, t->cap);
+    assert_non_null(t->s);
+  }
+}
+
+static inline void hs_repeat(hs_text *t, const char *text, long n) {
+  for (long i = 0; i < n; i++)
+    hs_put(t, "%s", text);
+}
+
+/* A Constant block called name whose value is `count` copies of
+   element (e.g. "1 "), on one line. */
+static inline void hs_constant(hs_text *t, const char *name, const char *element,
+                               long count) {
+  hs_put(t, "  <block type=\"Constant\" name=\"%s\"><param name=\"value\">", name);
+  hs_repeat(t, element, count);
+  hs_put(t, "</param></block>\n");
+}
+
+/* An undamped oscillator x'' = -x from x = 1 (blocks v, x, k), with the
+   given <experiment> element. */
+static inline const char *hs_oscillator(const char *experiment) {
+  static char text[2048];
+  snprintf(
+      text, sizeof text,
+      "<diagram name=\"an oscillator\">\n"
+      "  %s\n"
+      "  <block type=\"Integrator\" name=\"v\"><param name=\"x0\">0</param></block>\n"
+      "  <block type=\"Integrator\" name=\"x\"><param name=\"x0\">1</param></block>\n"
+      "  <block type=\"Gain\" name=\"k\"><param name=\"K\">-1</param></block>\n"
+      "  <connect from=\"v.y\" to=\"x.u\"/>\n"
+      "  <connect from=\"x.y\" to=\"k.u\"/>\n"
+      "  <connect from=\"k.y\" to=\"v.u\"/>\n"
+      "</diagram>\n",
+      experiment);
+  return text;
+}
+
 typedef struct hs_run {
-  int status; /* exit status, or 128 + signal */
+  int status; /* exit status, or 128 + signal; -1: still running, killed */
   char err[8192];
 } hs_run;
 
+/* fdcrun started as a child process, its standard error going to a
+   temporary file. */
+typedef struct hs_child {
+  pid_t pid;
+  int efd;
+  char errpath[32];
+} hs_child;
+
 /*
- * Runs fdcrun with argv (NULL-terminated, without the program name),
+ * Starts fdcrun with args (NULL-terminated, without the program name),
  * standard output to out_path (NULL: /dev/null), standard error captured.
- * fsize_limit > 0 sets RLIMIT_FSIZE in the child (with SIGXFSZ ignored,
- * so writes past it fail with EFBIG like a full disk).
+ * fsize_limit > 0 sets RLIMIT_FSIZE in the child, with SIGXFSZ ignored
+ * (so writes past it fail with EFBIG like a full disk) unless sig_default
+ * is SIGXFSZ; sig_default > 0 is reset to its default action, as a shell
+ * leaves it.
  */
-static inline hs_run hs_fdcrun_to(const char *const *args, long fsize_limit,
-                                  const char *out_path) {
-  hs_run r;
-  memset(&r, 0, sizeof r);
-  char errpath[] = "/tmp/fdc-stderr-XXXXXX";
-  int efd = mkstemp(errpath);
-  assert_true(efd >= 0);
-  pid_t pid = fork();
-  assert_true(pid >= 0);
-  if (pid == 0) {
+static inline hs_child hs_fdcrun_start(const char *const *args, const char *out_path,
+                                       long fsize_limit, int sig_default) {
+  hs_child c;
+  snprintf(c.errpath, sizeof c.errpath, "/tmp/fdc-stderr-XXXXXX");
+  c.efd = mkstemp(c.errpath);
+  assert_true(c.efd >= 0);
+  c.pid = fork();
+  assert_true(c.pid >= 0);
+  if (c.pid == 0) {
     const char *argv[64] = {FDCRUN};
     for (int i = 0; args[i] && i < 62; i++)
       argv[i + 1] = args[i];
     int out = open(out_path ? out_path : "/dev/null", O_WRONLY);
     dup2(out, 1);
-    dup2(efd, 2);
+    dup2(c.efd, 2);
     if (fsize_limit > 0) {
       struct rlimit rl = {(rlim_t)fsize_limit, (rlim_t)fsize_limit};
       signal(SIGXFSZ, SIG_IGN);
       setrlimit(RLIMIT_FSIZE, &rl);
     }
+    if (sig_default > 0) signal(sig_default, SIG_DFL);
     execv(FDCRUN, (char *const *)argv);
     _exit(127);
   }
-  int st;
-  assert_int_equal(waitpid(pid, &st, 0), pid);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-  ssize_t n = pread(efd, r.err, sizeof r.err - 1, 0);
+  return c;
+}
+
+/* Waits for the child (at most `seconds`, then kills it: status -1; 0:
+   no limit) and collects its standard error. */
+static inline hs_run hs_fdcrun_finish(hs_child *c, double seconds) {
+  hs_run r;
+  memset(&r, 0, sizeof r);
+  int st = 0;
+  pid_t done = 0;
+  if (seconds > 0) {
+    for (long i = 0; i < (long)(seconds * 100) && done == 0; i++) {
+      done = waitpid(c->pid, &st, WNOHANG);
+      if (done == 0) usleep(10000);
+    }
+    if (done == 0) {
+      kill(c->pid, SIGKILL);
+      waitpid(c->pid, &st, 0);
+      r.status = -1;
+    }
+  } else {
+    assert_int_equal(waitpid(c->pid, &st, 0), c->pid);
+  }
+  if (r.status == 0) r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  ssize_t n = pread(c->efd, r.err, sizeof r.err - 1, 0);
   r.err[n > 0 ? n : 0] = '\0';
-  close(efd);
-  unlink(errpath);
+  close(c->efd);
+  unlink(c->errpath);
   return r;
+}
+
+/* fdcrun run to its end (see hs_fdcrun_start). */
+static inline hs_run hs_fdcrun_to(const char *const *args, long fsize_limit,
+                                  const char *out_path) {
+  hs_child c = hs_fdcrun_start(args, out_path, fsize_limit, 0);
+  return hs_fdcrun_finish(&c, 0);
 }
 
 static inline hs_run hs_fdcrun(const char *const *args, long fsize_limit) {

@@ -161,31 +161,14 @@ static void test_stop_above_with_exit_code(void **state) {
    by sig once rows arrive: exit 7, the signal named, every row whole and
    none missing. */
 static void signal_keeps_the_rows(int sig, const char *name) {
-  char dir[256], diagram[512], csv[512], errpath[512];
+  char dir[256], diagram[512], csv[512];
   rt_tmpdir("signal", dir, sizeof dir);
-  hs_write(
-      dir, "d.xml",
-      "<diagram name=\"an oscillator for a long time\">\n"
-      "  <experiment stop=\"100000\" dt-out=\"0.01\" rtol=\"1e-10\" atol=\"1e-12\"/>\n"
-      "  <block type=\"Integrator\" name=\"v\"><param name=\"x0\">0</param></block>\n"
-      "  <block type=\"Integrator\" name=\"x\"><param name=\"x0\">1</param></block>\n"
-      "  <block type=\"Gain\" name=\"k\"><param name=\"K\">-1</param></block>\n"
-      "  <connect from=\"v.y\" to=\"x.u\"/>\n"
-      "  <connect from=\"x.y\" to=\"k.u\"/>\n"
-      "  <connect from=\"k.y\" to=\"v.u\"/>\n"
-      "</diagram>\n");
+  hs_write(dir, "d.xml",
+           hs_oscillator("<experiment stop=\"100000\" dt-out=\"0.01\" rtol=\"1e-10\" "
+                         "atol=\"1e-12\"/>"));
   snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
   snprintf(csv, sizeof csv, "%s/out.csv", dir);
-  snprintf(errpath, sizeof errpath, "%s/err.txt", dir);
-  pid_t pid = fork();
-  assert_true(pid >= 0);
-  if (pid == 0) {
-    int e = open(errpath, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(e, 2);
-    signal(sig, SIG_DFL); /* as a shell would leave it */
-    execl(FDCRUN, FDCRUN, diagram, "-o", csv, (char *)NULL);
-    _exit(127);
-  }
+  hs_child c = hs_fdcrun_start((const char *[]){diagram, "-o", csv, NULL}, NULL, 0, sig);
   /* Wait until rows arrive (at most 20 s); a failure here or below
      leaves no 10^5 s run behind. */
   struct stat st;
@@ -194,29 +177,19 @@ static void signal_keeps_the_rows(int sig, const char *name) {
     usleep(10000);
   }
   if (!(stat(csv, &st) == 0 && st.st_size > 2000)) {
-    kill(pid, SIGKILL);
-    waitpid(pid, NULL, 0);
+    kill(c.pid, SIGKILL);
+    hs_fdcrun_finish(&c, 0);
     fail_msg("no rows from fdcrun within 20 s");
   }
-  assert_int_equal(kill(pid, sig), 0);
-  int status = 0;
-  pid_t done = 0;
-  for (int i = 0; i < 2000 && (done = waitpid(pid, &status, WNOHANG)) == 0; i++)
-    usleep(10000);
-  if (done == 0) {
-    kill(pid, SIGKILL);
-    waitpid(pid, &status, 0);
-    fail_msg("fdcrun did not stop within 20 s of %s", name);
-  }
-  if (!WIFEXITED(status)) fail_msg("%s killed fdcrun instead of stopping it", name);
-  assert_int_equal(WEXITSTATUS(status), 7);
-  char *err = rt_read_file(errpath);
-  assert_non_null(err);
+  assert_int_equal(kill(c.pid, sig), 0);
+  hs_run r = hs_fdcrun_finish(&c, 20);
+  if (r.status < 0) fail_msg("fdcrun did not stop within 20 s of %s", name);
+  if (r.status > 128) fail_msg("%s killed fdcrun instead of stopping it", name);
+  assert_int_equal(r.status, 7);
   char said[64];
   snprintf(said, sizeof said, " (%s)", name);
-  assert_non_null(strstr(err, "fdcrun: interrupted at t = "));
-  if (!strstr(err, said)) fail_msg("%s not named: %s", name, err);
-  free(err);
+  assert_non_null(strstr(r.err, "fdcrun: interrupted at t = "));
+  if (!strstr(r.err, said)) fail_msg("%s not named: %s", name, r.err);
   double t_last = NAN;
   long rows = hs_check_csv(csv, 0, &t_last, NULL);
   assert_true(rows > 10);
@@ -291,33 +264,20 @@ static void test_other_signals_keep_the_rows(void **state) {
    exits 5, its file cut back to whole rows. */
 static void test_file_size_limit(void **state) {
   (void)state;
-  char dir[256], diagram[512], csv[512], errpath[512];
+  char dir[256], diagram[512], csv[512];
   rt_tmpdir("xfsz", dir, sizeof dir);
   hs_write(dir, "d.xml", falling);
   snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
   snprintf(csv, sizeof csv, "%s/out.csv", dir);
-  snprintf(errpath, sizeof errpath, "%s/err.txt", dir);
-  pid_t pid = fork();
-  assert_true(pid >= 0);
-  if (pid == 0) {
-    int e = open(errpath, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(e, 2);
-    signal(SIGXFSZ, SIG_DFL);
-    struct rlimit rl = {3000, 3000};
-    setrlimit(RLIMIT_FSIZE, &rl);
-    execl(FDCRUN, FDCRUN, diagram, "-o", csv, "--dt-out", "0.001", (char *)NULL);
-    _exit(127);
-  }
-  int status = 0;
-  assert_int_equal(waitpid(pid, &status, 0), pid);
-  if (!WIFEXITED(status)) fail_msg("fdcrun died of signal %d", WTERMSIG(status));
-  assert_int_equal(WEXITSTATUS(status), 5);
-  char *err = rt_read_file(errpath);
-  assert_non_null(err);
-  const char *s = strstr(err, "out.csv: write failed: File too large; ");
-  if (!s) fail_msg("got: %s", err);
+  hs_child c =
+      hs_fdcrun_start((const char *[]){diagram, "-o", csv, "--dt-out", "0.001", NULL},
+                      NULL, 3000, SIGXFSZ);
+  hs_run r = hs_fdcrun_finish(&c, 0);
+  if (r.status > 128) fail_msg("fdcrun died of signal %d", r.status - 128);
+  assert_int_equal(r.status, 5);
+  const char *s = strstr(r.err, "out.csv: write failed: File too large; ");
+  if (!s) fail_msg("got: %s", r.err);
   long said = strtol(s + strlen("out.csv: write failed: File too large; "), NULL, 10);
-  free(err);
   /* 3000 bytes hold more than 10 rows of "t,H" and not all 5001. */
   assert_true(said > 10 && said < 5001);
   assert_int_equal(hs_check_csv(csv, 0, NULL, NULL), said);
@@ -388,15 +348,8 @@ static void test_solver_failure_in_words(void **state) {
   rt_tmpdir("words", dir, sizeof dir);
   hs_write(
       dir, "d.xml",
-      "<diagram>\n"
-      "  <experiment stop=\"100\" dt-out=\"50\" rtol=\"1e-10\" max-steps=\"5\"/>\n"
-      "  <block type=\"Integrator\" name=\"v\"><param name=\"x0\">0</param></block>\n"
-      "  <block type=\"Integrator\" name=\"x\"><param name=\"x0\">1</param></block>\n"
-      "  <block type=\"Gain\" name=\"k\"><param name=\"K\">-1</param></block>\n"
-      "  <connect from=\"v.y\" to=\"x.u\"/>\n"
-      "  <connect from=\"x.y\" to=\"k.u\"/>\n"
-      "  <connect from=\"k.y\" to=\"v.u\"/>\n"
-      "</diagram>\n");
+      hs_oscillator(
+          "<experiment stop=\"100\" dt-out=\"50\" rtol=\"1e-10\" max-steps=\"5\"/>"));
   snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
   hs_run r = hs_fdcrun((const char *[]){diagram, NULL}, 0);
   assert_int_equal(r.status, 4);
@@ -445,23 +398,14 @@ static void test_state_limit_found_by_check(void **state) {
   (void)state;
   char dir[256], diagram[512], csv[512];
   rt_tmpdir("dense", dir, sizeof dir);
-  size_t cap = 64 * 1024, n = 0;
-  char *text = malloc(cap);
-  assert_non_null(text);
-  n += (size_t)snprintf(text + n, cap - n,
-                        "<diagram>\n  <experiment method=\"implicit\" stop=\"1\"/>\n"
-                        "  <block type=\"Constant\" name=\"c\"><param name=\"value\">");
-  for (int i = 0; i < 2001; i++)
-    n += (size_t)snprintf(text + n, cap - n, "0 ");
-  n += (size_t)snprintf(text + n, cap - n,
-                        "</param></block>\n"
-                        "  <block type=\"Integrator\" name=\"x\"><param name=\"x0\">");
-  for (int i = 0; i < 2001; i++)
-    n += (size_t)snprintf(text + n, cap - n, "1 ");
-  snprintf(text + n, cap - n,
-           "</param></block>\n  <connect from=\"c.y\" to=\"x.u\"/>\n</diagram>\n");
-  hs_write(dir, "d.xml", text);
-  free(text);
+  hs_text t = {0};
+  hs_put(&t, "<diagram>\n  <experiment method=\"implicit\" stop=\"1\"/>\n");
+  hs_constant(&t, "c", "0 ", 2001);
+  hs_put(&t, "  <block type=\"Integrator\" name=\"x\"><param name=\"x0\">");
+  hs_repeat(&t, "1 ", 2001);
+  hs_put(&t, "</param></block>\n  <connect from=\"c.y\" to=\"x.u\"/>\n</diagram>\n");
+  hs_write(dir, "d.xml", t.s);
+  free(t.s);
   snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
   snprintf(csv, sizeof csv, "%s/out.csv", dir);
   static const char *const said =
@@ -488,24 +432,17 @@ static void test_out_of_memory_exits_8(void **state) {
   (void)state;
   char dir[256], diagram[512], csv[512];
   rt_tmpdir("oom", dir, sizeof dir);
-  size_t cap = 512 * 1024, n = 0;
-  char *text = malloc(cap);
-  assert_non_null(text);
-  n += (size_t)snprintf(text + n, cap - n,
-                        "<diagram>\n  <block type=\"Constant\" name=\"c\">"
-                        "<param name=\"value\">");
-  for (int i = 0; i < 100000; i++)
-    n += (size_t)snprintf(text + n, cap - n, "1 ");
-  n += (size_t)snprintf(text + n, cap - n, "</param></block>\n");
+  hs_text t = {0};
+  hs_put(&t, "<diagram>\n");
+  hs_constant(&t, "c", "1 ", 100000);
   for (int i = 0; i < 50; i++)
-    n +=
-        (size_t)snprintf(text + n, cap - n,
-                         "  <block type=\"Gain\" name=\"g%d\"><param name=\"K\">2</param>"
-                         "</block><connect from=\"c.y\" to=\"g%d.u\"/>\n",
-                         i, i);
-  snprintf(text + n, cap - n, "</diagram>\n");
-  hs_write(dir, "d.xml", text);
-  free(text);
+    hs_put(&t,
+           "  <block type=\"Gain\" name=\"g%d\"><param name=\"K\">2</param>"
+           "</block><connect from=\"c.y\" to=\"g%d.u\"/>\n",
+           i, i);
+  hs_put(&t, "</diagram>\n");
+  hs_write(dir, "d.xml", t.s);
+  free(t.s);
   snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
   snprintf(csv, sizeof csv, "%s/out.csv", dir);
   /* Without the limit the diagram is fine. */

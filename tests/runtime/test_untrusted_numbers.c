@@ -12,67 +12,43 @@
 
 #include "value.h"
 
-/* A growing text buffer for generated files. */
-typedef struct gen {
-  char *s;
-  size_t n, cap;
-} gen;
-
-static void put(gen *t, const char *fmt, ...) {
-  va_list ap;
-  for (;;) {
-    va_start(ap, fmt);
-    size_t room = t->cap - t->n;
-    int k = vsnprintf(t->s ? t->s + t->n : NULL, t->s ? room : 0, fmt, ap);
-    va_end(ap);
-    if (t->s && (size_t)k < room) {
-      t->n += (size_t)k;
-      return;
-    }
-    t->cap = t->cap * 2 + (size_t)k + 4096;
-    t->s = realloc(t->s, t->cap);
-    assert_non_null(t->s);
-  }
-}
-
 static void test_huge_vectors(void **state) {
   (void)state;
   char dir[256];
   rt_tmpdir("vectors", dir, sizeof dir);
   /* One number more than a parameter may hold (FDC_MAX_VALUE_COUNT). */
-  gen t = {0};
-  put(&t,
-      "<diagram>\n  <block type=\"Constant\" name=\"c\">\n    <param name=\"value\">");
-  for (int i = 0; i <= FDC_MAX_VALUE_COUNT; i++)
-    put(&t, "0 ");
-  put(&t, "</param>\n  </block>\n</diagram>\n");
+  hs_text t = {0};
+  hs_put(&t,
+         "<diagram>\n  <block type=\"Constant\" name=\"c\">\n    <param name=\"value\">");
+  hs_repeat(&t, "0 ", FDC_MAX_VALUE_COUNT + 1L);
+  hs_put(&t, "</param>\n  </block>\n</diagram>\n");
   hs_write(dir, "count.xml", t.s);
   hs_refused_at(dir, "count.xml", "count.xml", 3,
                 "block 'c': parameter 'value': more than 1000000 numbers");
   /* Fewer numbers, but a port wider than any block may have. */
   t.n = 0;
-  put(&t,
-      "<diagram>\n  <block type=\"Constant\" name=\"c\">\n    <param name=\"value\">");
-  for (int i = 0; i < 200000; i++)
-    put(&t, "1 ");
-  put(&t, "</param>\n  </block>\n</diagram>\n");
+  hs_put(&t,
+         "<diagram>\n  <block type=\"Constant\" name=\"c\">\n    <param name=\"value\">");
+  hs_repeat(&t, "1 ", 200000);
+  hs_put(&t, "</param>\n  </block>\n</diagram>\n");
   hs_write(dir, "wide.xml", t.s);
   hs_refused_at(dir, "wide.xml", "wide.xml", 2,
                 "block 'c' (Constant): output 'y' has width 200000; 1 to 100000 allowed");
   /* An 8 MB data entry used by 20 blocks would be 160 MB of text. */
   t.n = 0;
-  put(&t, "<parameters>\n  <param name=\"big\">");
+  hs_put(&t, "<parameters>\n  <param name=\"big\">");
   for (int i = 0; i < 900000; i++)
-    put(&t, i % 1000 == 999 ? "1.00001;" : "1.000001 ");
-  put(&t, "</param>\n</parameters>\n");
+    hs_put(&t, i % 1000 == 999 ? "1.00001;" : "1.000001 ");
+  hs_put(&t, "</param>\n</parameters>\n");
   hs_write(dir, "big.xml", t.s);
   t.n = 0;
-  put(&t, "<diagram>\n  <data href=\"big.xml\" as=\"d\"/>\n");
+  hs_put(&t, "<diagram>\n  <data href=\"big.xml\" as=\"d\"/>\n");
   for (int i = 0; i < 20; i++)
-    put(&t,
+    hs_put(
+        &t,
         "  <block type=\"Gain\" name=\"g%d\"><param name=\"K\" ref=\"d.big\"/></block>\n",
         i);
-  put(&t, "</diagram>\n");
+  hs_put(&t, "</diagram>\n");
   hs_write(dir, "reuse.xml", t.s);
   fdc_diag d;
   assert_null(hs_load(dir, "reuse.xml", NULL, 0, &d));
@@ -85,22 +61,20 @@ static void test_huge_vectors(void **state) {
      refusal is located at the first block holding the most (the
      Constant, line 2, 10^5 values, as many as each Gain). */
   t.n = 0;
-  put(&t, "<diagram>\n  <block type=\"Constant\" name=\"c\"><param name=\"value\">");
-  for (int i = 0; i < 100000; i++)
-    put(&t, "1 ");
-  put(&t, "</param></block>\n");
-  put(&t, "  <subsystem type=\"W1\"><inport name=\"u\"/>"
-          "<block type=\"Gain\" name=\"g\"><param name=\"K\">2</param></block>"
-          "<connect from=\"u\" to=\"g.u\"/></subsystem>\n");
+  hs_put(&t, "<diagram>\n");
+  hs_constant(&t, "c", "1 ", 100000);
+  hs_put(&t, "  <subsystem type=\"W1\"><inport name=\"u\"/>"
+             "<block type=\"Gain\" name=\"g\"><param name=\"K\">2</param></block>"
+             "<connect from=\"u\" to=\"g.u\"/></subsystem>\n");
   for (int level = 8; level <= 512; level *= 8) {
-    put(&t, "  <subsystem type=\"W%d\"><inport name=\"u\"/>", level);
+    hs_put(&t, "  <subsystem type=\"W%d\"><inport name=\"u\"/>", level);
     for (int k = 0; k < 8; k++)
-      put(&t, "<block type=\"W%d\" name=\"b%d\"/><connect from=\"u\" to=\"b%d.u\"/>",
-          level / 8, k, k);
-    put(&t, "</subsystem>\n");
+      hs_put(&t, "<block type=\"W%d\" name=\"b%d\"/><connect from=\"u\" to=\"b%d.u\"/>",
+             level / 8, k, k);
+    hs_put(&t, "</subsystem>\n");
   }
-  put(&t, "  <block type=\"W512\" name=\"w\"/>\n  <connect from=\"c.y\" to=\"w.u\"/>\n"
-          "</diagram>\n");
+  hs_put(&t, "  <block type=\"W512\" name=\"w\"/>\n  <connect from=\"c.y\" to=\"w.u\"/>\n"
+             "</diagram>\n");
   hs_write(dir, "values.xml", t.s);
   hs_refused_at(
       dir, "values.xml", "values.xml", 2,
@@ -121,27 +95,28 @@ static void test_large_diagrams_build(void **state) {
   (void)state;
   char dir[256];
   rt_tmpdir("large", dir, sizeof dir);
-  gen t = {0};
+  hs_text t = {0};
   fdc_diag d;
   fdc_model *m;
 
   /* 4000 pass-through subsystems in a row, each stage also read. */
   enum { NCHAIN = 4000 };
-  put(&t,
+  hs_put(
+      &t,
       "<diagram>\n<subsystem type=\"P\"><inport name=\"u\"/><outport name=\"y\"/>"
       "<connect from=\"u\" to=\"y\"/></subsystem>\n"
       "<block type=\"Constant\" name=\"c\"><param name=\"value\">1 2</param></block>\n");
   for (int i = 0; i < NCHAIN; i++)
-    put(&t,
-        "<block type=\"P\" name=\"p%d\"/><block type=\"Gain\" name=\"g%d\">"
-        "<param name=\"K\">2</param></block>\n",
-        i, i);
-  put(&t, "<connect from=\"c.y\" to=\"p0.u\"/>\n");
+    hs_put(&t,
+           "<block type=\"P\" name=\"p%d\"/><block type=\"Gain\" name=\"g%d\">"
+           "<param name=\"K\">2</param></block>\n",
+           i, i);
+  hs_put(&t, "<connect from=\"c.y\" to=\"p0.u\"/>\n");
   for (int i = 1; i < NCHAIN; i++)
-    put(&t, "<connect from=\"p%d.y\" to=\"p%d.u\"/>\n", i - 1, i);
+    hs_put(&t, "<connect from=\"p%d.y\" to=\"p%d.u\"/>\n", i - 1, i);
   for (int i = 0; i < NCHAIN; i++)
-    put(&t, "<connect from=\"p%d.y\" to=\"g%d.u\"/>\n", i, i);
-  put(&t, "</diagram>\n");
+    hs_put(&t, "<connect from=\"p%d.y\" to=\"g%d.u\"/>\n", i, i);
+  hs_put(&t, "</diagram>\n");
   hs_write(dir, "chain.xml", t.s);
   m = hs_load(dir, "chain.xml", NULL, 0, &d);
   if (!m) fprintf(stderr, "%s\n%s\n", d.first, d.last);
@@ -152,15 +127,17 @@ static void test_large_diagrams_build(void **state) {
   /* 6000 blocks whose widths follow their input, written last first. */
   enum { NWIDTH = 6000 };
   t.n = 0;
-  put(&t, "<diagram>\n");
+  hs_put(&t, "<diagram>\n");
   for (int i = NWIDTH - 1; i >= 0; i--)
-    put(&t, "<block type=\"Gain\" name=\"g%d\"><param name=\"K\">2</param></block>\n", i);
-  put(&t,
+    hs_put(&t, "<block type=\"Gain\" name=\"g%d\"><param name=\"K\">2</param></block>\n",
+           i);
+  hs_put(
+      &t,
       "<block type=\"Constant\" name=\"c\"><param name=\"value\">1 2 3</param></block>\n"
       "<connect from=\"c.y\" to=\"g0.u\"/>\n");
   for (int i = 1; i < NWIDTH; i++)
-    put(&t, "<connect from=\"g%d.y\" to=\"g%d.u\"/>\n", i - 1, i);
-  put(&t, "</diagram>\n");
+    hs_put(&t, "<connect from=\"g%d.y\" to=\"g%d.u\"/>\n", i - 1, i);
+  hs_put(&t, "</diagram>\n");
   hs_write(dir, "widths.xml", t.s);
   m = hs_load(dir, "widths.xml", NULL, 0, &d);
   if (!m) fprintf(stderr, "%s\n", d.first);
@@ -170,23 +147,25 @@ static void test_large_diagrams_build(void **state) {
 
   /* 10000 ports on one subsystem, 10000 data entries, 5000 blocks. */
   t.n = 0;
-  put(&t, "<parameters>\n");
+  hs_put(&t, "<parameters>\n");
   for (int i = 0; i < 10000; i++)
-    put(&t, "<param name=\"p%d\">%d</param>\n", i, i);
-  put(&t, "</parameters>\n");
+    hs_put(&t, "<param name=\"p%d\">%d</param>\n", i, i);
+  hs_put(&t, "</parameters>\n");
   hs_write(dir, "data.xml", t.s);
   t.n = 0;
-  put(&t, "<diagram>\n<data href=\"data.xml\" as=\"d\"/>\n<subsystem type=\"Wide\">\n");
+  hs_put(&t,
+         "<diagram>\n<data href=\"data.xml\" as=\"d\"/>\n<subsystem type=\"Wide\">\n");
   for (int i = 0; i < 10000; i++)
-    put(&t, "<inport name=\"u%d\"/>\n", i);
-  put(&t, "<outport name=\"y\"/><connect from=\"u9999\" to=\"y\"/></subsystem>\n");
+    hs_put(&t, "<inport name=\"u%d\"/>\n", i);
+  hs_put(&t, "<outport name=\"y\"/><connect from=\"u9999\" to=\"y\"/></subsystem>\n");
   for (int i = 0; i < 5000; i++)
-    put(&t,
-        "<block type=\"Constant\" name=\"c%d\"><param name=\"value\" "
-        "ref=\"d.p%d\"/></block>\n",
-        i, 2 * i);
-  put(&t, "<block type=\"Wide\" name=\"w\"/>\n<connect from=\"c7.y\" to=\"w.u9999\"/>\n"
-          "<log><signal ref=\"w.y\"/></log>\n</diagram>\n");
+    hs_put(&t,
+           "<block type=\"Constant\" name=\"c%d\"><param name=\"value\" "
+           "ref=\"d.p%d\"/></block>\n",
+           i, 2 * i);
+  hs_put(&t,
+         "<block type=\"Wide\" name=\"w\"/>\n<connect from=\"c7.y\" to=\"w.u9999\"/>\n"
+         "<log><signal ref=\"w.y\"/></log>\n</diagram>\n");
   hs_write(dir, "wide.xml", t.s);
   m = hs_load(dir, "wide.xml", NULL, 0, &d);
   if (!m) fprintf(stderr, "%s\n", d.first);
@@ -198,16 +177,16 @@ static void test_large_diagrams_build(void **state) {
   /* 6000 subsystem types of 64 characters (more than the suggestion search
      looks through), and misspelt uses: each error would search them all. */
   t.n = 0;
-  put(&t, "<library>\n");
+  hs_put(&t, "<library>\n");
   for (int i = 0; i < 6000; i++)
-    put(&t, "<subsystem type=\"S%063d\"/>\n", i);
-  put(&t, "</library>\n");
+    hs_put(&t, "<subsystem type=\"S%063d\"/>\n", i);
+  hs_put(&t, "</library>\n");
   hs_write(dir, "types.xml", t.s);
   t.n = 0;
-  put(&t, "<diagram>\n<include href=\"types.xml\"/>\n");
+  hs_put(&t, "<diagram>\n<include href=\"types.xml\"/>\n");
   for (int i = 0; i < 100; i++)
-    put(&t, "<block type=\"T%063d\" name=\"b%d\"/>\n", i, i);
-  put(&t, "</diagram>\n");
+    hs_put(&t, "<block type=\"T%063d\" name=\"b%d\"/>\n", i, i);
+  hs_put(&t, "</diagram>\n");
   hs_write(dir, "typos.xml", t.s);
   hs_refused_at(dir, "typos.xml", "typos.xml", 3,
                 "block 'b0': unknown block type 'T0000");
