@@ -5,6 +5,7 @@ the mutations the suite did not catch (the survivors). The tree is restored
 after each one, whatever happens.
 
     tools/mutation-trial.py [--build DIR] [--list FILE] [--tests REGEX]
+                            [--exclude REGEX]
 
 Exit status: 0 when every mutation was caught, 1 when any survived, 2 on a
 bad list (a text that is not in its file exactly once).
@@ -39,6 +40,9 @@ def main():
     ap.add_argument("--build", default="build-mutation")
     ap.add_argument("--list", default=str(ROOT / "tools" / "mutations.txt"))
     ap.add_argument("--tests", default="", help="ctest -R regex (default: all)")
+    ap.add_argument("--exclude", default="style/",
+                    help="ctest -E regex (default: style/, which no mutation "
+                    "of behaviour can fail)")
     args = ap.parse_args()
     build = ROOT / args.build
     mutations = read_list(pathlib.Path(args.list))
@@ -61,7 +65,7 @@ def main():
             if run(["cmake", "--build", str(build), "-j2"], ROOT) != 0:
                 verdict = "caught (does not build)"
             else:
-                cmd = ["ctest", "--test-dir", str(build), "-j2", "-E", "style/"]
+                cmd = ["ctest", "--test-dir", str(build), "-j2", "-E", args.exclude]
                 if args.tests:
                     cmd += ["-R", args.tests]
                 caught = run(cmd, ROOT) != 0
