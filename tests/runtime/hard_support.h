@@ -42,6 +42,15 @@ static inline const char *hs_write(const char *dir, const char *name, const char
   return path;
 }
 
+/* A scratch directory for one case (rt_tmpdir(name)) into dir, with the
+   paths of its diagram d.xml and, unless csv is NULL, its output out.csv. */
+static inline void hs_scratch(const char *name, char dir[256], char diagram[512],
+                              char csv[512]) {
+  rt_tmpdir(name, dir, 256);
+  snprintf(diagram, 512, "%s/d.xml", dir);
+  if (csv) snprintf(csv, 512, "%s/out.csv", dir);
+}
+
 /* Loads and builds dir/name with -I dirs; returns the model (or NULL) and
    keeps every message in *d. */
 static inline fdc_model *hs_load(const char *dir, const char *name,

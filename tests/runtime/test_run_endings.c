@@ -23,7 +23,7 @@ static double time_in(const char *err, const char *after) {
 static void test_solver_failure_keeps_the_rows(void **state) {
   (void)state;
   char dir[256], diagram[512], csv[512];
-  rt_tmpdir("blowup", dir, sizeof dir);
+  hs_scratch("blowup", dir, diagram, csv);
   hs_write(
       dir, "d.xml",
       "<diagram name=\"x' = x^2 from x = 1: x = 1/(1 - t)\">\n"
@@ -34,8 +34,6 @@ static void test_solver_failure_keeps_the_rows(void **state) {
       "  <connect from=\"x.y\" to=\"sq.u2\"/>\n"
       "  <connect from=\"sq.y\" to=\"x.u\"/>\n"
       "</diagram>\n");
-  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
-  snprintf(csv, sizeof csv, "%s/out.csv", dir);
   hs_run r = hs_fdcrun((const char *[]){diagram, "-o", csv, NULL}, 0);
   assert_int_equal(r.status, 4);
   assert_non_null(strstr(r.err, "fdcrun: simulation failed at t = "));
@@ -67,7 +65,7 @@ static void test_solver_failure_keeps_the_rows(void **state) {
 static void test_expression_out_of_domain(void **state) {
   (void)state;
   char dir[256], diagram[512], csv[512];
-  rt_tmpdir("fcn_nan", dir, sizeof dir);
+  hs_scratch("fcn_nan", dir, diagram, csv);
   hs_write(
       dir, "d.xml",
       "<diagram name=\"sqrt of a falling state\">\n"
@@ -82,8 +80,6 @@ static void test_expression_out_of_domain(void **state) {
       "  <connect from=\"i.y\" to=\"f.u1\"/>\n"
       "  <connect from=\"f.y1\" to=\"j.u\"/>\n"
       "</diagram>\n");
-  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
-  snprintf(csv, sizeof csv, "%s/out.csv", dir);
   hs_run r = hs_fdcrun((const char *[]){diagram, "-o", csv, NULL}, 0);
   assert_int_equal(r.status, 4);
   assert_non_null(strstr(r.err, "d.xml:5: error: simulation failed at t = "));
@@ -126,10 +122,8 @@ static const char *const pitching =
 static void check_stop(const char *name, const char *text, int status, const char *what,
                        double t_exact, double value_exact) {
   char dir[256], diagram[512], csv[512];
-  rt_tmpdir(name, dir, sizeof dir);
+  hs_scratch(name, dir, diagram, csv);
   hs_write(dir, "d.xml", text);
-  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
-  snprintf(csv, sizeof csv, "%s/out.csv", dir);
   hs_run r = hs_fdcrun((const char *[]){diagram, "-o", csv, NULL}, 0);
   if (r.status != status) fprintf(stderr, "%s", r.err);
   assert_int_equal(r.status, status);
@@ -162,12 +156,10 @@ static void test_stop_above_with_exit_code(void **state) {
    none missing. */
 static void signal_keeps_the_rows(int sig, const char *name) {
   char dir[256], diagram[512], csv[512];
-  rt_tmpdir("signal", dir, sizeof dir);
+  hs_scratch("signal", dir, diagram, csv);
   hs_write(dir, "d.xml",
            hs_oscillator("<experiment stop=\"100000\" dt-out=\"0.01\" rtol=\"1e-10\" "
                          "atol=\"1e-12\"/>"));
-  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
-  snprintf(csv, sizeof csv, "%s/out.csv", dir);
   hs_child c = hs_fdcrun_start((const char *[]){diagram, "-o", csv, NULL}, NULL, 0, sig);
   /* Wait until rows arrive (at most 20 s); a failure here or below
      leaves no 10^5 s run behind. */
@@ -204,9 +196,7 @@ static void signal_keeps_the_rows(int sig, const char *name) {
 static void test_stop_without_states_exact(void **state) {
   (void)state;
   char dir[256], diagram[512], csv[512];
-  rt_tmpdir("stop-nostate", dir, sizeof dir);
-  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
-  snprintf(csv, sizeof csv, "%s/out.csv", dir);
+  hs_scratch("stop-nostate", dir, diagram, csv);
   static const struct {
     const char *stop;
     double t;
@@ -265,10 +255,8 @@ static void test_other_signals_keep_the_rows(void **state) {
 static void test_file_size_limit(void **state) {
   (void)state;
   char dir[256], diagram[512], csv[512];
-  rt_tmpdir("xfsz", dir, sizeof dir);
+  hs_scratch("xfsz", dir, diagram, csv);
   hs_write(dir, "d.xml", falling);
-  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
-  snprintf(csv, sizeof csv, "%s/out.csv", dir);
   hs_child c =
       hs_fdcrun_start((const char *[]){diagram, "-o", csv, "--dt-out", "0.001", NULL},
                       NULL, 3000, SIGXFSZ);
@@ -290,7 +278,7 @@ static void test_file_size_limit(void **state) {
 static void test_no_row_from_a_state_not_reached(void **state) {
   (void)state;
   char dir[256], diagram[512], csv[512];
-  rt_tmpdir("huge-rate", dir, sizeof dir);
+  hs_scratch("huge-rate", dir, diagram, csv);
   hs_write(
       dir, "d.xml",
       "<diagram>\n"
@@ -300,8 +288,6 @@ static void test_no_row_from_a_state_not_reached(void **state) {
       "  <block type=\"Integrator\" name=\"x\"><param name=\"x0\">0</param></block>\n"
       "  <connect from=\"c.y\" to=\"x.u\"/>\n"
       "</diagram>\n");
-  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
-  snprintf(csv, sizeof csv, "%s/out.csv", dir);
   hs_run r = hs_fdcrun((const char *[]){diagram, "-o", csv, NULL}, 0);
   assert_int_equal(r.status, 4);
   if (!strstr(r.err, "simulation failed at t = 0: the derivatives are too large for the "
@@ -321,7 +307,7 @@ static void test_no_row_from_a_state_not_reached(void **state) {
 static void test_overflow_names_the_block(void **state) {
   (void)state;
   char dir[256], diagram[512];
-  rt_tmpdir("overflow", dir, sizeof dir);
+  hs_scratch("overflow", dir, diagram, NULL);
   hs_write(dir, "d.xml",
            "<diagram>\n"
            "  <experiment stop=\"2\" dt-out=\"0.05\"/>\n"
@@ -331,7 +317,6 @@ static void test_overflow_names_the_block(void **state) {
            "  <connect from=\"x.y\" to=\"fast.u\"/>\n"
            "  <connect from=\"fast.y\" to=\"x.u\"/>\n"
            "</diagram>\n");
-  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
   hs_run r = hs_fdcrun((const char *[]){diagram, NULL}, 0);
   assert_int_equal(r.status, 4);
   if (!strstr(r.err, ": block 'fast' (Gain): output fast.y is inf (the model diverges"))
@@ -345,12 +330,11 @@ static void test_overflow_names_the_block(void **state) {
 static void test_solver_failure_in_words(void **state) {
   (void)state;
   char dir[256], diagram[512];
-  rt_tmpdir("words", dir, sizeof dir);
+  hs_scratch("words", dir, diagram, NULL);
   hs_write(
       dir, "d.xml",
       hs_oscillator(
           "<experiment stop=\"100\" dt-out=\"50\" rtol=\"1e-10\" max-steps=\"5\"/>"));
-  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
   hs_run r = hs_fdcrun((const char *[]){diagram, NULL}, 0);
   assert_int_equal(r.status, 4);
   if (!strstr(r.err, "the solver took max-steps=5 steps without reaching the next output "
@@ -363,9 +347,8 @@ static void test_solver_failure_in_words(void **state) {
 static void test_full_disk(void **state) {
   (void)state;
   char dir[256], diagram[512], csv[512];
-  rt_tmpdir("full", dir, sizeof dir);
+  hs_scratch("full", dir, diagram, csv);
   hs_write(dir, "d.xml", falling);
-  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
   /* Nothing can be written at all: a message, never a silent success. */
   hs_run r = hs_fdcrun((const char *[]){diagram, "-o", "/dev/full", NULL}, 0);
   assert_int_equal(r.status, 5);
@@ -378,7 +361,6 @@ static void test_full_disk(void **state) {
 
   /* The disk fills part way (a file size limit stands in for it): the
      file keeps the rows that fitted, whole, and says how many. */
-  snprintf(csv, sizeof csv, "%s/out.csv", dir);
   r = hs_fdcrun((const char *[]){diagram, "-o", csv, "--dt-out", "0.001", NULL}, 3000);
   assert_int_equal(r.status, 5);
   const char *s = strstr(r.err, ": write failed: File too large; ");
@@ -397,7 +379,7 @@ static void test_full_disk(void **state) {
 static void test_state_limit_found_by_check(void **state) {
   (void)state;
   char dir[256], diagram[512], csv[512];
-  rt_tmpdir("dense", dir, sizeof dir);
+  hs_scratch("dense", dir, diagram, csv);
   hs_text t = {0};
   hs_put(&t, "<diagram>\n  <experiment method=\"implicit\" stop=\"1\"/>\n");
   hs_constant(&t, "c", "0 ", 2001);
@@ -406,8 +388,6 @@ static void test_state_limit_found_by_check(void **state) {
   hs_put(&t, "</param></block>\n  <connect from=\"c.y\" to=\"x.u\"/>\n</diagram>\n");
   hs_write(dir, "d.xml", t.s);
   free(t.s);
-  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
-  snprintf(csv, sizeof csv, "%s/out.csv", dir);
   static const char *const said =
       "d.xml: error: the implicit method handles at most 2000 states (its Newton matrix "
       "is dense); this diagram has 2001: use method erk";
@@ -431,7 +411,7 @@ static void test_state_limit_found_by_check(void **state) {
 static void test_out_of_memory_exits_8(void **state) {
   (void)state;
   char dir[256], diagram[512], csv[512];
-  rt_tmpdir("oom", dir, sizeof dir);
+  hs_scratch("oom", dir, diagram, csv);
   hs_text t = {0};
   hs_put(&t, "<diagram>\n");
   hs_constant(&t, "c", "1 ", 100000);
@@ -443,8 +423,6 @@ static void test_out_of_memory_exits_8(void **state) {
   hs_put(&t, "</diagram>\n");
   hs_write(dir, "d.xml", t.s);
   free(t.s);
-  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
-  snprintf(csv, sizeof csv, "%s/out.csv", dir);
   /* Without the limit the diagram is fine. */
   hs_run r = hs_fdcrun((const char *[]){"check", diagram, NULL}, 0);
   assert_int_equal(r.status, 0);
@@ -487,7 +465,7 @@ static void assert_no_file_starting(const char *dir, const char *prefix) {
 static void test_trim_and_lin_files_whole_or_absent(void **state) {
   (void)state;
   char dir[256], diagram[512], op[512], script[512];
-  rt_tmpdir("whole", dir, sizeof dir);
+  hs_scratch("whole", dir, diagram, NULL);
   /* x' = 1 - x: at rest at x = 1. */
   hs_write(
       dir, "d.xml",
@@ -502,7 +480,6 @@ static void test_trim_and_lin_files_whole_or_absent(void **state) {
       "  <connect from=\"s.y\" to=\"x.u\"/>\n"
       "  <connect from=\"x.y\" to=\"k.u\"/>\n"
       "</diagram>\n");
-  snprintf(diagram, sizeof diagram, "%s/d.xml", dir);
   snprintf(op, sizeof op, "%s/op.xml", dir);
   snprintf(script, sizeof script, "%s/lin.m", dir);
   for (int existed = 0; existed < 2; existed++) {
