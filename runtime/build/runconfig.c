@@ -110,6 +110,7 @@ static int check_settings(const fdc_run_config *c, const fdc_run_overrides *o,
       {fdc_settings_check_order, o->method != NULL},
       {fdc_settings_check_resolution,
        o->has_start || o->has_stop || o->has_dt_out || o->has_step},
+      {fdc_settings_check_steps, o->has_step || o->has_dt_out},
   };
   char err[400];
   for (size_t i = 0; i < sizeof checks / sizeof checks[0]; i++) {

@@ -80,6 +80,25 @@ int fdc_settings_check_resolution(const fdc_run_config *x, char *err, size_t len
   return resolved("max-step=", x->max_step, t_max, err, len);
 }
 
+int fdc_settings_check_steps(const fdc_run_config *x, char *err, size_t len) {
+  if (!(x->step > 0)) return 0;
+  if (x->max_step > 0) {
+    snprintf(err, len,
+             "step=%g fixes the step size, and max-step=%g would not bound it: give one "
+             "or the other",
+             x->step, x->max_step);
+    return -1;
+  }
+  if (x->step > x->dt_out) {
+    snprintf(err, len,
+             "step=%g is longer than dt-out=%g: each output time ends a step, so the "
+             "solver would take shorter ones; use a step of at most %g",
+             x->step, x->dt_out, x->dt_out);
+    return -1;
+  }
+  return 0;
+}
+
 int fdc_settings_check_model(const fdc_model *m, char *err, size_t len) {
   /* nx^2 doubles: a diagram with 10^5 states would ask for 80 GB. */
   if (m->run.method == FDC_METHOD_IMPLICIT && m->nx > FDC_MAX_DENSE_STATES) {

@@ -31,6 +31,11 @@ int fdc_settings_check_order(const fdc_run_config *x, char *err, size_t len);
 #define FDC_TIME_RESOLUTION 1000.0
 int fdc_settings_check_resolution(const fdc_run_config *x, char *err, size_t len);
 
+/* A fixed step ARKODE would not take as given: one longer than dt-out
+   (every output time ends a step, so ARKODE would shorten it) and a
+   max-step beside it (a fixed step ignores the bound). */
+int fdc_settings_check_steps(const fdc_run_config *x, char *err, size_t len);
+
 /* Settings against the built model: the implicit method's dense Newton
    matrix for at most FDC_MAX_DENSE_STATES states. */
 int fdc_settings_check_model(const fdc_model *m, char *err, size_t len);
