@@ -5,7 +5,7 @@ the mutations the suite did not catch (the survivors). The tree is restored
 after each one, whatever happens.
 
     tools/mutation-trial.py [--build DIR] [--list FILE] [--tests REGEX]
-                            [--exclude REGEX]
+                            [--exclude REGEX] [--lines N,M,...]
 
 Exit status: 0 when every mutation was caught, 1 when any survived, 2 on a
 bad list (a text that is not in its file exactly once).
@@ -43,9 +43,15 @@ def main():
     ap.add_argument("--exclude", default="style/",
                     help="ctest -E regex (default: style/, which no mutation "
                     "of behaviour can fail)")
+    ap.add_argument("--lines", default="",
+                    help="run only the mutations on these lines of the list "
+                    "(say, the survivors of an earlier trial)")
     args = ap.parse_args()
     build = ROOT / args.build
     mutations = read_list(pathlib.Path(args.list))
+    if args.lines:
+        wanted = {int(n) for n in args.lines.split(",")}
+        mutations = [m for m in mutations if m[0] in wanted]
     for number, name, before, after in mutations:
         text = (ROOT / name).read_text()
         if text.count(before) != 1:
@@ -65,7 +71,9 @@ def main():
             if run(["cmake", "--build", str(build), "-j2"], ROOT) != 0:
                 verdict = "caught (does not build)"
             else:
-                cmd = ["ctest", "--test-dir", str(build), "-j2", "-E", args.exclude]
+                # One failing test catches the mutation: the rest need not run.
+                cmd = ["ctest", "--test-dir", str(build), "-j2", "--stop-on-failure",
+                       "-E", args.exclude]
                 if args.tests:
                     cmd += ["-R", args.tests]
                 caught = run(cmd, ROOT) != 0
