@@ -1,7 +1,8 @@
 /*
  * bench_build: how long loading and building large diagrams takes, for the
  * shapes that would be quadratic if a lookup scanned all names or a chain
- * were swept once per link. Prints figures; asserts nothing about time
+ * were swept once per link, and for a data file read by many instances
+ * (read and parsed once, shared). Prints figures; asserts nothing about time
  * (tests/runtime/test_untrusted_numbers.c checks the results at a tenth
  * of these sizes).
  *
@@ -56,6 +57,35 @@ static void write_widths(FILE *f, int n) {
   fputs("</diagram>\n", f);
 }
 
+/* n instances of a subsystem whose FromFile reads one CSV of 60000 rows
+   (0.8 MB, in the same directory): read and parsed once however large n
+   is, so the time should hardly grow with n. */
+static char shared_csv[64];
+
+static void write_shared_file(FILE *f, int n) {
+  fprintf(f,
+          "<diagram>\n<subsystem type=\"G\"><block type=\"FromFile\" name=\"w\">"
+          "<param name=\"file\">%s</param></block></subsystem>\n",
+          strrchr(shared_csv, '/') + 1);
+  for (int i = 0; i < n; i++)
+    fprintf(f, "<block type=\"G\" name=\"g%d\"/>\n", i);
+  fputs("</diagram>\n", f);
+}
+
+static void write_csv(void) {
+  snprintf(shared_csv, sizeof shared_csv, "/tmp/fdc-bench-gust-XXXXXX");
+  int fd = mkstemp(shared_csv);
+  FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
+  if (!f) {
+    perror("mkstemp");
+    exit(1);
+  }
+  fputs("time,u\n", f);
+  for (long k = 0; k < 60000; k++)
+    fprintf(f, "%ld,%ld\n", k, 2 * k + 1);
+  fclose(f);
+}
+
 static void measure(const char *what, int n, void (*write)(FILE *, int)) {
   char path[] = "/tmp/fdc-bench-build-XXXXXX";
   int fd = mkstemp(path);
@@ -86,5 +116,10 @@ int main(int argc, char **argv) {
     measure("widths following inputs, declared last first", 15000 * k * scale,
             write_widths);
   }
+  /* At most 80 uses: each counts 0.8 MB toward the 64 MiB a diagram reads. */
+  write_csv();
+  for (int n = 1; n <= 64; n *= 8)
+    measure("one CSV read by n FromFile instances", n, write_shared_file);
+  unlink(shared_csv);
   return 0;
 }
