@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "hard_support.h"
 #include "rt_support.h"
@@ -61,10 +62,21 @@ static int teardown(void **state) {
   return 0;
 }
 
-/* Bytes the heap holds now (arena and mapped blocks). */
-static size_t heap_in_use(void) {
-  struct mallinfo2 mi = mallinfo2();
-  return mi.uordblks + mi.hblkhd;
+/* Bytes the heap holds now (arena and mapped blocks), by glibc's
+   allocator; where another one has replaced it (ASan's, valgrind's) that
+   says 0, and the resident set size stands in. */
+static size_t heap_in_use(int resident) {
+  if (!resident) {
+    struct mallinfo2 mi = mallinfo2();
+    return mi.uordblks + mi.hblkhd;
+  }
+  long pages = 0, rss = 0;
+  FILE *f = fopen("/proc/self/statm", "r");
+  if (f) {
+    if (fscanf(f, "%ld %ld", &pages, &rss) != 2) rss = 0;
+    fclose(f);
+  }
+  return (size_t)rss * (size_t)sysconf(_SC_PAGESIZE);
 }
 
 static fdc_model *load_uses(int uses) {
@@ -99,16 +111,21 @@ static int check_signals(fdc_model *m, int uses) {
 
 static void test_one_read_for_many_uses(void **state) {
   (void)state;
-  size_t before = heap_in_use();
+  struct mallinfo2 probe = mallinfo2();
+  int resident = probe.uordblks == 0 && probe.hblkhd == 0;
+  /* A first build makes what every later one shares (the schema, the
+     block registry): not counted. */
+  fdc_model_free(load_uses(1));
+  size_t before = heap_in_use(resident);
   fdc_model *one = load_uses(1);
-  size_t grew_one = heap_in_use() - before;
+  size_t grew_one = heap_in_use(resident) - before;
   assert_int_equal(fdc_shared_store_made(one->shared), 1);
   assert_int_equal(check_signals(one, 1), 0);
   fdc_model_free(one);
 
-  before = heap_in_use();
+  before = heap_in_use(resident);
   fdc_model *many = load_uses(USES);
-  size_t grew_many = heap_in_use() - before;
+  size_t grew_many = heap_in_use(resident) - before;
   /* 48 blocks asked for the table; it was read and parsed once. */
   assert_int_equal(fdc_shared_store_requests(many->shared), USES);
   assert_int_equal(fdc_shared_store_made(many->shared), 1);
@@ -120,6 +137,8 @@ static void test_one_read_for_many_uses(void **state) {
   if (!(grew_many < 2 * grew_one))
     fail_msg("%d uses grew the heap by %zu bytes, one use by %zu", USES, grew_many,
              grew_one);
+  print_message("one use: %zu bytes more, %d uses: %zu bytes more (%s)\n", grew_one, USES,
+                grew_many, resident ? "resident set" : "heap");
   /* Every instance points at the one table. */
   const void *table = NULL;
   for (int i = 0; i < many->nblocks; i++) {
