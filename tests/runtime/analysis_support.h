@@ -29,6 +29,13 @@ static const char *tmp_path(char buf[TMP_PATH_MAX], const char *name) {
   return buf;
 }
 
+/* Writes text to the scratch file name (its path into buf) and loads it,
+   a diagram that must build. */
+static fdc_model *tmp_load(char buf[TMP_PATH_MAX], const char *name, const char *text) {
+  rt_write_file(tmp_path(buf, name), text);
+  return rt_load(buf, NULL);
+}
+
 static int setup(void **state) {
   (void)state;
   rt_tmpdir(SCRATCH_NAME, tmpdir, sizeof tmpdir);

@@ -121,9 +121,7 @@ static void test_nonlinear_jacobian_closed_form(void **state) {
 static void test_state_space_matrices(void **state) {
   (void)state;
   char path[TMP_PATH_MAX];
-  tmp_path(path, "ss.xml");
-  rt_write_file(path, ss_diagram);
-  fdc_model *m = rt_load(path, NULL);
+  fdc_model *m = tmp_load(path, "ss.xml", ss_diagram);
   fdc_flight fl;
   char err[600];
   assert_int_equal(fdc_flight_find(m, NULL, &fl, err, sizeof err), 0);

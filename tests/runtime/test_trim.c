@@ -753,9 +753,7 @@ static double nelder_mead(double *best, const double *lo, const double *hi) {
 static void test_no_trim_closest_point_is_min_of_cost(void **st) {
   (void)st;
   char path[TMP_PATH_MAX];
-  tmp_path(path, "toy_flight.xml");
-  rt_write_file(path, toy_flight_diagram);
-  fdc_model *m = rt_load(path, NULL);
+  fdc_model *m = tmp_load(path, "toy_flight.xml", toy_flight_diagram);
   fdc_trim_spec spec;
   fdc_trim_spec_init(&spec);
   spec.V = 20, spec.has_V = 1;
