@@ -2,7 +2,7 @@
 <!--
   f16.xml: the Stevens and Lewis F-16 (Aircraft Control and Simulation,
   Appendix A; data from NASA TP-1538) in FDC's structure, built only from
-  aircraft-independent blocks: table look-ups (Lookup), expressions (Fcn),
+  aircraft-independent blocks: table look-ups (Lookup), expressions (Fcn), sums of products (Polynomial),
   and FDC's Hlpfcn, uvw, 12 ODEs, Gravity, FMsort, Dimless, FMdims, Accel
   and Flpath. No block knows it is an F-16: every number is a parameter
   from lib/aircraft/f16.xml or a formula of the book written below.
@@ -98,10 +98,10 @@
 
     <block type="Dimless" name="dimless"><param name="GM1" ref="GM1"/></block>
     <block type="Constant" name="gm1"><param name="value" ref="GM1"/></block>
-    <block type="Fcn" name="angles" doc="the tables' arguments in degrees">
+    <block type="Fcn" name="angles" doc="the tables' arguments in degrees, and the sign of beta">
       <param name="inputs">V alpha beta p q r psi theta phi xe ye H; thtl el ail rdr</param>
-      <param name="y">ad = alpha*(180/_pi); bd = beta*(180/_pi); abd = abs(bd)</param>
-      <param name="outputs">ad bd abd el ail rdr</param>
+      <param name="y">ad = alpha*(180/_pi); bd = beta*(180/_pi); abd = abs(bd); sb = bd >= 0 ? 1 : -1</param>
+      <param name="outputs">ad bd abd el ail rdr; sb</param>
     </block>
     <connect from="x" to="angles.u1"/>
     <connect from="u" to="angles.u2"/>
@@ -148,31 +148,29 @@
       <param name="table" ref="DNDR"/><param name="axes">2 1</param>
     </block>
     <!-- The build-up (book section 2.8 of the model; damping first, then the
-         c.g. transfer with the totals CZ and CY). c cbar Q/2V is qcV/2. -->
-    <block type="Fcn" name="buildup">
+         c.g. transfer with the totals CZ and CY), a sum of products of the
+         look-ups, the angles and the rates: the book's da = ail/20,
+         dr = rdr/30, c Q/2V = qcV/2, (beta/57.3)^2 = bd^2/3283.29 and
+         xcgr - xcg written out term by term. -->
+    <block type="Polynomial" name="buildup">
       <param name="inputs">
         ad bd abd el ail rdr; pb2V qcV rb2V; CX0; CZ0; Cm0; Cl0; Cn0; DLDA; DLDR; DNDA; DNDR;
-        CXq CYr CYp CZq Clr Clp Cmq Cnr Cnp; cbar b S Ix Iy Iz Jxy Jxz Jyz m
+        CXq CYr CYp CZq Clr Clp Cmq Cnr Cnp; cbar b S Ix Iy Iz Jxy Jxz Jyz m; sb
       </param>
       <param name="params">xcg xcgr</param>
       <param name="p1" ref="xcg"/>
       <param name="p2" ref="xcgr"/>
-      <param name="y">
-        da = ail/20;
-        dr = rdr/30;
-        qc = 0.5*qcV;
-        dcg = xcgr - xcg;
-        CYs = -0.02*bd + 0.021*da + 0.086*dr;
-        CZs = CZ0*(1 - (bd/57.3)^2) - 0.19*(el/25);
-        sb = bd >= 0 ? 1 : -1;
-        Cls = sb*Cl0;
-        Cns = sb*Cn0;
-        CX = CX0 + qc*CXq;
-        CY = CYs + CYr*rb2V + CYp*pb2V;
-        CZ = CZs + qc*CZq;
-        Cl = Cls + DLDA*da + DLDR*dr + Clr*rb2V + Clp*pb2V;
-        Cm = Cm0 + qc*Cmq + CZ*dcg;
-        Cn = Cns + DNDA*da + DNDR*dr + Cnr*rb2V + Cnp*pb2V - CY*dcg*cbar/b
+      <param name="terms">
+        CYs: -0.02 bd, 0.021/20 ail, 0.086/30 rdr;
+        CZs: CZ0, -1/3283.29 CZ0 bd^2, -0.19/25 el;
+        Cls: sb Cl0;
+        Cns: sb Cn0;
+        CX: CX0, 0.5 qcV CXq;
+        CY: CYs, CYr rb2V, CYp pb2V;
+        CZ: CZs, 0.5 qcV CZq;
+        Cl: Cls, 1/20 DLDA ail, 1/30 DLDR rdr, Clr rb2V, Clp pb2V;
+        Cm: Cm0, 0.5 qcV Cmq, xcgr CZ, -xcg CZ;
+        Cn: Cns, 1/20 DNDA ail, 1/30 DNDR rdr, Cnr rb2V, Cnp pb2V, -xcgr CY cbar b^-1, xcg CY cbar b^-1
       </param>
       <param name="outputs">CX CY CZ Cl Cm Cn; CX0 CYs CZs Cls Cm0 Cns DLDA DLDR DNDA DNDR</param>
     </block>
@@ -202,6 +200,7 @@
     <connect from="dndr.y" to="buildup.u11"/>
     <connect from="damp.y" to="buildup.u12"/>
     <connect from="gm1.y" to="buildup.u13"/>
+    <connect from="angles.y2" to="buildup.u14"/>
     <connect from="yad1" to="fmdims.yad1"/>
     <connect from="buildup.y1" to="fmdims.C"/>
 

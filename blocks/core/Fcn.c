@@ -57,9 +57,10 @@
 #include <muParserDLL.h>
 
 #include "fdc/block.h"
+#include "namelist.h"
 
 #define FCN_NPARAMS  8
-#define FCN_NAME_MAX 64
+#define FCN_NAME_MAX NAMELIST_NAME_MAX
 
 enum { P_Y, P_INPUTS, P_OUTPUTS, P_PARAMS, P_P1, P_P8 = P_P1 + FCN_NPARAMS - 1, P_COUNT };
 enum { IN_U };
@@ -122,14 +123,6 @@ static const fdc_param_spec params[] = {
     FCN_P(8),
 };
 
-/* A list of names in groups: the words of a text, ';' ending a group. */
-typedef struct name_list {
-  int n;                        /* names */
-  int ngroups;                  /* groups (0 for an empty text) */
-  int group_end[FDC_MAX_PORTS]; /* names before the end of each group */
-  char (*name)[FCN_NAME_MAX];
-} name_list;
-
 /* One expression: its result's name and the text after `name =`. */
 typedef struct expression {
   char name[FCN_NAME_MAX];
@@ -141,58 +134,25 @@ typedef struct fcn {
   char *source; /* copy of y, cut into expressions */
   int nexpr;
   expression *expr;
-  int nin; /* input elements over all ports */
-  /* The values the parsers read: inputs, p1..p8, results. */
+  int nin;   /* input elements over all ports */
+  int nouts; /* output elements over all ports */
+  /*
+   * What the block runs: one parser for all the expressions, written as
+   * `name1 = expr1, name2 = expr2, ...` (muparser's assignment and list),
+   * so that one call evaluates them all. Its input names point straight at
+   * the input signals (nothing is copied in); when the runtime moves an
+   * input (it re-points ports after init), the names are defined again.
+   */
+  muParserHandle_t all;
+  char *all_text;
+  char (*in_name)[FCN_NAME_MAX];      /* per input element: its name, or "" */
+  const double *bound[FDC_MAX_PORTS]; /* the inputs the names point at */
+  /* p1..p8, then the results (assigned by the expressions). */
   double *vars;
   double *results;
-  int *out_index; /* per output element: its value in vars */
+  int *out_index; /* per output element: 0..nin-1 an input, else vars + k - nin */
+  const double **out_from; /* per output element: where its value is */
 } fcn;
-
-static int is_name_start(int c) { return isalpha(c) || c == '_'; }
-static int is_name_char(int c) { return isalnum(c) || c == '_'; }
-
-/* Splits text into names and groups; -1 with the message set on a bad word.
-   With names == NULL only counts. */
-static int split_names(fdc_block *b, const char *what, const char *text, name_list *out) {
-  int n = 0, groups = 0, in_group = 0;
-  const char *s = text;
-  for (;;) {
-    while (*s && (isspace((unsigned char)*s) || *s == ','))
-      s++;
-    if (*s == ';' || !*s) {
-      if (in_group || *s == ';') {
-        if (groups == FDC_MAX_PORTS)
-          return fdc_block_fail(b, "%s has more than %d groups", what, FDC_MAX_PORTS);
-        if (!in_group)
-          return fdc_block_fail(b, "%s: group %d has no names", what, groups + 1);
-        out->group_end[groups++] = n;
-        in_group = 0;
-      }
-      if (!*s) break;
-      s++;
-      continue;
-    }
-    const char *start = s;
-    while (*s && !isspace((unsigned char)*s) && *s != ',' && *s != ';')
-      s++;
-    size_t len = (size_t)(s - start);
-    int ok = len < FCN_NAME_MAX && is_name_start((unsigned char)start[0]);
-    for (size_t i = 1; ok && i < len; i++)
-      ok = is_name_char((unsigned char)start[i]);
-    if (!ok)
-      return fdc_block_fail(b, "%s: '%.*s' is not a name (letters, digits, _)", what,
-                            (int)(len > 40 ? 40 : len), start);
-    if (out->name) {
-      memcpy(out->name[n], start, len);
-      out->name[n][len] = '\0';
-    }
-    n++;
-    in_group = 1;
-  }
-  out->n = n;
-  out->ngroups = groups;
-  return 0;
-}
 
 /* Counts the expressions of y (non-empty items between ';'). */
 static int count_expressions(const char *text) {
@@ -250,6 +210,14 @@ static int cut_expressions(fdc_block *b, char *src, expression *expr, int nexpr)
         snprintf(e->name, sizeof e->name, "y%d", k + 1);
         e->text = s;
       }
+      /* An assignment inside an expression would write into the inputs,
+         which are the signals of other blocks. */
+      for (const char *c = e->text; *c; c++)
+        if (c[0] == '=' && c[1] != '=' && (c == e->text || !strchr("=<>!", c[-1])))
+          return fdc_block_fail(b,
+                                "expression %d ('%s'), at position %d: '=' inside an "
+                                "expression (compare with ==)",
+                                k + 1, e->name, (int)(c - e->text));
       for (int j = 0; j < k; j++)
         if (strcmp(expr[j].name, e->name) == 0)
           return fdc_block_fail(b,
@@ -308,17 +276,13 @@ static int setup(fdc_block *b) {
     b->nin = 1;
     b->in_width[0] = FDC_WIDTH_ANY;
   } else {
-    b->nin = in.ngroups;
-    for (int g = 0; g < in.ngroups; g++)
-      b->in_width[g] = in.group_end[g] - (g ? in.group_end[g - 1] : 0);
+    group_widths(&in, &b->nin, b->in_width);
   }
   if (out.ngroups == 0) {
     b->nout = 1;
     b->out_width[0] = nexpr;
   } else {
-    b->nout = out.ngroups;
-    for (int g = 0; g < out.ngroups; g++)
-      b->out_width[g] = out.group_end[g] - (g ? out.group_end[g - 1] : 0);
+    group_widths(&out, &b->nout, b->out_width);
   }
   for (int i = 0; i < b->nin; i++)
     b->direct[i] = 1;
@@ -332,6 +296,10 @@ static void release(fdc_block *b) {
   if (!w) return;
   for (int k = 0; k < w->nexpr; k++)
     if (w->expr[k].parser) mupRelease(w->expr[k].parser);
+  if (w->all) mupRelease(w->all);
+  free(w->all_text);
+  free(w->in_name);
+  free(w->out_from);
   free(w->expr);
   free(w->source);
   free(w->vars);
@@ -376,10 +344,83 @@ static int compile(fdc_block *b, fcn *w, int k, const name_list *in,
   for (int j = 0; j < k; j++)
     if (define(b, e, k, w->expr[j].name, &w->results[j]) != 0) return -1;
   mupSetExpr(e->parser, e->text);
-  (void)mupEval(e->parser); /* parses: the first evaluation compiles */
+  int nvalues = 0;
+  (void)mupEvalMulti(e->parser, &nvalues); /* parses: the first evaluation compiles */
   if (mupError(e->parser))
     return fdc_block_fail(b, "expression %d ('%s'), in '%s': %s", k + 1, e->name, e->text,
                           mupGetErrorMsg(e->parser));
+  if (nvalues != 1)
+    return fdc_block_fail(b,
+                          "expression %d ('%s'), in '%s': %d values (a ',' outside a "
+                          "function's arguments; separate expressions with ';')",
+                          k + 1, e->name, e->text, nvalues);
+  return 0;
+}
+
+/* The address of input element i (counted over all ports). */
+static double *input_at(const fdc_block *b, int i) {
+  int p = 0;
+  while (i >= b->in_width[p])
+    i -= b->in_width[p++];
+  return (double *)&b->u[p][i]; /* read only: no expression assigns (cut_expressions) */
+}
+
+/* Points the running parser's input names at the inputs as they are now,
+   and the outputs that pass an input through. 0, or -1 (message set). */
+static int bind_inputs(fdc_block *b, fcn *w) {
+  char name[32];
+  for (int i = 0; i < w->nin; i++) {
+    double *at = input_at(b, i);
+    snprintf(name, sizeof name, "u%d", i + 1);
+    int shadowed = 0;
+    for (int j = 0; j < w->nin; j++)
+      shadowed |= strcmp(w->in_name[j], name) == 0;
+    if (!shadowed) mupDefineVar(w->all, name, at);
+    if (w->in_name[i][0]) mupDefineVar(w->all, w->in_name[i], at);
+  }
+  if (mupError(w->all))
+    return fdc_block_fail(b, "the inputs cannot be named: %s", mupGetErrorMsg(w->all));
+  for (int p = 0; p < b->nin; p++)
+    w->bound[p] = b->u[p];
+  for (int o = 0; o < w->nouts; o++) {
+    int k = w->out_index[o];
+    w->out_from[o] = k < w->nin ? input_at(b, k) : &w->vars[k];
+  }
+  return 0;
+}
+
+/*
+ * Makes the parser the block runs: every expression in one list of
+ * assignments, each result a name of its own, the parameters and inputs
+ * defined. The expressions have each been compiled alone already (for
+ * errors that name the expression), so a failure here is not the user's.
+ */
+static int build_all(fdc_block *b, fcn *w, const name_list *par) {
+  size_t len = 1;
+  for (int k = 0; k < w->nexpr; k++)
+    len += strlen(w->expr[k].name) + strlen(w->expr[k].text) + 8;
+  w->all_text = malloc(len);
+  w->all = mupCreate(muBASETYPE_FLOAT);
+  if (!w->all_text || !w->all) return fdc_block_fail(b, "out of memory");
+  char *t = w->all_text;
+  for (int k = 0; k < w->nexpr; k++)
+    t += sprintf(t, "%s%s = (%s)", k ? ", " : "", w->expr[k].name, w->expr[k].text);
+  mupDefineFun2(w->all, "atan2", fcn_atan2, 1);
+  char name[32];
+  double *pv = w->vars + w->nin;
+  for (int i = 0; i < FCN_NPARAMS; i++) {
+    snprintf(name, sizeof name, "p%d", i + 1);
+    mupDefineVar(w->all, name, &pv[i]);
+    if (i < par->n) mupDefineVar(w->all, par->name[i], &pv[i]);
+  }
+  for (int k = 0; k < w->nexpr; k++)
+    mupDefineVar(w->all, w->expr[k].name, &w->results[k]);
+  if (bind_inputs(b, w) != 0) return -1;
+  mupSetExpr(w->all, w->all_text);
+  (void)mupEval(w->all);
+  if (mupError(w->all))
+    return fdc_block_fail(b, "the expressions together do not compile: %s",
+                          mupGetErrorMsg(w->all));
   return 0;
 }
 
@@ -399,6 +440,9 @@ static int init(fdc_block *b, double *x0) {
   int nouts = 0;
   for (int i = 0; i < b->nout; i++)
     nouts += b->out_width[i];
+  w->nouts = nouts;
+  w->in_name = calloc((size_t)w->nin + 1, sizeof *w->in_name);
+  w->out_from = calloc((size_t)nouts + 1, sizeof *w->out_from);
   in.name = calloc((size_t)in.n + 1, sizeof *in.name);
   out.name = calloc((size_t)out.n + 1, sizeof *out.name);
   par.name = calloc((size_t)par.n + 1, sizeof *par.name);
@@ -408,7 +452,7 @@ static int init(fdc_block *b, double *x0) {
   w->out_index = calloc((size_t)nouts, sizeof *w->out_index);
   int rc = -1;
   if (!in.name || !out.name || !par.name || !w->source || !w->expr || !w->vars ||
-      !w->out_index) {
+      !w->out_index || !w->in_name || !w->out_from) {
     fdc_block_fail(b, "out of memory");
     goto done;
   }
@@ -448,6 +492,13 @@ static int init(fdc_block *b, double *x0) {
       w->out_index[i] = k;
     }
   }
+  for (int i = 0; i < in.n; i++)
+    memcpy(w->in_name[i], in.name[i], sizeof w->in_name[i]);
+  if (build_all(b, w, &par) != 0) goto done;
+  for (int k = 0; k < w->nexpr; k++) { /* they served for the errors */
+    mupRelease(w->expr[k].parser);
+    w->expr[k].parser = NULL;
+  }
   rc = 0;
 done:
   free(in.name);
@@ -459,22 +510,22 @@ done:
 
 static fdc_block_status output(fdc_block *b, double t) {
   fcn *w = b->work;
-  double *v = w->vars;
-  for (int i = 0; i < b->nin; i++) {
-    const double *u = b->u[i];
-    for (int j = 0; j < b->in_width[i]; j++)
-      *v++ = u[j];
-  }
+  for (int p = 0; p < b->nin; p++)
+    if (b->u[p] != w->bound[p]) {
+      if (bind_inputs(b, w) != 0) return FDC_BLOCK_FAIL;
+      break;
+    }
+  (void)mupEval(w->all); /* the results are assigned into w->results */
   int bad = -1;
-  for (int k = 0; k < w->nexpr; k++) {
-    double r = mupEval(w->expr[k].parser);
-    w->results[k] = r;
-    if (!isfinite(r) && bad < 0) bad = k;
-  }
-  const int *index = w->out_index;
+  for (int k = 0; k < w->nexpr; k++)
+    if (!isfinite(w->results[k])) {
+      bad = k;
+      break;
+    }
+  const double *const *from = w->out_from;
   for (int o = 0; o < b->nout; o++)
     for (int j = 0; j < b->out_width[o]; j++)
-      b->y[o][j] = w->vars[*index++];
+      b->y[o][j] = **from++;
   if (bad >= 0)
     return fdc_block_retry(b, "result '%s' (expression %d, '%s') is %g at t = %g",
                            w->expr[bad].name, bad + 1, w->expr[bad].text, w->results[bad],

@@ -325,22 +325,23 @@ static fdc_block_status output(fdc_block *b, double t) {
     frac[k] = (v - a->bp[i]) / (a->bp[i + 1] - a->bp[i]);
     base += i * a->stride;
   }
-  for (int o = 0; o < w->nout; o++) {
-    const double *tab = table + (size_t)o * (size_t)w->per_output + base;
-    double sum = 0.0;
-    for (int c = 0; c < w->ncorners; c++) {
-      double weight = 1.0;
-      int offset = 0;
-      for (int k = 0; k < w->naxes; k++) {
-        if (c & (1 << k)) {
-          weight *= frac[k];
-          offset += w->ax[k].stride;
-        } else {
-          weight *= 1.0 - frac[k];
-        }
-      }
-      sum += weight * tab[offset];
+  /* The corners' weights and places once, for all outputs. */
+  double weight[1 << LOOKUP_MAX_AXES];
+  int offset[1 << LOOKUP_MAX_AXES];
+  weight[0] = 1.0;
+  offset[0] = base;
+  int filled = 1;
+  for (int k = 0; k < w->naxes; k++, filled *= 2)
+    for (int c = 0; c < filled; c++) {
+      weight[filled + c] = weight[c] * frac[k];
+      offset[filled + c] = offset[c] + w->ax[k].stride;
+      weight[c] *= 1.0 - frac[k];
     }
+  for (int o = 0; o < w->nout; o++) {
+    const double *tab = table + (size_t)o * (size_t)w->per_output;
+    double sum = 0.0;
+    for (int c = 0; c < w->ncorners; c++)
+      sum += weight[c] * tab[offset[c]];
     b->y[OUT_Y][o] = sum;
   }
   return FDC_BLOCK_OK;

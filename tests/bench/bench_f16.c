@@ -207,7 +207,22 @@ static void flight(const char *rel) {
          rel, median(t, 5), res.steps, res.rhs_evals, res.rows);
 }
 
-int main(void) {
+/* bench_f16 --calls N: N evaluations of each kind and nothing else, for an
+   instruction count that a loaded machine cannot disturb:
+     valgrind --tool=callgrind build/tests/bench/bench_f16 --calls 2000
+     callgrind_annotate --inclusive=yes callgrind.out.* | grep -E 'run_(runtime|fused)'
+   gives each function's instructions; divided by N, one right-hand side. */
+static void __attribute__((noinline)) run_runtime(bench *bn, long n) {
+  for (long k = 0; k < n; k++)
+    eval_runtime(bn);
+}
+static void __attribute__((noinline)) run_fused(bench *bn, long n) {
+  for (long k = 0; k < n; k++)
+    eval_fused(bn);
+}
+
+int main(int argc, char **argv) {
+  long calls = argc == 3 && strcmp(argv[1], "--calls") == 0 ? atol(argv[2]) : 0;
   bench bn = {0};
   bn.m = load("diagrams/f16.xml");
   fill(&bn.f, bn.m);
@@ -223,6 +238,13 @@ int main(void) {
   }
   memcpy(bn.x, cases[0].x, sizeof bn.x);
   memcpy(bn.u, cases[0].u, sizeof cases[0].u);
+  if (calls > 0) {
+    run_runtime(&bn, calls);
+    run_fused(&bn, calls);
+    printf("%ld evaluations each through the runtime and the fused function\n", calls);
+    fdc_model_free(bn.m);
+    return 0;
+  }
   double rt = time_it(eval_runtime, &bn), fu = time_it(eval_fused, &bn);
   printf("\none right-hand side at the check case (median of %d batches of %d):\n",
          BATCHES, N);

@@ -125,6 +125,31 @@ static void test_refused(void **state) {
                     2, "the name 'x' is given twice");
   tb_assert_refused("Fcn", (const char *[]){"inputs", "x", "y", "a = x; a = 2", NULL}, 2,
                     "'a' is already the result of expression 1");
+  /* The inputs are other blocks' signals: nothing may assign to them. */
+  tb_assert_refused("Fcn", (const char *[]){"inputs", "x", "y", "a = 2*(x = 3)", NULL}, 2,
+                    "expression 1 ('a'), at position 5: '=' inside an expression");
+  tb_assert_refused("Fcn", (const char *[]){"inputs", "x", "y", "a = x, 2", NULL}, 2,
+                    "expression 1 ('a'), in 'x, 2': 2 values");
+}
+
+/* The expressions read the inputs where they are: when the runtime moves
+   an input after init, the names follow it. */
+static void test_inputs_moved(void **state) {
+  (void)state;
+  fdc_test_block *tb =
+      tb_new("Fcn", (const char *[]){"inputs", "a; b c", "outputs", "s c", "y",
+                                     "s = a + 10*b + 100*c", NULL});
+  tb_start(tb);
+  tb_in(tb, 0)[0] = 1, tb_in(tb, 1)[0] = 2, tb_in(tb, 1)[1] = 3;
+  tb_output(tb, 0.0);
+  assert_near(tb_out(tb, 0)[0], 321.0, 0.0);
+  assert_near(tb_out(tb, 0)[1], 3.0, 0.0);
+  double elsewhere[2] = {4, 5};
+  tb->b.u[1] = elsewhere;
+  tb_output(tb, 0.0);
+  assert_near(tb_out(tb, 0)[0], 541.0, 0.0); /* 1 + 40 + 500 */
+  assert_near(tb_out(tb, 0)[1], 5.0, 0.0);
+  tb_free(tb);
 }
 
 int main(void) {
@@ -135,6 +160,7 @@ int main(void) {
       cmocka_unit_test(test_feedthrough),
       cmocka_unit_test(test_not_finite),
       cmocka_unit_test(test_refused),
+      cmocka_unit_test(test_inputs_moved),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
