@@ -65,6 +65,13 @@
 
   <connect from="controls.y1" to="f16.u"/>
 
+
+  <!-- Ground contact 1000 ft below the start. The height's origin is the
+       atmosphere's sea level, where the book's point is trimmed; a ground at
+       H = 0 would end every run that sinks a foot from it. Below sea level
+       the air data's formulas go on (denser air) and the thrust tables
+       extrapolate from their first interval. -->
+  <stop signal="f16.x.H" below="-1000" doc="ground contact, 1000 ft below the sea-level start"/>
   <log>
     <signal ref="controls.y1"/>
     <signal ref="f16.x"/>

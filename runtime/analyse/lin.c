@@ -193,16 +193,16 @@ done:
 
 enum { GROUP_NONE, GROUP_LONG, GROUP_LAT };
 
-/* psi, xe and ye are left out: nothing depends on them but their own
-   integrals, so they pick up large components in every slow root and say
-   nothing about which motion it is. */
+/* psi, xe, ye and H are left out: they are integrals of the motion (H
+   feeds back only weakly, through the air's density), so they pick up
+   large components in every slow root and say nothing about which motion
+   it is. The roots that are theirs are found apart (mark_kinematic). */
 static int group_of(int role) {
   switch (role) {
   case FDC_FL_V:
   case FDC_FL_ALPHA:
   case FDC_FL_Q:
   case FDC_FL_THETA:
-  case FDC_FL_H:
     return GROUP_LONG;
   case FDC_FL_BETA:
   case FDC_FL_P:
@@ -219,6 +219,7 @@ typedef struct mode_info {
   double comp[FDC_FL_COUNT]; /* scaled eigenvector magnitude per flight role */
   int top;                   /* the role with the largest of them, or -1 */
   int zero;
+  int kinematic;   /* a root of the position and heading states, not of the motion */
   int other;       /* the state outside the flight set moving most, or -1 */
   double other_c;  /* its component */
   double flight_c; /* the sum of the flight states' components */
@@ -227,6 +228,68 @@ typedef struct mode_info {
 static int by_wn(const void *a, const void *b) {
   const fdc_mode *x = a, *y = b;
   return (x->wn > y->wn) - (x->wn < y->wn);
+}
+
+static int is_kinematic_role(int role) {
+  return role == FDC_FL_PSI || role == FDC_FL_XE || role == FDC_FL_YE || role == FDC_FL_H;
+}
+
+/*
+ * Marks the roots of the position and heading states (psi, xe, ye, H):
+ * their zero roots, and the slow height mode that the density's change
+ * with height gives. The roots of A with those states left out are the
+ * motion's; each claims the root of A nearest to it (closest pairs
+ * first), and the roots left unclaimed are the kinematic ones. A root of
+ * the motion is moved a little by the height's feedback, far less than
+ * its distance to the others. 0, or -1 when out of memory.
+ */
+static int mark_kinematic(const fdc_linear *lin, const fdc_flight *fl, const fdc_mode *md,
+                          int count, mode_info *info) {
+  int n = lin->nx, nr = 0;
+  int *keep = malloc(((size_t)n + 1) * sizeof *keep);
+  if (!keep) return -1;
+  for (int i = 0; i < n; i++)
+    if (!is_kinematic_role(fdc_flight_role(fl, lin->xstate[i]))) keep[nr++] = i;
+  if (nr == n) {
+    free(keep);
+    return 0;
+  }
+  size_t R = (size_t)nr;
+  double *a = malloc((R * R + 1) * sizeof *a), *wr = malloc((R + 1) * sizeof *wr);
+  double *wi = malloc((R + 1) * sizeof *wi);
+  unsigned char *claimed = calloc((size_t)count + 1, 1), *used = calloc(R + 1, 1);
+  int rc = -1;
+  if (!a || !wr || !wi || !claimed || !used) goto done;
+  for (int i = 0; i < nr; i++)
+    for (int j = 0; j < nr; j++)
+      a[(size_t)i * R + (size_t)j] =
+          lin->A[(size_t)keep[i] * (size_t)n + (size_t)keep[j]];
+  if (nr > 0 && LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', nr, a, nr, wr, wi, NULL, nr,
+                              NULL, nr) != 0) {
+    rc = 0; /* no reduced roots: nothing is marked */
+    goto done;
+  }
+  for (;;) {
+    int bi = -1, bk = -1;
+    double best = INFINITY;
+    for (int i = 0; i < nr; i++) {
+      if (used[i] || wi[i] < 0) continue;
+      for (int k = 0; k < count; k++) {
+        if (claimed[k]) continue;
+        double d = hypot(md[k].re - wr[i], md[k].im - wi[i]);
+        if (d < best) best = d, bi = i, bk = k;
+      }
+    }
+    if (bi < 0) break;
+    used[bi] = 1;
+    claimed[bk] = 1;
+  }
+  for (int k = 0; k < count; k++)
+    info[k].kinematic = !claimed[k];
+  rc = 0;
+done:
+  free(keep), free(a), free(wr), free(wi), free(claimed), free(used);
+  return rc;
 }
 
 int fdc_lin_modes(const fdc_linear *lin, const fdc_flight *fl, double V0,
@@ -297,14 +360,23 @@ int fdc_lin_modes(const fdc_linear *lin, const fdc_flight *fl, double V0,
     mi->zero = o->wn <= 1e-9 * (1.0 + anorm);
     count++;
   }
+  if (fl && fl->found && mark_kinematic(lin, fl, md, count, info) != 0) {
+    snprintf(err, len, "out of memory");
+    count = -1;
+    goto done;
+  }
   /* Names, where the states say which motion a root belongs to. */
   int sp = -1, ph = -1, dr = -1, roll = -1, spiral = -1;
   int nlongc = 0;
   for (int k = 0; k < count; k++)
-    if (!info[k].zero && info[k].group == GROUP_LONG && md[k].im > 0) nlongc++;
+    if (!info[k].zero && !info[k].kinematic && info[k].group == GROUP_LONG &&
+        md[k].im > 0)
+      nlongc++;
   for (int k = 0; k < count; k++) {
     const mode_info *mi = &info[k];
-    if (mi->zero || mi->group == GROUP_NONE || mi->other_c > mi->flight_c) continue;
+    if (mi->zero || mi->kinematic || mi->group == GROUP_NONE ||
+        mi->other_c > mi->flight_c)
+      continue;
     if (mi->group == GROUP_LONG && md[k].im > 0) {
       if (nlongc >= 2) {
         if (sp < 0 || md[k].wn > md[sp].wn) sp = k;
@@ -343,18 +415,24 @@ int fdc_lin_modes(const fdc_linear *lin, const fdc_flight *fl, double V0,
       name = "roll";
     else if (k == spiral)
       name = "spiral";
+    else if (mi->kinematic)
+      /* The height mode, or a heading one. */
+      name = mi->comp[FDC_FL_H] >= fmax(mi->comp[FDC_FL_PSI], mi->comp[FDC_FL_YE])
+                 ? "height"
+                 : "heading";
     else if (fl && fl->found && mi->other >= 0 && mi->other_c > mi->flight_c) {
       /* Mostly a state of its own (an engine lag, an actuator): named
          after it. */
       snprintf(md[k].name, sizeof md[k].name, "%s", lin->xname[mi->other]);
       continue;
-    } else if (mi->group == GROUP_LONG && md[k].im == 0 && mi->top == FDC_FL_H)
-      name = "height";
-    else if (mi->group == GROUP_LONG && md[k].im == 0 &&
-             (mi->top == FDC_FL_ALPHA || mi->top == FDC_FL_Q) && sp < 0)
-      /* A statically unstable aircraft: the short period's pair has split
-         into two real roots moving alpha and q. */
-      name = "short period (real)";
+    } else if (mi->group == GROUP_LONG && md[k].im == 0) {
+      /* Real roots where a pair was: a statically unstable aircraft's
+         short period splits into real roots moving alpha and q, and what
+         is left of its phugoid into roots moving speed and pitch attitude
+         at nearly constant alpha. */
+      name = mi->comp[FDC_FL_ALPHA] >= mi->comp[FDC_FL_V] ? "short period (real)"
+                                                          : "phugoid (real)";
+    }
     snprintf(md[k].name, sizeof md[k].name, "%s", name);
   }
   qsort(md, (size_t)count, sizeof *md, by_wn);

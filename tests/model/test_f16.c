@@ -258,12 +258,41 @@ static void level_spec(fdc_trim_spec *s, double V, fdc_trim_range *alpha_range) 
   s->nranges = 1;
 }
 
-static void assert_trimmed(const fdc_trim_result *r, double V, double xcg) {
+static double state_value(fdc_model *m, const char *name);
+static double input_value(fdc_model *m, const char *name);
+
+/*
+ * The trim's report, and, independently of it, the model's own
+ * derivatives at the point it left in the model: the six rigid-body rates,
+ * the engine's, and the attitude and height rates of steady flight at
+ * rest (level: theta, phi, psi and H constant). Within the controls'
+ * range too: throttle 0..1, surfaces within the tables' +-25 deg.
+ */
+static void assert_trimmed(fdc_model *m, const fdc_trim_result *r, double V, double xcg,
+                           int level) {
   /* Six rigid-body rates and the engine's. */
   assert_int_equal(r->neq, 7);
   for (int i = 0; i < r->neq; i++)
     if (!(fabs(r->residual[i]) < 1e-10))
       fail_msg("V = %g, xcg = %g: d/dt %s = %g", V, xcg, r->eq_name[i], r->residual[i]);
+  double dx[NX];
+  assert_int_equal(fdc_model_derivatives(m, 0.0, m->x0, dx), FDC_BLOCK_OK);
+  static const char *const at_rest[] = {
+      "f16.x.V", "f16.x.alpha", "f16.x.beta", "f16.x.p", "f16.x.q",  "f16.x.r",
+      "f16.POW", "f16.x.theta", "f16.x.phi",  "f16.x.H", "f16.x.psi"};
+  int n = level ? 11 : 10; /* a turn's heading turns */
+  for (int i = 0; i < n; i++) {
+    double d = dx[fdc_model_find_state(m, at_rest[i])];
+    if (!(fabs(d) < 1e-9))
+      fail_msg("V = %g, xcg = %g: d/dt %s = %g", V, xcg, at_rest[i], d);
+  }
+  double thtl = input_value(m, "u.y.thtl");
+  if (!(thtl >= 0 && thtl <= 1)) fail_msg("V = %g, xcg = %g: thtl %g", V, xcg, thtl);
+  static const char *const surfaces[] = {"u.y.el", "u.y.ail", "u.y.rdr"};
+  for (int i = 0; i < 3; i++) {
+    double d = input_value(m, surfaces[i]);
+    if (!(fabs(d) <= 25)) fail_msg("V = %g, xcg = %g: %s %g deg", V, xcg, surfaces[i], d);
+  }
 }
 
 static double state_value(fdc_model *m, const char *name) {
@@ -281,9 +310,9 @@ static double input_value(fdc_model *m, const char *name) {
 
 /*
  * Level flight at sea level from 130 to 800 ft/s, c.g. at 0.30 and 0.35
- * cbar, and at 0.38 from 140 ft/s (below that the aft c.g. leaves no
- * pitch balance within the tables: the closest points keep a pitch
- * acceleration of 0.02 to 0.09 rad/s^2), each trim starting from the one
+ * cbar, and at 0.38 from 140 ft/s (below that no steady level flight
+ * exists with the controls in their range: test_no_level_trim_aft_cg_slow),
+ * each trim checked by the model's own derivatives, and each starting from the one
  * before (as a user sweeps a speed range). At 130 ft/s the start is above
  * military power (POW 60, thtl 0.82), where the solution is: the power
  * lag's law jumps at POW = 50, and a start on the other side stalls there. At each trim
@@ -313,7 +342,7 @@ static void test_level_trims_130_to_800(void **state) {
       fdc_trim_result r;
       int rc = fdc_trim(m, &spec, &r);
       if (rc != FDC_OK) fail_msg("V = %g, xcg = %s: trim failed (%d)", V, xcgs[0], rc);
-      assert_trimmed(&r, V, atof(xcgs[0]));
+      assert_trimmed(m, &r, V, atof(xcgs[0]), 1);
       fdc_trim_result_free(&r);
       double thtl = input_value(m, "u.y.thtl");
       double tgear = thtl <= 0.77 ? 64.94 * thtl : 217.38 * thtl - 117.38;
@@ -323,6 +352,97 @@ static void test_level_trims_130_to_800(void **state) {
     }
     fdc_model_free(m);
   }
+}
+
+/*
+ * Why xcg 0.38 has no level trim below 140 ft/s: a search of its own,
+ * apart from the trim. Level flight at sea level, wings level, beta = p =
+ * q = r = 0, theta = alpha, the engine at rest (POW = TGEAR(thtl)): three
+ * unknowns alpha, el, thtl and three conditions qdot = Vdot = alphadot = 0
+ * (the others hold by symmetry). qdot does not depend on thtl (the thrust
+ * acts through the c.g. and the gyroscopic moment vanishes with q = r =
+ * 0), so for each alpha on a grid of 0.1 deg from 0 to 60 deg every elevator
+ * deflection in [-25, 25] deg with qdot = 0 is found (a scan of 0.5 deg,
+ * then bisection), then the throttle in [0, 1] with Vdot = 0 (bisection;
+ * or the end of the range nearer to it), and alphadot is taken there. A
+ * steady state in the controls' range makes that alphadot vanish. The
+ * smallest |alphadot| found is returned.
+ */
+static double f16_at(fdc_model *m, double *u, double V, double a, double thtl, double el,
+                     const char *rate) {
+  double x[NX] = {0}, dx[NX];
+  x[fdc_model_find_state(m, "f16.x.V")] = V;
+  x[fdc_model_find_state(m, "f16.x.alpha")] = a;
+  x[fdc_model_find_state(m, "f16.x.theta")] = a;
+  x[fdc_model_find_state(m, "f16.POW")] =
+      thtl <= 0.77 ? 64.94 * thtl : 217.38 * thtl - 117.38;
+  u[0] = thtl, u[1] = el, u[2] = 0, u[3] = 0;
+  assert_int_equal(fdc_model_derivatives(m, 0.0, x, dx), FDC_BLOCK_OK);
+  return dx[fdc_model_find_state(m, rate)];
+}
+
+/* The root of g between lo and hi (g(lo), g(hi) of opposite signs). */
+static double bisect(double (*g)(fdc_model *, double *, double, double, double, double,
+                                 const char *),
+                     fdc_model *m, double *u, double V, double a, double lo, double hi,
+                     double fixed, int of_thtl, const char *rate) {
+  double glo = of_thtl ? g(m, u, V, a, lo, fixed, rate) : g(m, u, V, a, 0.5, lo, rate);
+  for (int i = 0; i < 50; i++) {
+    double mid = 0.5 * (lo + hi);
+    double gm = of_thtl ? g(m, u, V, a, mid, fixed, rate) : g(m, u, V, a, 0.5, mid, rate);
+    if ((gm > 0) == (glo > 0))
+      lo = mid;
+    else
+      hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+static double closest_level_balance(fdc_model *m, double V) {
+  double *u;
+  char err[600];
+  if (fdc_input_slot(m, "u.y.thtl", &u, err, sizeof err) != 0) fail_msg("%s", err);
+  double best = INFINITY;
+  for (int ia = 0; ia <= 600; ia++) {
+    double a = ia * 0.1 * 3.14159265358979323846 / 180;
+    double prev = f16_at(m, u, V, a, 0.5, -25, "f16.x.q");
+    for (int ie = 1; ie <= 100; ie++) {
+      double e = -25 + 0.5 * ie;
+      double q = f16_at(m, u, V, a, 0.5, e, "f16.x.q");
+      if (prev * q <= 0) {
+        double el = bisect(f16_at, m, u, V, a, e - 0.5, e, 0, 0, "f16.x.q");
+        double v0 = f16_at(m, u, V, a, 0, el, "f16.x.V");
+        double v1 = f16_at(m, u, V, a, 1, el, "f16.x.V");
+        double thtl = v0 >= 0   ? 0
+                      : v1 <= 0 ? 1
+                                : bisect(f16_at, m, u, V, a, 0, 1, el, 1, "f16.x.V");
+        best = fmin(best, fabs(f16_at(m, u, V, a, thtl, el, "f16.x.alpha")));
+      }
+      prev = q;
+    }
+  }
+  return best;
+}
+
+/*
+ * At 130 ft/s the closest the aft c.g. gets is alphadot = 0.027 rad/s
+ * (alpha 39.6 deg, el 12.1 deg, thtl 0.66; 0.0098 at 135 ft/s): no steady
+ * level flight exists with the throttle in 0..1 and the elevator within
+ * +-25 deg (nor within +-60 deg of extrapolated tables). At 140 ft/s the
+ * same search comes within 1e-3 rad/s of one on its grid (a trim exists), as the trim
+ * does, and so it does at 130 ft/s with the c.g. at 0.35.
+ */
+static void test_no_level_trim_aft_cg_slow(void **state) {
+  (void)state;
+  fdc_model *aft =
+      mu_load("diagrams/f16.xml", (const char *const[]){"f16.xcg", "0.38", NULL});
+  assert_true(closest_level_balance(aft, 130) > 0.02);
+  assert_true(closest_level_balance(aft, 140) < 1e-3);
+  fdc_model_free(aft);
+  fdc_model *mid =
+      mu_load("diagrams/f16.xml", (const char *const[]){"f16.xcg", "0.35", NULL});
+  assert_true(closest_level_balance(mid, 130) < 1e-3);
+  fdc_model_free(mid);
 }
 
 /*
@@ -342,7 +462,7 @@ static void test_coordinated_turn(void **state) {
   spec.rate = 0.3;
   fdc_trim_result r;
   assert_int_equal(fdc_trim(m, &spec, &r), FDC_OK);
-  assert_trimmed(&r, 502, 0.35);
+  assert_trimmed(m, &r, 502, 0.35, 0);
   fdc_trim_result_free(&r);
   double a = state_value(m, "f16.x.alpha"), b = state_value(m, "f16.x.beta");
   double G = 0.3 * 502 / 32.17;
@@ -367,7 +487,7 @@ static void test_lin_names_the_modes(void **state) {
   FILE *f = popen(cmd, "r");
   assert_non_null(f);
   char line[512];
-  int engine = 0, found[5] = {0};
+  int engine = 0, found[5] = {0}, heights = 0;
   static const char *const names[5] = {"short period", "phugoid", "Dutch roll", " roll",
                                        "spiral"};
   while (fgets(line, sizeof line, f)) {
@@ -380,7 +500,20 @@ static void test_lin_names_the_modes(void **state) {
     }
     for (int i = 0; i < 5; i++)
       if (strstr(line, names[i])) found[i] = 1;
+    /* The unstable real root at xcg 0.35 moves speed and pitch attitude:
+       its eigenvector (numpy, from the A this prints) has V/V0 0.53, theta
+       1, alpha 0.14, q 0.10 in the motion's states: what is left of the
+       phugoid once the split short period took one of its roots into the
+       oscillatory pair. Its large H component is the height integrating
+       the climb angle, not the height mode, which is the slow real root
+       (-0.002 1/s) that the density's change with height gives. */
+    if (sscanf(line, "%lf", &re) == 1 && !strstr(line, "+-")) {
+      if (re > 0) assert_non_null(strstr(line, "phugoid (real)"));
+      if (strstr(line, "height")) assert_true(re < 0 && re > -0.01);
+      heights += strstr(line, "height") != NULL;
+    }
   }
+  assert_int_equal(heights, 1);
   while (fgets(line, sizeof line, f))
     ;
   assert_int_equal(pclose(f), 0);
@@ -399,6 +532,7 @@ int main(void) {
       cmocka_unit_test(test_engine_lag_large_gap),
       cmocka_unit_test(test_turn_example),
       cmocka_unit_test(test_level_trims_130_to_800),
+      cmocka_unit_test(test_no_level_trim_aft_cg_slow),
       cmocka_unit_test(test_coordinated_turn),
       cmocka_unit_test(test_lin_names_the_modes),
   };

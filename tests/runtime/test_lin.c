@@ -8,6 +8,7 @@
  * damped, Dutch roll, fast roll subsidence, slow spiral).
  */
 #define _POSIX_C_SOURCE 200809L /* mkdtemp */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -520,6 +521,106 @@ static void test_beaver_command(void **state) {
   free(text);
 }
 
+/*
+ * Mode names from a hand-made A (states V alpha q theta H beta p r phi psi
+ * xe ye and an engine state; V0 = 100), each motion a block with roots in
+ * closed form, coupled only through the height: H' = V0 (theta - alpha)
+ * and a density term V' = -1e-5 H, which gives a slow real root of its own
+ * (about -3e-5 1/s: the height mode) and moves the others by less than
+ * 1e-3. Conventional aircraft: short period (alpha, q) with
+ * (s + 1)^2 = -4, s = -1 +- 2i; phugoid (V, theta) with s^2 + 0.02 s +
+ * 0.032 = 0, s = -0.01 +- 0.1786i; Dutch roll (beta, r) -0.5 +- 2i; roll
+ * p' = -3 p; spiral phi' = p - 0.01 phi; psi, xe, ye integrals (three
+ * zero roots); the engine e' = -e. Statically unstable: the short period
+ * (alpha' = -alpha + q, q' = 3 alpha - q) splits into -1 +- sqrt(3) =
+ * 0.7321 and -2.7321, and the phugoid (V' = 0.05 V - 32 theta, theta' =
+ * -1e-4 V) into the real roots of s^2 - 0.05 s - 0.0032 = 0, 0.0869 and
+ * -0.0368, moving speed far more than alpha. None of the unstable roots
+ * is the height's.
+ */
+enum { M_V, M_AL, M_Q, M_TH, M_H, M_B, M_P, M_R, M_PH, M_PS, M_XE, M_YE, M_E, M_N };
+
+static void hand_made_modes(int unstable, fdc_mode **modes, int *count) {
+  static double A[M_N * M_N];
+  memset(A, 0, sizeof A);
+#define AT(i, j) A[(i)*M_N + (j)]
+  if (unstable) {
+    AT(M_V, M_V) = 0.05, AT(M_V, M_TH) = -32, AT(M_TH, M_V) = -1e-4;
+    AT(M_AL, M_AL) = -1, AT(M_AL, M_Q) = 1, AT(M_Q, M_AL) = 3, AT(M_Q, M_Q) = -1;
+  } else {
+    AT(M_V, M_V) = -0.02, AT(M_V, M_TH) = -32, AT(M_TH, M_V) = 1e-3;
+    AT(M_AL, M_AL) = -1, AT(M_AL, M_Q) = 1, AT(M_Q, M_AL) = -4, AT(M_Q, M_Q) = -1;
+  }
+  AT(M_V, M_H) = -1e-5, AT(M_H, M_TH) = 100, AT(M_H, M_AL) = -100;
+  AT(M_B, M_B) = -0.5, AT(M_B, M_R) = -1, AT(M_R, M_B) = 4, AT(M_R, M_R) = -0.5;
+  AT(M_P, M_P) = -3, AT(M_PH, M_P) = 1, AT(M_PH, M_PH) = -0.01;
+  AT(M_PS, M_R) = 1, AT(M_YE, M_PS) = 100, AT(M_XE, M_V) = 1, AT(M_E, M_E) = -1;
+#undef AT
+  static const int role[M_N] = {
+      FDC_FL_V, FDC_FL_ALPHA, FDC_FL_Q,   FDC_FL_THETA, FDC_FL_H,  FDC_FL_BETA, FDC_FL_P,
+      FDC_FL_R, FDC_FL_PHI,   FDC_FL_PSI, FDC_FL_XE,    FDC_FL_YE, -1};
+  static char *names[M_N] = {"V", "alpha", "q",   "theta", "H",  "beta",  "p",
+                             "r", "phi",   "psi", "xe",    "ye", "engine"};
+  int xstate[M_N];
+  fdc_flight fl = {.found = 1};
+  for (int k = 0; k < FDC_FL_COUNT; k++)
+    fl.idx[k] = -1;
+  for (int i = 0; i < M_N; i++) {
+    xstate[i] = i;
+    if (role[i] >= 0) fl.idx[role[i]] = i;
+  }
+  fdc_linear lin = {.nx = M_N, .A = A, .xname = names, .xstate = xstate};
+  char err[200];
+  *count = fdc_lin_modes(&lin, &fl, 100, modes, err, sizeof err);
+  if (*count < 0) fail_msg("%s", err);
+}
+
+/* The name of the root at re + i im (within 1e-3), failing if none. */
+static const char *name_at(const fdc_mode *md, int n, double re, double im) {
+  for (int k = 0; k < n; k++)
+    if (fabs(md[k].re - re) < 1e-3 && fabs(md[k].im - im) < 1e-3) return md[k].name;
+  fail_msg("no root at %g + %gi", re, im);
+  return "";
+}
+
+static int count_named(const fdc_mode *md, int n, const char *name) {
+  int c = 0;
+  for (int k = 0; k < n; k++)
+    c += strcmp(md[k].name, name) == 0;
+  return c;
+}
+
+static void test_mode_names_any_aircraft(void **state) {
+  (void)state;
+  fdc_mode *md;
+  int n;
+  hand_made_modes(0, &md, &n);
+  assert_string_equal(name_at(md, n, -1, 2), "short period");
+  assert_string_equal(name_at(md, n, -0.01, 0.1786), "phugoid");
+  assert_string_equal(name_at(md, n, -0.5, 2), "Dutch roll");
+  assert_string_equal(name_at(md, n, -3, 0), "roll");
+  assert_string_equal(name_at(md, n, -0.01, 0), "spiral");
+  assert_string_equal(name_at(md, n, -1, 0), "engine");
+  assert_int_equal(count_named(md, n, "neutral"), 3);
+  assert_int_equal(count_named(md, n, "height"), 1);
+  for (int k = 0; k < n; k++)
+    if (strcmp(md[k].name, "height") == 0) assert_true(md[k].re < 0 && md[k].re > -1e-4);
+  free(md);
+
+  hand_made_modes(1, &md, &n);
+  assert_string_equal(name_at(md, n, 0.7321, 0), "short period (real)");
+  assert_string_equal(name_at(md, n, -2.7321, 0), "short period (real)");
+  assert_string_equal(name_at(md, n, 0.0869, 0), "phugoid (real)");
+  assert_string_equal(name_at(md, n, -0.0368, 0), "phugoid (real)");
+  assert_string_equal(name_at(md, n, -0.5, 2), "Dutch roll");
+  assert_string_equal(name_at(md, n, -3, 0), "roll");
+  assert_string_equal(name_at(md, n, -0.01, 0), "spiral");
+  assert_int_equal(count_named(md, n, "height"), 1);
+  for (int k = 0; k < n; k++)
+    if (strcmp(md[k].name, "height") == 0) assert_true(fabs(md[k].re) < 1e-4);
+  free(md);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_state_space_matrices),
@@ -529,6 +630,7 @@ int main(void) {
       cmocka_unit_test(test_modes_closed_form),
       cmocka_unit_test(test_beaver_modes),
       cmocka_unit_test(test_beaver_command),
+      cmocka_unit_test(test_mode_names_any_aircraft),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
