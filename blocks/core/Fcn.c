@@ -79,48 +79,14 @@ static const fdc_port_spec outputs[] = {
                .doc = "results, as the parameter outputs groups them"},
 };
 
-#define FCN_P(k)                                                                         \
-  [P_P1 + (k)-1] = {.name = "p" #k,                                                      \
-                    .kind = FDC_NUMBER,                                                  \
-                    .rows = 1,                                                           \
-                    .cols = 1,                                                           \
-                    .default_value = "0",                                                \
-                    .doc = "a number the expressions may use"}
-
 static const fdc_param_spec params[] = {
     [P_Y] = {.name = "y",
              .kind = FDC_TEXT,
              .rows = 1,
              .cols = 1,
              .doc = "expressions `name = expr` or `expr`, separated by ';'"},
-    [P_INPUTS] = {.name = "inputs",
-                  .kind = FDC_TEXT,
-                  .rows = 1,
-                  .cols = 1,
-                  .default_value = "",
-                  .doc = "names of the input elements, ports separated by ';'"},
-    [P_OUTPUTS] =
-        {.name = "outputs",
-         .kind = FDC_TEXT,
-         .rows = 1,
-         .cols = 1,
-         .default_value = "",
-         .doc =
-             "names of the results (or inputs) on each output, ports separated by ';'"},
-    [P_PARAMS] = {.name = "params",
-                  .kind = FDC_TEXT,
-                  .rows = 1,
-                  .cols = 1,
-                  .default_value = "",
-                  .doc = "names of p1, p2, ..."},
-    FCN_P(1),
-    FCN_P(2),
-    FCN_P(3),
-    FCN_P(4),
-    FCN_P(5),
-    FCN_P(6),
-    FCN_P(7),
-    FCN_P(8),
+    NAMELIST_NAME_SPECS(P_INPUTS, P_OUTPUTS, P_PARAMS),
+    NAMELIST_P1_TO_P8(P_P1, "the expressions may use"),
 };
 
 /* One expression: its result's name and the text after `name =`. */
@@ -153,21 +119,6 @@ typedef struct fcn {
   int *out_index; /* per output element: 0..nin-1 an input, else vars + k - nin */
   const double **out_from; /* per output element: where its value is */
 } fcn;
-
-/* Counts the expressions of y (non-empty items between ';'). */
-static int count_expressions(const char *text) {
-  int n = 0, content = 0;
-  for (const char *s = text;; s++) {
-    if (*s == ';' || !*s) {
-      n += content;
-      content = 0;
-      if (!*s) break;
-    } else if (!isspace((unsigned char)*s)) {
-      content = 1;
-    }
-  }
-  return n;
-}
 
 /*
  * Cuts the copy of y into expressions: each item is trimmed, and a leading
@@ -263,29 +214,10 @@ static int check_unique(fdc_block *b, const fcn *w, const name_list *in,
 /* The shapes: input widths from inputs, output widths from outputs. */
 static int setup(fdc_block *b) {
   name_list in = {0}, out = {0}, par = {0};
-  if (split_names(b, "inputs", b->p[P_INPUTS].text, &in) != 0 ||
-      split_names(b, "outputs", b->p[P_OUTPUTS].text, &out) != 0 ||
-      split_names(b, "params", b->p[P_PARAMS].text, &par) != 0)
-    return -1;
-  if (par.n > FCN_NPARAMS)
-    return fdc_block_fail(b, "params names %d parameters; there are %d (p1 .. p%d)",
-                          par.n, FCN_NPARAMS, FCN_NPARAMS);
-  int nexpr = count_expressions(b->p[P_Y].text);
+  if (split_named_params(b, P_INPUTS, &in, &out, &par, FCN_NPARAMS) != 0) return -1;
+  int nexpr = count_items(b->p[P_Y].text);
   if (nexpr == 0) return fdc_block_fail(b, "y has no expression");
-  if (in.ngroups == 0) {
-    b->nin = 1;
-    b->in_width[0] = FDC_WIDTH_ANY;
-  } else {
-    group_widths(&in, &b->nin, b->in_width);
-  }
-  if (out.ngroups == 0) {
-    b->nout = 1;
-    b->out_width[0] = nexpr;
-  } else {
-    group_widths(&out, &b->nout, b->out_width);
-  }
-  for (int i = 0; i < b->nin; i++)
-    b->direct[i] = 1;
+  named_ports(b, &in, &out, nexpr);
   return 0;
 }
 
@@ -433,7 +365,7 @@ static int init(fdc_block *b, double *x0) {
   fcn *w = calloc(1, sizeof *w);
   if (!w) return fdc_block_fail(b, "out of memory");
   b->work = w;
-  w->nexpr = count_expressions(b->p[P_Y].text);
+  w->nexpr = count_items(b->p[P_Y].text);
   w->nin = 0;
   for (int i = 0; i < b->nin; i++)
     w->nin += b->in_width[i];

@@ -73,14 +73,6 @@ static const fdc_port_spec outputs[] = {
     {.name = "y", .width = 1, .doc = "results, as the parameter outputs groups them"},
 };
 
-#define POLY_P(k)                                                                        \
-  [P_P1 + (k)-1] = {.name = "p" #k,                                                      \
-                    .kind = FDC_NUMBER,                                                  \
-                    .rows = 1,                                                           \
-                    .cols = 1,                                                           \
-                    .default_value = "0",                                                \
-                    .doc = "a number the terms may use"}
-
 static const fdc_param_spec params[] = {
     [P_TERMS] = {.name = "terms",
                  .kind = FDC_TEXT,
@@ -88,34 +80,8 @@ static const fdc_param_spec params[] = {
                  .cols = 1,
                  .doc = "results `name: term, term, ...` separated by ';', a term a "
                         "coefficient and factors name or name^k"},
-    [P_INPUTS] = {.name = "inputs",
-                  .kind = FDC_TEXT,
-                  .rows = 1,
-                  .cols = 1,
-                  .default_value = "",
-                  .doc = "names of the input elements, ports separated by ';'"},
-    [P_OUTPUTS] =
-        {.name = "outputs",
-         .kind = FDC_TEXT,
-         .rows = 1,
-         .cols = 1,
-         .default_value = "",
-         .doc =
-             "names of the results (or inputs) on each output, ports separated by ';'"},
-    [P_PARAMS] = {.name = "params",
-                  .kind = FDC_TEXT,
-                  .rows = 1,
-                  .cols = 1,
-                  .default_value = "",
-                  .doc = "names of p1, p2, ..."},
-    POLY_P(1),
-    POLY_P(2),
-    POLY_P(3),
-    POLY_P(4),
-    POLY_P(5),
-    POLY_P(6),
-    POLY_P(7),
-    POLY_P(8),
+    NAMELIST_NAME_SPECS(P_INPUTS, P_OUTPUTS, P_PARAMS),
+    NAMELIST_P1_TO_P8(P_P1, "the terms may use"),
 };
 
 /* A value a factor or an output reads: an input element (0 .. nin-1), a
@@ -139,21 +105,6 @@ typedef struct poly {
   const double *bound[FDC_MAX_PORTS]; /* the inputs the pointers were made for */
 } poly;
 
-/* Counts the results of terms: the non-empty items between ';'. */
-static int count_items(const char *text) {
-  int n = 0, content = 0;
-  for (const char *s = text;; s++) {
-    if (*s == ';' || !*s) {
-      n += content;
-      content = 0;
-      if (!*s) break;
-    } else if (!isspace((unsigned char)*s)) {
-      content = 1;
-    }
-  }
-  return n;
-}
-
 static int count_terms(const char *text) {
   int n = 0;
   for (const char *s = text; *s; s++)
@@ -163,25 +114,11 @@ static int count_terms(const char *text) {
 
 static int setup(fdc_block *b) {
   name_list in = {0}, out = {0}, par = {0};
-  if (split_names(b, "inputs", b->p[P_INPUTS].text, &in) != 0 ||
-      split_names(b, "outputs", b->p[P_OUTPUTS].text, &out) != 0 ||
-      split_names(b, "params", b->p[P_PARAMS].text, &par) != 0)
-    return -1;
+  if (split_named_params(b, P_INPUTS, &in, &out, &par, POLY_NPARAMS) != 0) return -1;
   if (in.ngroups == 0) return fdc_block_fail(b, "inputs names no input element");
-  if (par.n > POLY_NPARAMS)
-    return fdc_block_fail(b, "params names %d parameters; there are %d (p1 .. p%d)",
-                          par.n, POLY_NPARAMS, POLY_NPARAMS);
   int nres = count_items(b->p[P_TERMS].text);
   if (nres == 0) return fdc_block_fail(b, "terms has no result");
-  group_widths(&in, &b->nin, b->in_width);
-  if (out.ngroups == 0) {
-    b->nout = 1;
-    b->out_width[0] = nres;
-  } else {
-    group_widths(&out, &b->nout, b->out_width);
-  }
-  for (int i = 0; i < b->nin; i++)
-    b->direct[i] = 1;
+  named_ports(b, &in, &out, nres);
   return 0;
 }
 
