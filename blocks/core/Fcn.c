@@ -19,6 +19,9 @@
  *     ("xcg xcgr" names p1 xcg and p2 xcgr), so that a value can come from
  *     a subsystem parameter or a data file by ref=;
  *   - the results of the expressions before it.
+ * An expression reads names and does not assign them: '=' stands only
+ * after its result's name (compare with ==), and ',' only between a
+ * function's arguments.
  * Operators + - * / ^ (power), unary -, comparisons < <= > >= == != (1 or
  * 0), && ||, and c ? a : b; functions sin cos tan asin acos atan atan2(y,x)
  * sinh cosh tanh sqrt exp log (natural) log10 abs sign min max; constants
@@ -33,6 +36,10 @@
  * when the block runs makes the block return FDC_BLOCK_RETRY: the solver
  * retries a shorter step, and if the run fails in the end its message
  * names the block and the result.
+ *
+ * Each expression is compiled alone at init, for errors that name it; the
+ * block then runs all of them as one muparser evaluation, its names
+ * pointing straight at the input signals (nothing is copied in).
  *
  * Every input feeds through directly.
  *

@@ -123,7 +123,8 @@ typedef struct axis {
 
 typedef struct lookup {
   int naxes, nout, ncorners;
-  int per_output; /* values of one table */
+  int corner[1 << LOOKUP_MAX_AXES]; /* each corner's place from the cell's first */
+  int per_output;                   /* values of one table */
   axis ax[LOOKUP_MAX_AXES];
 } lookup;
 
@@ -283,6 +284,11 @@ static int init(fdc_block *b, double *x0) {
     }
   }
   w->per_output = stride;
+  for (int c = 0; c < w->ncorners; c++) {
+    w->corner[c] = 0;
+    for (int k = 0; k < w->naxes; k++)
+      if (c & (1 << k)) w->corner[c] += w->ax[k].stride;
+  }
   b->work = w;
   return 0;
 }
@@ -325,23 +331,21 @@ static fdc_block_status output(fdc_block *b, double t) {
     frac[k] = (v - a->bp[i]) / (a->bp[i + 1] - a->bp[i]);
     base += i * a->stride;
   }
-  /* The corners' weights and places once, for all outputs. */
+  /* The corners' weights once, for all outputs. */
   double weight[1 << LOOKUP_MAX_AXES];
-  int offset[1 << LOOKUP_MAX_AXES];
   weight[0] = 1.0;
-  offset[0] = base;
   int filled = 1;
   for (int k = 0; k < w->naxes; k++, filled *= 2)
     for (int c = 0; c < filled; c++) {
       weight[filled + c] = weight[c] * frac[k];
-      offset[filled + c] = offset[c] + w->ax[k].stride;
       weight[c] *= 1.0 - frac[k];
     }
+  const int *corner = w->corner;
   for (int o = 0; o < w->nout; o++) {
-    const double *tab = table + (size_t)o * (size_t)w->per_output;
+    const double *tab = table + (size_t)o * (size_t)w->per_output + base;
     double sum = 0.0;
     for (int c = 0; c < w->ncorners; c++)
-      sum += weight[c] * tab[offset[c]];
+      sum += weight[c] * tab[corner[c]];
     b->y[OUT_Y][o] = sum;
   }
   return FDC_BLOCK_OK;
