@@ -45,9 +45,10 @@
 
     <inport name="uaero" width="4" elements="de da dr df"
             doc="elevator, aileron, rudder, flap deflection [rad]"/>
-    <inport name="uprop" width="2" elements="n pz"
+    <inport name="uprop" width="2" elements="n pz" units="RPM, inches Hg"
             doc="engine speed [RPM], manifold pressure [inches Hg]"/>
     <inport name="uwind" width="6" elements="uw vw ww uwdot vwdot wwdot"
+            units="m/s (x3), m/s^2 (x3)"
             doc="wind velocity along the body axes [m/s] and its time derivative [m/s^2]"/>
 
     <outport name="x" width="12" elements="V alpha beta p q r psi theta phi xe ye H"
@@ -70,8 +71,8 @@
     <outport name="ypow" width="2" elements="dpt P" doc="[-, kW]"/>
     <outport name="Caero" width="6" elements="CX CY CZ Cl Cm Cn" doc="[-]"/>
     <outport name="Cprop" width="6" elements="CXp CYp CZp Clp Cmp Cnp" doc="[-]"/>
-    <outport name="FMaero" width="6" elements="X Y Z L M N" doc="[N, N m]"/>
-    <outport name="FMprop" width="6" elements="X Y Z L M N" doc="[N, N m]"/>
+    <outport name="FMaero" width="6" elements="X Y Z L M N" units="N (x3), N m (x3)"/>
+    <outport name="FMprop" width="6" elements="X Y Z L M N" units="N (x3), N m (x3)"/>
     <outport name="Fgr" width="3" elements="Xgr Ygr Zgr" doc="gravity force [N]"/>
     <outport name="Fw" width="3" elements="Xw Yw Zw" doc="wind force [N]"/>
     <outport name="Ftot" width="3" elements="Fx Fy Fz" doc="[N]"/>

@@ -347,35 +347,41 @@
     <parameter name="POW0" doc="initial engine power" unit="percent"/>
     <parameter name="alpha0" doc="initial angle of attack, for Flpath's bank angle" unit="rad">0</parameter>
 
-    <inport name="u" width="4" elements="thtl el ail rdr"
+    <inport name="u" width="4" elements="thtl el ail rdr" units="-, deg (x3)"
             doc="throttle [0..1], elevator, aileron, rudder [deg]"/>
 
     <outport name="x" width="12" elements="V alpha beta p q r psi theta phi xe ye H"
-             doc="state [ft/s, rad, rad, rad/s (x3), rad (x3), ft (x3)]"/>
-    <outport name="POW" width="1" doc="engine power, the 13th state [percent]"/>
+             units="ft/s, rad (x2), rad/s (x3), rad (x3), ft (x3)" doc="state"/>
+    <!-- units= gives the unit of each element (the model's English units):
+         plots, MAT files and fdcrun signals label the values with them. -->
+    <outport name="POW" width="1" units="percent" doc="engine power, the 13th state"/>
     <outport name="xdot" width="12"
-             elements="Vdot alphadot betadot pdot qdot rdot psidot thetadot phidot xedot yedot Hdot"/>
-    <outport name="yatm" width="5" elements="rho ps T mu g"/>
-    <outport name="yad1" width="3" elements="a M qdyn" doc="speed of sound, Mach, qbar"/>
-    <outport name="ydl" width="3" elements="pb2V qcV rb2V"/>
-    <outport name="yang" width="6" elements="alpha beta absbeta el ail rdr" doc="[deg]"/>
+             elements="Vdot alphadot betadot pdot qdot rdot psidot thetadot phidot xedot yedot Hdot"
+             units="ft/s^2, rad/s (x2), rad/s^2 (x3), rad/s (x3), ft/s (x3)"/>
+    <outport name="yatm" width="5" elements="rho ps T mu g"
+             units="slug/ft^3, lbf/ft^2, deg R, slug/(ft s), ft/s^2"/>
+    <outport name="yad1" width="3" elements="a M qdyn" units="ft/s, -, lbf/ft^2"
+             doc="speed of sound, Mach, qbar"/>
+    <outport name="ydl" width="3" elements="pb2V qcV rb2V" units="-"/>
+    <outport name="yang" width="6" elements="alpha beta absbeta el ail rdr" units="deg"/>
     <outport name="yhlp" width="11"
-             elements="cosa sina cosb sinb tanb sinpsi cospsi sintheta costheta sinphi cosphi"/>
-    <outport name="yuvw" width="3" elements="u v w"/>
-    <outport name="C0" width="10" elements="CX CY CZ Cl Cm Cn DLDA DLDR DNDA DNDR"
+             elements="cosa sina cosb sinb tanb sinpsi cospsi sintheta costheta sinphi cosphi"
+             units="-"/>
+    <outport name="yuvw" width="3" elements="u v w" units="ft/s"/>
+    <outport name="C0" width="10" elements="CX CY CZ Cl Cm Cn DLDA DLDR DNDA DNDR" units="-"
              doc="the look-up functions before damping (see F16Aerodynamics)"/>
-    <outport name="DAMP" width="9" elements="CXq CYr CYp CZq Clr Clp Cmq Cnr Cnp"/>
-    <outport name="Caero" width="6" elements="CX CY CZ Cl Cm Cn"/>
-    <outport name="ypow" width="3" elements="cpow powdot T"/>
-    <outport name="FMaero" width="6" elements="X Y Z L M N"/>
-    <outport name="FMprop" width="6" elements="X Y Z L M N"/>
-    <outport name="Fgr" width="3" elements="Xgr Ygr Zgr"/>
-    <outport name="Ftot" width="3" elements="Fx Fy Fz"/>
-    <outport name="Mtot" width="3" elements="L M N"/>
-    <outport name="yacc" width="6" elements="Ax Ay Az axk ayk azk" doc="[g]"/>
-    <outport name="yload" width="2" elements="an alat"
-             doc="normal and lateral load factor of the aerodynamic force, an = -Az, alat = Ay [g]"/>
-    <outport name="yfp" width="4" elements="gamma fpa chi Phi"/>
+    <outport name="DAMP" width="9" elements="CXq CYr CYp CZq Clr Clp Cmq Cnr Cnp" units="-"/>
+    <outport name="Caero" width="6" elements="CX CY CZ Cl Cm Cn" units="-"/>
+    <outport name="ypow" width="3" elements="cpow powdot T" units="percent, percent/s, lbf"/>
+    <outport name="FMaero" width="6" elements="X Y Z L M N" units="lbf (x3), lbf ft (x3)"/>
+    <outport name="FMprop" width="6" elements="X Y Z L M N" units="lbf (x3), lbf ft (x3)"/>
+    <outport name="Fgr" width="3" elements="Xgr Ygr Zgr" units="lbf"/>
+    <outport name="Ftot" width="3" elements="Fx Fy Fz" units="lbf"/>
+    <outport name="Mtot" width="3" elements="L M N" units="lbf ft"/>
+    <outport name="yacc" width="6" elements="Ax Ay Az axk ayk azk" units="g"/>
+    <outport name="yload" width="2" elements="an alat" units="g"
+             doc="normal and lateral load factor of the aerodynamic force, an = -Az, alat = Ay"/>
+    <outport name="yfp" width="4" elements="gamma fpa chi Phi" units="rad, g, rad, rad"/>
     <outport name="g0" width="1"
              doc="the gravity of the model's units [ft/s^2]: fdcrun trim's turn coordination takes it from here"/>
 

@@ -33,6 +33,7 @@
     <parameter name="sigma_w" doc="RMS intensity sigma_w" unit="m/s">1</parameter>
     <inport name="w" width="3" doc="white noise of unit two-sided PSD, one element per axis"/>
     <outport name="gust" width="6" elements="ug vg wg ugdot vgdot wgdot"
+             units="m/s (x3), m/s^2 (x3)"
              doc="gusts along the body axes [m/s] and their rates [m/s^2]"/>
 
     <block type="Demux" name="split"><param name="widths">1 1 1</param></block>
@@ -71,6 +72,7 @@
     <inport name="w" width="3" doc="white noise of unit two-sided PSD, one element per axis"/>
     <inport name="V" width="1" doc="airspeed [m/s]"/>
     <outport name="gust" width="6" elements="ug vg wg ugdot vgdot wgdot"
+             units="m/s (x3), m/s^2 (x3)"
              doc="gusts along the body axes [m/s] and their rates [m/s^2]"/>
 
     <block type="Demux" name="split"><param name="widths">1 1 1</param></block>

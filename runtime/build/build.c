@@ -17,6 +17,7 @@
 #include "names.h"
 #include "settings_check.h"
 #include "solver.h"
+#include "units.h"
 #include "value.h"
 
 /* Errors after which reading the log and stop settings stops. */
@@ -777,6 +778,7 @@ fdc_model *fdc_build(fdc_netlist *nl, const fdc_build_options *opt, fdc_diag *di
   int rc = m->diagram_path ? take_blocks(bd) : out_of_memory(bd);
   if (rc == 0) rc = resolve_widths(bd);
   if (rc == 0) rc = make_aliases(bd);
+  if (rc == 0) rc = fdc_model_units(m, nl, diag);
   if (rc == 0) rc = check_input_widths(bd);
   if (rc == 0) rc = sort_blocks(bd);
   if (rc == 0) rc = allocate(bd);

@@ -347,6 +347,7 @@ void fdc_model_free(fdc_model *m) {
       for (int k = 0; k < m->signals[i].width; k++)
         free(m->signals[i].elements[k]);
     free(m->signals[i].elements);
+    free(m->signals[i].units);
   }
   free(m->signals);
   for (int i = 0; i < m->naliases; i++)

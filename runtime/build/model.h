@@ -25,6 +25,7 @@ typedef struct fdc_signal {
   int width;
   double *data;    /* into model->sig */
   char **elements; /* width names (entries may be NULL) */
+  char (*units)[32]; /* width units as declared ("" unknown), or NULL (units.h) */
 } fdc_signal;
 
 typedef struct fdc_model_block {

@@ -50,6 +50,8 @@ void fdc_netlist_free(fdc_netlist *nl) {
   for (int i = 0; i < nl->naliases; i++) {
     free(nl->aliases[i].name);
     free(nl->aliases[i].elements);
+    free(nl->aliases[i].units);
+    free(nl->aliases[i].doc);
     free(nl->aliases[i].decl.file);
     free(nl->aliases[i].via.file);
   }

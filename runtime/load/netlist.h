@@ -60,6 +60,8 @@ typedef struct fdc_net_alias {
   int inport;     /* 1: an inport, 0: an outport */
   int width;      /* declared width, 0 when not declared */
   char *elements; /* declared element names (text), or NULL */
+  char *units;    /* declared units= (text), or NULL */
+  char *doc;      /* the port's doc (its last bracketed list may give units), or NULL */
   fdc_net_place decl, via;
 } fdc_net_alias;
 

@@ -158,8 +158,14 @@ int nx_collect_aliases(builder *bd) {
     char *el = fdc_attr(ep->decl, "elements");
     a->elements = el ? strdup(el) : NULL;
     xmlFree(el);
-    if (!a->name || (el && !a->elements) || place_of(bd, ep->decl, &a->decl) != 0 ||
-        place_of(bd, ep->via, &a->via) != 0)
+    char *units = fdc_attr(ep->decl, "units"), *doc = fdc_attr(ep->decl, "doc");
+    a->units = units ? strdup(units) : NULL;
+    a->doc = doc ? strdup(doc) : NULL;
+    int lost = (units && !a->units) || (doc && !a->doc);
+    xmlFree(units);
+    xmlFree(doc);
+    if (!a->name || (el && !a->elements) || lost ||
+        place_of(bd, ep->decl, &a->decl) != 0 || place_of(bd, ep->via, &a->via) != 0)
       return nx_out_of_memory(bd);
   }
   return 0;

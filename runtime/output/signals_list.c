@@ -2,7 +2,6 @@
 #define _POSIX_C_SOURCE 200809L
 #include "signals_list.h"
 
-#include <ctype.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -10,115 +9,9 @@
 #include "cli.h"
 #include "fdc/status.h"
 
-enum { MAX_UNITS = 64 };
-
-static void trim_copy(char *dst, size_t len, const char *s, size_t n) {
-  while (n && isspace((unsigned char)*s))
-    s++, n--;
-  while (n && isspace((unsigned char)s[n - 1]))
-    n--;
-  snprintf(dst, len, "%.*s", (int)n, s);
-}
-
-int fdc_port_units(const char *doc, int width, char (*units)[32]) {
-  if (!doc || width <= 0) return 0;
-  const char *open = strrchr(doc, '['), *close = open ? strchr(open, ']') : NULL;
-  if (!close) return 0;
-  char list[MAX_UNITS][32];
-  int n = 0;
-  const char *p = open + 1;
-  while (p < close && n < MAX_UNITS) {
-    /* Entries are separated by commas outside parentheses ("kg/(m s)"). */
-    const char *q = p;
-    int depth = 0;
-    while (q < close && (depth > 0 || *q != ',')) {
-      depth += *q == '(' ? 1 : *q == ')' ? -1 : 0;
-      q++;
-    }
-    char raw[64], entry[64];
-    trim_copy(raw, sizeof raw, p, (size_t)(q - p));
-    int repeat = 1;
-    char *x = strstr(raw, "(x");
-    if (!x || sscanf(x, "(x%d)", &repeat) != 1 || repeat <= 0) {
-      repeat = 1;
-      x = NULL;
-    }
-    /* "rad/s (x3)": the unit before the count. */
-    trim_copy(entry, sizeof entry, raw, x ? (size_t)(x - raw) : strlen(raw));
-    for (int k = 0; k < repeat && n < MAX_UNITS; k++)
-      snprintf(list[n++], sizeof list[0], "%.31s", entry);
-    p = q + 1;
-  }
-  if (n != 1 && n != width) return 0;
-  for (int i = 0; i < width; i++)
-    memcpy(units[i], list[n == 1 ? 0 : i], 32);
-  return 1;
-}
-
-static int is_element(const xmlNode *n, const char *name) {
-  return n->type == XML_ELEMENT_NODE && strcmp((const char *)n->name, name) == 0;
-}
-
-/* The doc of the subsystem port that name ("a.b.port") is, walking the subsystem
-   definitions from the top; NULL if it is not a subsystem port. */
-static char *subsystem_port_doc(const fdc_loader *l, const char *name) {
-  const xmlNode *scope = l->top;
-  const char *p = name;
-  for (;;) {
-    size_t k = strcspn(p, ".");
-    char part[256];
-    snprintf(part, sizeof part, "%.*s", (int)k, p);
-    if (!p[k]) {
-      /* The last part is the port of the scope reached. */
-      if (scope == l->top) return NULL;
-      for (xmlNode *c = scope->children; c; c = c->next) {
-        if (!is_element(c, "outport") && !is_element(c, "inport")) continue;
-        char *pn = fdc_attr(c, "name");
-        int same = pn && strcmp(pn, part) == 0;
-        xmlFree(pn);
-        if (same) return fdc_attr(c, "doc");
-      }
-      return NULL;
-    }
-    const xmlNode *next = NULL;
-    for (xmlNode *c = scope->children; c && !next; c = c->next) {
-      if (!is_element(c, "block")) continue;
-      char *bn = fdc_attr(c, "name");
-      if (bn && strcmp(bn, part) == 0) {
-        char *type = fdc_attr(c, "type");
-        next = type ? fdc_loader_find_def(l, type) : NULL;
-        xmlFree(type);
-      }
-      xmlFree(bn);
-    }
-    if (!next) return NULL;
-    scope = next;
-    p += k + 1;
-  }
-}
-
-static int units_for(const fdc_loader *l, const fdc_model *m, int si, char (*units)[32]) {
-  const fdc_signal *s = &m->signals[si];
-  /* The signal's own name, then its other names, then its block's port. */
-  char *doc = subsystem_port_doc(l, s->name);
-  int found = fdc_port_units(doc, s->width, units);
-  xmlFree(doc);
-  for (int a = 0; !found && a < m->naliases; a++) {
-    if (m->aliases[a].signal != si) continue;
-    doc = subsystem_port_doc(l, m->aliases[a].name);
-    found = fdc_port_units(doc, s->width, units);
-    xmlFree(doc);
-  }
-  const fdc_block_type *t = m->blocks[s->block].b.type;
-  if (!found && s->port < t->noutputs)
-    found = fdc_port_units(t->outputs[s->port].doc, s->width, units);
-  return found;
-}
-
-void fdc_print_signals(const fdc_loader *l, const fdc_model *m, FILE *out) {
+void fdc_print_signals(const fdc_model *m, FILE *out) {
   fprintf(out, "%d signals (log one with --log NAME, an element with NAME.ELEMENT):\n",
           m->nsignals);
-  char(*units)[32] = malloc(sizeof *units * (FDC_MAX_WIDTH + 1));
   for (int i = 0; i < m->nsignals; i++) {
     const fdc_signal *s = &m->signals[i];
     const fdc_model_block *mb = &m->blocks[s->block];
@@ -129,7 +22,8 @@ void fdc_print_signals(const fdc_loader *l, const fdc_model *m, FILE *out) {
       if (m->aliases[a].signal == i && strcmp(m->aliases[a].name, s->name) != 0)
         fprintf(out, "%s%s", shown++ ? ", " : "  also: ", m->aliases[a].name);
     if (shown) fputc('\n', out);
-    int have_units = units && units_for(l, m, i, units);
+    char(*units)[FDC_UNIT_LEN] = s->units;
+    int have_units = units != NULL;
     int named = 0;
     for (int k = 0; k < s->width; k++)
       named |= s->elements && s->elements[k] != NULL;
@@ -146,7 +40,6 @@ void fdc_print_signals(const fdc_loader *l, const fdc_model *m, FILE *out) {
     }
     fputc('\n', out);
   }
-  free(units);
 }
 
 static const char signals_help[] =
@@ -177,7 +70,7 @@ int fdc_cmd_signals(int argc, char **argv) {
       m = fdc_build(&nl, &bo, &diag);
     fdc_netlist_free(&nl);
     if (m) {
-      fdc_print_signals(&l, m, stdout);
+      fdc_print_signals(m, stdout);
       status = fflush(stdout) == 0 ? FDC_OK : FDC_ERR_IO;
       fdc_model_free(m);
     }
