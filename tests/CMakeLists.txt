@@ -72,6 +72,14 @@ if(FDC_PYTHON3)
   endif()
 endif()
 
+# ... and with load() in GNU Octave (tools/install-deps.sh installs Debian's
+# octave; without octave-cli the test reports itself skipped).
+add_test(NAME octave/test_mat_octave
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/octave/test_mat_octave.sh $<TARGET_FILE:fdcrun>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(octave/test_mat_octave PROPERTIES SKIP_RETURN_CODE 77
+  ENVIRONMENT "FDC_LIB_PATH=${PROJECT_SOURCE_DIR}/lib")
+
 # Hardening: fuzz regressions replay and fdcrun under valgrind.
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/tests.cmake)
 

@@ -1,7 +1,7 @@
 #!/bin/sh
 # Installs what fdc needs to build and test on Debian 12, from Debian's packages.
 set -eu
-packages="build-essential cmake pkg-config libxml2-dev libsundials-dev libcmocka-dev liblapacke-dev libmuparser-dev libgsl-dev clang-format valgrind cppcheck libplplot-dev plplot-driver-cairo libgraphviz-dev libmatio-dev libpng-dev python3 python3-numpy python3-scipy python3-pytest slurm-wlm munge"
+packages="build-essential cmake pkg-config libxml2-dev libsundials-dev libcmocka-dev liblapacke-dev libmuparser-dev libgsl-dev clang-format valgrind cppcheck libplplot-dev plplot-driver-cairo libgraphviz-dev libmatio-dev libpng-dev python3 python3-numpy python3-scipy python3-pytest poppler-utils octave slurm-wlm munge"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

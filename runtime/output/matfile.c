@@ -208,7 +208,7 @@ static int name_variables(fdc_mat *mat, const fdc_model *m) {
     } else {
       fdc_mat_name(it->name, base, sizeof base);
     }
-    /* "_names" must fit in 63 characters after it. */
+    /* "_names" and "_units" must fit in 63 characters after it. */
     base[56] = '\0';
     snprintf(name, sizeof name, "%s", base);
     for (int k = 2; taken(mat->names, i + 1, name); k++)
@@ -233,14 +233,25 @@ static int write_column_names(mat_t *f, const fdc_model *m, int i, const char *v
   char cellname[80];
   snprintf(cellname, sizeof cellname, "%s_names", var);
   if (ok) ok = write_cell(f, cellname, cols, (int)w) == 0;
+  /* And their units as the model declares them ("" not declared), as
+     <variable>_units, when it declares any. */
+  const fdc_signal *sg = &m->signals[it->signal];
+  if (ok && sg->units) {
+    for (long k = 0; k < w; k++)
+      cols[k] = sg->units[it->element >= 0 ? it->element : (int)k];
+    snprintf(cellname, sizeof cellname, "%s_units", var);
+    ok = write_cell(f, cellname, cols, (int)w) == 0;
+    memset(cols, 0, (size_t)w * sizeof *cols);
+  }
   for (long k = 0; cols && k < w; k++)
     free(cols[k]);
   free(cols);
   return ok ? 0 : -1;
 }
 
-static const char header_text[] = "fdcrun: a run's log (time, one variable per logged "
-                                  "signal, <name>_names its columns)";
+static const char header_text[] =
+    "fdcrun: a run's log (time, one variable per logged "
+    "signal, <name>_names its columns, <name>_units their units)";
 
 int fdc_mat_begin(void *ctx, const fdc_model *m) {
   fdc_mat *mat = ctx;

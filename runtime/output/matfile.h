@@ -4,7 +4,9 @@
  *
  * A run's log: `time` (N x 1) and one N x w variable per logged signal,
  * named after it (beaver.x -> beaver_x), with a companion cell array
- * <name>_names of its column names as the CSV header writes them.
+ * <name>_names of its column names as the CSV header writes them and, when
+ * the model declares their units (units.h), <name>_units ("" for a column
+ * whose unit is not declared).
  *
  * Rows are not held in memory: each row goes, as the run makes it, to an
  * unnamed temporary spool file (tmpfile: removed however the process ends). A MAT 5

@@ -20,12 +20,14 @@
 #include <stddef.h>
 
 #include "lin.h"
+#include "model.h"
 
 /* A run's log: column 0 is time, rows * ncols values row by row. */
 typedef struct fdc_table {
   char *label; /* for the legend: the file name */
   int ncols;
   char **names;
+  char **units; /* ncols units (NULL entries: not known), or NULL: none known */
   double *v;
   long rows, cap;
 } fdc_table;
@@ -36,6 +38,12 @@ int fdc_table_read_csv(fdc_table *t, const char *path, char *err, size_t len);
 /* An empty table with these columns (names copied; names[0] is "time"). */
 int fdc_table_init(fdc_table *t, const char *label, int ncols, char *const *names);
 int fdc_table_add_row(fdc_table *t, const double *row);
+/* Column col's unit (copied; NULL or "" leaves it unknown). 0, or -1 when out
+   of memory. */
+int fdc_table_set_unit(fdc_table *t, int col, const char *unit);
+/* The units of t's columns from the model that wrote them (the CSV's
+   diagram): each column is looked up as a signal element of m. */
+void fdc_table_units_from_model(fdc_table *t, const fdc_model *m);
 void fdc_table_free(fdc_table *t);
 
 /* Where a panel's axes are: viewport in normalised page coordinates (0..1,

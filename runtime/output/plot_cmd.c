@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "fdc/status.h"
+#include "build.h"
 #include "loader.h"
 
 void fdc_diagram_title(const char *path, char *buf, size_t len) {
@@ -36,7 +37,12 @@ static const char plot_help[] =
     "  --overlay          the signals of --signal in one panel\n"
     "  --from T --to T    the time range [s]\n"
     "  --rad              angles in rad and rates in rad/s (default degrees)\n"
-    "  --title TEXT       the page's title (default the first file's name)\n";
+    "  --title TEXT       the page's title (default the diagram's name, else the\n"
+    "                     first file's name)\n"
+    "  --diagram FILE     the diagram that wrote the runs: the axes get the units\n"
+    "                     its ports declare (a CSV has none of its own; without\n"
+    "                     it only angles and rates, in rad, are known)\n"
+    "  -I DIR             add DIR to the library path of --diagram\n";
 
 static int add_list(char ***list, int *n, const char *text) {
   const char *p = text;
@@ -63,6 +69,10 @@ typedef struct plot_args {
   int nfiles;
   char **signals;
   int nsignals;
+  const char *diagram;
+  const char **lib_dirs;
+  int nlib_dirs;
+  char title[256];
 } plot_args;
 
 static void plot_args_free(plot_args *a) {
@@ -70,6 +80,7 @@ static void plot_args_free(plot_args *a) {
     free(a->signals[i]);
   free(a->signals);
   free(a->files);
+  free(a->lib_dirs);
 }
 
 /* Option a (with its value next, NULL when none follows) into pa. The
@@ -77,7 +88,8 @@ static void plot_args_free(plot_args *a) {
 static int plot_option(plot_args *pa, const char *a, const char *next, int *status) {
   int value = strcmp(a, "-o") == 0 || strcmp(a, "--signal") == 0 ||
               strcmp(a, "--from") == 0 || strcmp(a, "--to") == 0 ||
-              strcmp(a, "--title") == 0;
+              strcmp(a, "--title") == 0 || strcmp(a, "--diagram") == 0 ||
+              strcmp(a, "-I") == 0;
   *status = FDC_ERR_USAGE;
   if (value && !next) {
     fprintf(stderr, "fdcrun: plot: %s needs a value\n", a);
@@ -105,6 +117,10 @@ static int plot_option(plot_args *pa, const char *a, const char *next, int *stat
       pa->o.from = d, pa->o.has_from = 1;
     else
       pa->o.to = d, pa->o.has_to = 1;
+  } else if (strcmp(a, "--diagram") == 0) {
+    pa->diagram = next;
+  } else if (strcmp(a, "-I") == 0) {
+    pa->lib_dirs[pa->nlib_dirs++] = next;
   } else if (strcmp(a, "--title") == 0) {
     pa->o.title = next;
   } else if (strcmp(a, "--overlay") == 0) {
@@ -124,7 +140,8 @@ static int plot_option(plot_args *pa, const char *a, const char *next, int *stat
 static int plot_parse(plot_args *pa, int argc, char **argv, int *status) {
   memset(pa, 0, sizeof *pa);
   pa->files = calloc((size_t)argc + 1, sizeof *pa->files);
-  if (!pa->files) {
+  pa->lib_dirs = calloc((size_t)argc + 1, sizeof *pa->lib_dirs);
+  if (!pa->files || !pa->lib_dirs) {
     *status = FDC_ERR_MEMORY;
     return -1;
   }
@@ -157,6 +174,22 @@ static int plot_parse(plot_args *pa, int argc, char **argv, int *status) {
   return 0;
 }
 
+/* The units of the runs' columns from pa->diagram, and its name as the
+   default title. 0, or the exit code after the loader's messages. */
+static int units_from_diagram(plot_args *pa, fdc_table *runs) {
+  if (!pa->diagram) return FDC_OK;
+  fdc_diag diag;
+  fdc_diag_init(&diag, stderr);
+  fdc_model *m = fdc_model_load(pa->diagram, pa->lib_dirs, pa->nlib_dirs, NULL, &diag);
+  if (!m) return fdc_diag_status(&diag);
+  for (int i = 0; i < pa->nfiles; i++)
+    fdc_table_units_from_model(&runs[i], m);
+  fdc_model_free(m);
+  fdc_diagram_title(pa->diagram, pa->title, sizeof pa->title);
+  if (!pa->o.title && pa->title[0]) pa->o.title = pa->title;
+  return FDC_OK;
+}
+
 int fdc_cmd_plot(int argc, char **argv) {
   plot_args pa;
   int status;
@@ -172,6 +205,7 @@ int fdc_cmd_plot(int argc, char **argv) {
       fprintf(stderr, "fdcrun: %s\n", err);
       status = FDC_ERR_IO;
     }
+  if (status == FDC_OK) status = units_from_diagram(&pa, runs);
   if (status == FDC_OK &&
       fdc_plot_runs(runs, pa.nfiles, &pa.o, pa.output, err, sizeof err) != 0) {
     fprintf(stderr, "fdcrun: plot: %s\n", err);

@@ -9,26 +9,20 @@
 
 #include "suggest.h"
 
-/* Units of FDC's element names; angle 1 for an angle, 2 for a rate. */
-typedef struct known_name {
-  const char *name, *unit;
-  int angle;
-} known_name;
+/* fdc's angles are in rad and its rates in rad/s whatever the aircraft's
+   other units. When a run's table does not say (a CSV plotted without its
+   diagram), these element names are taken for an angle (1) or a rate (2);
+   nothing else is guessed. */
+typedef struct angle_name {
+  const char *name;
+  int kind;
+} angle_name;
 
-static const known_name known[] = {
-    {"V", "m/s", 0},      {"alpha", "", 1},     {"beta", "", 1},    {"p", "", 2},
-    {"q", "", 2},         {"r", "", 2},         {"psi", "", 1},     {"theta", "", 1},
-    {"phi", "", 1},       {"xe", "m", 0},       {"ye", "m", 0},     {"H", "m", 0},
-    {"de", "", 1},        {"da", "", 1},        {"dr", "", 1},      {"df", "", 1},
-    {"n", "RPM", 0},      {"pz", "inch Hg", 0}, {"Ax", "g", 0},     {"Ay", "g", 0},
-    {"Az", "g", 0},       {"axk", "g", 0},      {"ayk", "g", 0},    {"azk", "g", 0},
-    {"gamma", "", 1},     {"fpa", "g", 0},      {"chi", "", 1},     {"Phi", "", 1},
-    {"Vdot", "m/s^2", 0}, {"alphadot", "", 2},  {"betadot", "", 2}, {"Hdot", "m/s", 0},
-    {"rho", "kg/m^3", 0}, {"ps", "Pa", 0},      {"T", "K", 0},      {"g", "m/s^2", 0},
-    {"a", "m/s", 0},      {"M", "-", 0},        {"qdyn", "Pa", 0},  {"qc", "Pa", 0},
-    {"Ve", "m/s", 0},     {"Vc", "m/s", 0},     {"u", "m/s", 0},    {"v", "m/s", 0},
-    {"w", "m/s", 0},      {"ug", "m/s", 0},     {"vg", "m/s", 0},   {"wg", "m/s", 0},
-    {"Vg", "m/s", 0},     {"gammag", "", 1},    {"chig", "", 1},    {"P", "kW", 0},
+static const angle_name angles[] = {
+    {"alpha", 1},    {"beta", 1},    {"p", 2},      {"q", 2},    {"r", 2},
+    {"psi", 1},      {"theta", 1},   {"phi", 1},    {"de", 1},   {"da", 1},
+    {"dr", 1},       {"df", 1},      {"gamma", 1},  {"chi", 1},  {"Phi", 1},
+    {"alphadot", 2}, {"betadot", 2}, {"gammag", 1}, {"chig", 1},
 };
 
 const char *fdc_plot_element_of(const char *column) {
@@ -36,22 +30,26 @@ const char *fdc_plot_element_of(const char *column) {
   return dot ? dot + 1 : column;
 }
 
-static const known_name *lookup_known(const char *column) {
+static const char *guessed_unit(const char *column) {
   const char *el = fdc_plot_element_of(column);
-  for (size_t i = 0; i < sizeof known / sizeof known[0]; i++)
-    if (strcmp(known[i].name, el) == 0) return &known[i];
-  return NULL;
+  for (size_t i = 0; i < sizeof angles / sizeof angles[0]; i++)
+    if (strcmp(angles[i].name, el) == 0) return angles[i].kind == 1 ? "rad" : "rad/s";
+  return "";
 }
 
-/* The unit of a column as plotted ("" unknown) and the factor applied. */
-const char *fdc_plot_unit_of(const char *column, int radians, double *scale) {
-  const known_name *k = lookup_known(column);
+const char *fdc_plot_unit_of(const fdc_table *t, int c, int radians, double *scale) {
+  const char *unit = t->units && t->units[c] ? t->units[c] : guessed_unit(t->names[c]);
   *scale = 1.0;
-  if (!k) return "";
-  if (k->angle && !radians) *scale = 45.0 / atan(1.0);
-  if (k->angle == 1) return radians ? "rad" : "deg";
-  if (k->angle == 2) return radians ? "rad/s" : "deg/s";
-  return k->unit;
+  if (radians) return unit;
+  /* Radians shown in degrees. */
+  static const char *const rad[][2] = {
+      {"rad", "deg"}, {"rad/s", "deg/s"}, {"rad/s^2", "deg/s^2"}};
+  for (size_t i = 0; i < sizeof rad / sizeof rad[0]; i++)
+    if (strcmp(unit, rad[i][0]) == 0) {
+      *scale = 45.0 / atan(1.0);
+      return rad[i][1];
+    }
+  return unit;
 }
 
 int fdc_plot_find_column(const fdc_table *t, const char *name) {
@@ -80,9 +78,15 @@ static const std_panel standard[] = {
     {"Height", {"H"}, NULL},
     {"Ground track", {"xe"}, "ye"},
     {"Control deflections", {"de", "da", "dr", "df"}, NULL},
+    /* The F-16's inputs (Stevens and Lewis): elevator, aileron, rudder and
+       throttle, and its engine's power state. */
+    {"Control deflections", {"el", "ail", "rdr"}, NULL},
+    {"Throttle", {"thtl"}, NULL},
+    {"Engine power", {"POW"}, NULL},
     {"Engine speed", {"n"}, NULL},
     {"Manifold pressure", {"pz"}, NULL},
     {"Load factors", {"Ax", "Ay", "Az"}, NULL},
+    {"Load factors", {"an", "alat"}, NULL},
 };
 
 /* Which runs have a series; returns the column in run r or -1. */
@@ -100,21 +104,30 @@ static void set_labels(panel *p, const fdc_table *t, int radians) {
     int c = fdc_plot_series_column(t, p, s);
     if (c < 0) continue;
     double k;
-    unit = fdc_plot_unit_of(t->names[c], radians, &k);
+    unit = fdc_plot_unit_of(t, c, radians, &k);
     snprintf(name, sizeof name, "%s", p->by_element ? p->series[s] : t->names[c]);
     break;
   }
+  /* A unit nobody declared is left out rather than guessed. */
+  const char *open = *unit ? " [" : "", *close = *unit ? "]" : "";
   if (p->nseries == 1 || !p->by_element)
-    snprintf(p->ylabel, sizeof p->ylabel, "%s%s%s%s", name, *unit ? " [" : "", unit,
-             *unit ? "]" : "");
+    snprintf(p->ylabel, sizeof p->ylabel, "%s%s%s%s", name, open, unit, close);
+  else if (*unit)
+    snprintf(p->ylabel, sizeof p->ylabel, "[%s]", unit);
   else
-    snprintf(p->ylabel, sizeof p->ylabel, "[%s]", *unit ? unit : "-");
+    /* No unit to show: the series' names instead. */
+    for (int s = 0, n = 0; s < p->nseries; s++)
+      if (n < (int)sizeof p->ylabel)
+        n += snprintf(p->ylabel + n, sizeof p->ylabel - (size_t)n, "%s%s", s ? ", " : "",
+                      p->series[s]);
   if (p->xseries) {
     double k;
     int c = fdc_plot_find_element(t, p->xseries);
-    const char *xu = c >= 0 ? fdc_plot_unit_of(t->names[c], radians, &k) : "";
-    snprintf(p->xlabel, sizeof p->xlabel, "%s (east) [%s]", p->xseries, xu);
-    snprintf(p->ylabel, sizeof p->ylabel, "%s (north) [%s]", p->series[0], unit);
+    const char *xu = c >= 0 ? fdc_plot_unit_of(t, c, radians, &k) : "";
+    snprintf(p->xlabel, sizeof p->xlabel, "%s (east)%s%s%s", p->xseries, *xu ? " [" : "",
+             xu, *xu ? "]" : "");
+    snprintf(p->ylabel, sizeof p->ylabel, "%s (north)%s%s%s", p->series[0], open, unit,
+             close);
   } else {
     snprintf(p->xlabel, sizeof p->xlabel, "time [s]");
   }

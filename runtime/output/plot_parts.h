@@ -33,8 +33,10 @@ typedef struct panel {
 
 /* The element name of a column ("ac.x.V" -> "V"). */
 const char *fdc_plot_element_of(const char *column);
-/* The unit of a column as plotted ("" unknown) and the factor applied. */
-const char *fdc_plot_unit_of(const char *column, int radians, double *scale);
+/* The unit of column c of t as plotted ("" unknown) and the factor applied:
+   the table's unit (else rad for the angles' names), radians in degrees
+   unless radians is set. */
+const char *fdc_plot_unit_of(const fdc_table *t, int c, int radians, double *scale);
 /* The column of t with this name, or with this element name; -1 if none. */
 int fdc_plot_find_column(const fdc_table *t, const char *name);
 int fdc_plot_find_element(const fdc_table *t, const char *element);

@@ -60,8 +60,8 @@ static long series_points(const fdc_table *t, const panel *p, int s,
   int c = fdc_plot_series_column(t, p, s);
   if (c < 0 || xc < 0) return -1;
   double k, kx = 1.0;
-  fdc_plot_unit_of(t->names[c], o->radians, &k);
-  if (p->xseries) fdc_plot_unit_of(t->names[xc], o->radians, &kx);
+  fdc_plot_unit_of(t, c, o->radians, &k);
+  if (p->xseries) fdc_plot_unit_of(t, xc, o->radians, &kx);
   long n = 0;
   for (long i = 0; i < t->rows; i++) {
     const double *row = t->v + (size_t)i * (size_t)t->ncols;

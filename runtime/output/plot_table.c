@@ -31,7 +31,28 @@ int fdc_table_add_row(fdc_table *t, const double *row) {
   return 0;
 }
 
+int fdc_table_set_unit(fdc_table *t, int col, const char *unit) {
+  if (!unit || !*unit || col < 0 || col >= t->ncols) return 0;
+  if (!t->units && !(t->units = calloc((size_t)t->ncols, sizeof *t->units))) return -1;
+  free(t->units[col]);
+  return (t->units[col] = strdup(unit)) ? 0 : -1;
+}
+
+void fdc_table_units_from_model(fdc_table *t, const fdc_model *m) {
+  for (int c = 1; c < t->ncols; c++) {
+    int s, e;
+    char err[8];
+    if (fdc_model_find_signal(m, t->names[c], &s, &e, err, sizeof err) != 0) continue;
+    const fdc_signal *sg = &m->signals[s];
+    if (e < 0 && sg->width == 1) e = 0;
+    if (e >= 0 && sg->units) fdc_table_set_unit(t, c, sg->units[e]);
+  }
+}
+
 void fdc_table_free(fdc_table *t) {
+  for (int i = 0; t->units && i < t->ncols; i++)
+    free(t->units[i]);
+  free(t->units);
   for (int i = 0; t->names && i < t->ncols; i++)
     free(t->names[i]);
   free(t->names);

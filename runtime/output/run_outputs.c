@@ -65,6 +65,14 @@ static int begin(void *ctx, const fdc_model *m) {
       }
     }
     ok = ok && fdc_table_init(&r->log, "", n, names) == 0;
+    /* The plot labels the axes with the model's units. */
+    for (int i = 0, k = 1; ok && i < m->nlog; i++) {
+      const fdc_signal *s = &m->signals[m->log[i].signal];
+      int e0 = m->log[i].element < 0 ? 0 : m->log[i].element;
+      int e1 = m->log[i].element < 0 ? s->width : e0 + 1;
+      for (int e = e0; ok && e < e1; e++, k++)
+        ok = !s->units || fdc_table_set_unit(&r->log, k, s->units[e]) == 0;
+    }
     for (int i = 1; names && i < n; i++)
       free(names[i]);
     free(names);

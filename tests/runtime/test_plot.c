@@ -341,6 +341,82 @@ static void bad_input(void **state) {
   rt_rm_rf(dir);
 }
 
+/* The text of a PDF (poppler's pdftotext), or NULL when it is not installed. */
+static char *pdf_text(const char *dir, const char *pdf) {
+  char cmd[512], txt[200];
+  snprintf(txt, sizeof txt, "%s/labels.txt", dir);
+  snprintf(cmd, sizeof cmd, "pdftotext -q %s %s 2>/dev/null", pdf, txt);
+  if (system(cmd) != 0) return NULL;
+  FILE *f = fopen(txt, "r");
+  if (!f) return NULL;
+  static char buf[65536];
+  size_t n = fread(buf, 1, sizeof buf - 1, f);
+  buf[n] = '\0';
+  fclose(f);
+  remove(txt);
+  return buf;
+}
+
+/* Axis labels in the model's units: the F-16 (lib/f16.xml: English units)
+   in ft/s and ft, the Beaver in m/s and m, angles and rates in degrees (or
+   radians with --rad); straight after a run and from a CSV with its
+   diagram. Cairo's SVG draws text as glyph outlines, so the labels are
+   read from the PDF's text. */
+static void units_from_the_model(void **state) {
+  (void)state;
+  char dir[64], args[2048], pdf[160];
+  rt_tmpdir("plot", dir, sizeof dir);
+  snprintf(pdf, sizeof pdf, "%s/f16.pdf", dir);
+  snprintf(args, sizeof args, "diagrams/f16.xml --stop 1 -o %s/f16.csv --plot %s", dir,
+           pdf);
+  rt_run_result r = rt_fdcrun(dir, args);
+  assert_int_equal(r.status, 0);
+  rt_run_free(&r);
+  const char *t = pdf_text(dir, pdf);
+  if (!t) {
+    printf("pdftotext not installed (Debian's poppler-utils): labels not checked\n");
+    rt_rm_rf(dir);
+    return;
+  }
+  const char *f16[] = {"V [ft/s]",       "H [ft]",        "xe (north) [ft]",
+                       "ye (east) [ft]", "[deg]",         "[deg/s]",
+                       "thtl [-]",       "POW [percent]", "[g]"};
+  for (size_t i = 0; i < sizeof f16 / sizeof f16[0]; i++)
+    if (!strstr(t, f16[i])) fail_msg("the F-16's panels lack '%s':\n%s", f16[i], t);
+  assert_null(strstr(t, "m/s"));
+  assert_null(strstr(t, "[m]"));
+  /* The CSV alone carries no units; with its diagram it has the same. */
+  snprintf(args, sizeof args, "plot %s/f16.csv --diagram diagrams/f16.xml --rad -o %s",
+           dir, pdf);
+  r = rt_fdcrun(dir, args);
+  assert_int_equal(r.status, 0);
+  rt_run_free(&r);
+  t = pdf_text(dir, pdf);
+  assert_non_null(strstr(t, "V [ft/s]"));
+  assert_non_null(strstr(t, "[rad/s]"));
+  assert_null(strstr(t, "[deg/s]"));
+  /* The diagram's name is the title. */
+  assert_non_null(strstr(t, "Stevens"));
+  snprintf(pdf, sizeof pdf, "%s/beaver.pdf", dir);
+  snprintf(args, sizeof args,
+           "diagrams/examples/elevator_step.xml --stop 1 -o %s/b.csv --plot %s", dir,
+           pdf);
+  r = rt_fdcrun(dir, args);
+  assert_int_equal(r.status, 0);
+  rt_run_free(&r);
+  t = pdf_text(dir, pdf);
+  const char *beaver[] = {"V [m/s]", "H [m]", "xe (north) [m]", "[deg]", "[deg/s]"};
+  for (size_t i = 0; i < sizeof beaver / sizeof beaver[0]; i++)
+    if (!strstr(t, beaver[i]))
+      fail_msg("the Beaver's panels lack '%s':\n%s", beaver[i], t);
+  assert_null(strstr(t, "ft"));
+  /* A diagram that cannot be read is an error, and no picture is left. */
+  snprintf(args, sizeof args, "plot %s/b.csv --diagram %s/none.xml -o %s/x.pdf", dir, dir,
+           dir);
+  fails_cleanly(dir, args, FDC_ERR_DIAGRAM, "none.xml");
+  rt_rm_rf(dir);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(standard_panels_drawn_where_the_data_are),
@@ -349,6 +425,7 @@ int main(void) {
       cmocka_unit_test(poles_drawn_where_they_are),
       cmocka_unit_test(every_format_valid),
       cmocka_unit_test(bad_input),
+      cmocka_unit_test(units_from_the_model),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -76,10 +76,49 @@ static void beaver_catalogue(void **state) {
   rt_rm_rf(dir);
 }
 
+/* The F-16's catalogue in its own units (lib/f16.xml: ft/s, ft, lbf), and
+   a units= that does not fit its port is a located error. */
+static void f16_units(void **state) {
+  (void)state;
+  char dir[64], path[128], args[256];
+  rt_tmpdir("signals", dir, sizeof dir);
+  rt_run_result r = rt_fdcrun(dir, "signals diagrams/f16.xml");
+  assert_int_equal(r.status, 0);
+  assert_non_null(strstr(r.out,
+                         "  elements: V (ft/s), alpha (rad), beta (rad), p (rad/s), "
+                         "q (rad/s), r (rad/s), psi (rad), theta (rad), phi (rad), "
+                         "xe (ft), ye (ft), H (ft)\n"));
+  assert_non_null(
+      strstr(r.out, "  elements: thtl (-), el (deg), ail (deg), rdr (deg)\n"));
+  assert_non_null(strstr(r.out, "  elements: X (lbf), Y (lbf), Z (lbf), L (lbf ft), "
+                                "M (lbf ft), N (lbf ft)\n"));
+  rt_run_free(&r);
+  snprintf(path, sizeof path, "%s/bad_units.xml", dir);
+  rt_write_file(path, "<diagram name=\"u\">\n"
+                      "  <subsystem type=\"S\">\n"
+                      "    <outport name=\"y\" width=\"3\" units=\"m, s\"/>\n"
+                      "    <block type=\"Constant\" name=\"c\"><param name=\"value\">1 2 "
+                      "3</param></block>\n"
+                      "    <connect from=\"c.y\" to=\"y\"/>\n"
+                      "  </subsystem>\n"
+                      "  <block type=\"S\" name=\"s\"/>\n"
+                      "</diagram>\n");
+  snprintf(args, sizeof args, "signals %s", path);
+  r = rt_fdcrun(dir, args);
+  assert_int_equal(r.status, 3);
+  if (!strstr(r.err,
+              "bad_units.xml:3: error: port 's.y': units=\"m, s\" does not fit its "
+              "width 3"))
+    fail_msg("stderr: %s", r.err);
+  rt_run_free(&r);
+  rt_rm_rf(dir);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(units_from_a_port_doc),
       cmocka_unit_test(beaver_catalogue),
+      cmocka_unit_test(f16_units),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
