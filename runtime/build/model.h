@@ -23,8 +23,8 @@ typedef struct fdc_signal {
   int block;  /* index in model->blocks of the block that drives it */
   int port;   /* output index there */
   int width;
-  double *data;    /* into model->sig */
-  char **elements; /* width names (entries may be NULL) */
+  double *data;      /* into model->sig */
+  char **elements;   /* width names (entries may be NULL) */
   char (*units)[32]; /* width units as declared ("" unknown), or NULL (units.h) */
 } fdc_signal;
 
