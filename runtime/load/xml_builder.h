@@ -85,6 +85,8 @@ typedef struct builder {
   int full;                /* an instance or text limit was hit: stop instancing */
   int oom;                 /* memory ran out (said once) */
   long param_text;         /* bytes of parameter text taken in so far */
+  int set_failed;          /* a --set of a data entry was refused (reported) */
+  char near_set[600];      /* the name nearest to an unknown --set */
 } builder;
 
 #define ERR(node, ...)                                                                   \
@@ -98,7 +100,13 @@ void nx_note_block_instances(builder *bd, int b);
 
 /* Parameter texts (netlist_params.c). */
 char *nx_node_text(builder *bd, const xmlNode *n);
-fdc_override *nx_find_override(builder *bd, const char *path, const char *name);
+/* Applies, in order, every --set of path.name (path "" for a data entry),
+   whole ("beaver.GM1=...") or one element, counting from 1 as
+   fdc_sim_set does ("beaver.GM1[10]=...", "beaver.aero.AM[2,19]=..."), to
+   *text (NULL: no text yet). The last one applied, or NULL if none names
+   it; *text NULL after reporting a bad one (a command-line error). */
+fdc_override *nx_apply_overrides(builder *bd, const char *path, const char *name,
+                                 char **text);
 char *nx_param_text(builder *bd, int s, const xmlNode *p, const xmlNode **where);
 int nx_resolve_file(builder *bd, const xmlNode *at, const char *block, const char *pname,
                     const char *base_file, fdc_value *v);

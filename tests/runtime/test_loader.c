@@ -140,9 +140,8 @@ static void test_set_mistakes(void **state) {
   fdc_build_options opt = {.overrides = unknown, .noverrides = 1};
   fdc_diag_init(&d, NULL);
   assert_null(fdc_model_load(HIERARCHY, NULL, 0, &opt, &d));
-  assert_string_equal(
-      d.first,
-      "fdcrun: error: --set ac.gain: no block or subsystem parameter of that name");
+  assert_string_equal(d.first, "fdcrun: error: --set ac.gain: no block or subsystem "
+                               "parameter of that name, nor a data entry");
 
   fdc_override bad[] = {{"direct.K", "four", 0}};
   fdc_build_options opt2 = {.overrides = bad, .noverrides = 1};
@@ -151,6 +150,158 @@ static void test_set_mistakes(void **state) {
   assert_non_null(strstr(d.first, "hierarchy.xml:"));
   assert_non_null(
       strstr(d.first, "block 'direct': --set direct.K: 'four' is not a number"));
+}
+
+/*
+ * --set reaches data entries and single elements, counting from 1 as
+ * fdc_sim_set does: the Beaver's mass is GM1's 10th number, 2288.231 kg
+ * (shared/beaver-model.md); doubled to 4576.462 through the data entry,
+ * through the Beaver's parameter, and as row 1, column 10. Every block
+ * that reads GM1 sees it; the other nine numbers stay.
+ */
+static void test_set_elements_and_data(void **state) {
+  (void)state;
+  static const char *const keys[] = {"aircraft.GM1[10]", "beaver.GM1[10]",
+                                     "beaver.GM1[1,10]"};
+  for (int i = 0; i < 3; i++) {
+    fdc_override ov[] = {{keys[i], "4576.462", 0}};
+    fdc_build_options opt = {.overrides = ov, .noverrides = 1};
+    fdc_model *m = rt_load("diagrams/beaver.xml", &opt);
+    assert_non_null(m);
+    assert_true(ov[0].used);
+    const char *readers[] = {"beaver.eom.odes.vabdot", "beaver.addout.accel",
+                             "beaver.aero.dimless"};
+    for (int k = 0; k < 3; k++) {
+      const fdc_value *v = param_of(m, readers[k], "GM1");
+      assert_int_equal(v->count, 10);
+      assert_near(v->v[9], 4576.462, 0.0);
+      assert_near(v->v[0], 1.5875, 0.0);  /* cbar [m] */
+      assert_near(v->v[3], 5368.39, 0.0); /* Ix [kg m^2] */
+    }
+    fdc_model_free(m);
+  }
+  /* Two elements of one entry, and a whole entry: applied in order. */
+  fdc_override two[] = {{"aircraft.GM1[1]", "2", 0}, {"aircraft.GM1[2]", "15", 0}};
+  fdc_build_options opt2 = {.overrides = two, .noverrides = 2};
+  fdc_model *m = rt_load("diagrams/beaver.xml", &opt2);
+  assert_non_null(m);
+  assert_near(param_of(m, "beaver.aero.dimless", "GM1")->v[0], 2.0, 0.0);
+  assert_near(param_of(m, "beaver.aero.dimless", "GM1")->v[1], 15.0, 0.0);
+  fdc_model_free(m);
+
+  /* Mistakes: the command line's (exit 2), the nearest name suggested. */
+  static const char *const wrong[][2] = {
+      {"beaver.GM[10]", "(did you mean 'beaver.GM1'?)"},
+      {"aircraft.GM2", "(did you mean 'aircraft.GM1'?)"},
+      {"aircraft.GM1[11]", "no such element: the value is 1x10"},
+      {"beaver.GM1[0]", "counting from 1"},
+      {"aircraft.GM1[3]", "an element takes one number"},
+  };
+  for (int i = 0; i < 5; i++) {
+    fdc_override ov[] = {{wrong[i][0], i == 4 ? "1 2" : "1", 0}};
+    fdc_build_options opt = {.overrides = ov, .noverrides = 1};
+    fdc_diag d;
+    fdc_diag_init(&d, NULL);
+    assert_null(fdc_model_load("diagrams/beaver.xml", NULL, 0, &opt, &d));
+    if (!strstr(d.first, wrong[i][1])) fprintf(stderr, "%s: %s\n", wrong[i][0], d.first);
+    assert_non_null(strstr(d.first, wrong[i][1]));
+    assert_int_equal(fdc_diag_status(&d), FDC_ERR_USAGE);
+  }
+}
+
+/*
+ * The same through fdcrun, with physics: from the trim (q = p = r = 0,
+ * theta = alpha, phi = 0, lift and thrust balancing the weight m g), a
+ * doubled mass leaves the aerodynamic and engine forces as they were and
+ * doubles gravity, so the normal-force balance is short by m g:
+ *   alphadot = (-Fx sin a + Fz cos a) / (2 m V cos b)
+ *            = m g cos(theta - alpha) / (2 m V cos b) = g / (2 V cos b),
+ * V = 35 m/s, b = beta of the trim, g the atmosphere's at 609.6 m.
+ */
+static void test_set_element_on_the_command_line(void **state) {
+  (void)state;
+  char dir[1024];
+  rt_tmpdir("loader_set_element", dir, sizeof dir);
+  rt_run_result r = rt_fdcrun(
+      dir, "diagrams/beaver.xml --stop 0.1 --dt-out 0.1 --log beaver.x "
+           "--log beaver.xdot --log beaver.yatm --set 'aircraft.GM1[10]=4576.462'");
+  assert_int_equal(r.status, 0);
+  char row[4096];
+  assert_int_equal(rt_line(r.out, 1, row, sizeof row), 0);
+  /* time, x (12), xdot (12), yatm (rho ps T mu g) */
+  double v[40];
+  int n = 0;
+  for (char *c = row; n < 40 && *c;) {
+    v[n++] = strtod(c, &c);
+    if (*c == ',') c++;
+  }
+  assert_int_equal(n, 1 + 12 + 12 + 5);
+  double V = v[1], beta = v[3], alphadot = v[1 + 12 + 1], g = v[1 + 24 + 4];
+  assert_near(V, 35.0, 0.0);
+  assert_near(alphadot, g / (2 * V * cos(beta)), 1e-9);
+  rt_run_free(&r);
+  r = rt_fdcrun(dir, "diagrams/beaver.xml --stop 1 --set 'beaver.GM[10]=1'");
+  assert_int_equal(r.status, 2);
+  assert_non_null(strstr(r.err, "did you mean 'beaver.GM1'?"));
+  rt_run_free(&r);
+  rt_rm_rf(dir);
+}
+
+/*
+ * Element names carry through blocks that keep a width: in
+ * elevator_step.xml the trim value uaero and the step are summed into
+ * beaver.uaero, so uaero.y is named de da dr df as beaver.uaero is. The
+ * trim frees de by name and finds FDC 1.4's published elevator,
+ * -0.108711003 rad (the diagram's own comment and shared/beaver-model.md),
+ * and an operating point made from beaver.xml applies to elevator_step.xml.
+ */
+static void test_elements_carry_through_sum(void **state) {
+  (void)state;
+  char dir[1024], args[3000];
+  rt_tmpdir("loader_carry", dir, sizeof dir);
+  snprintf(args, sizeof args,
+           "trim diagrams/examples/elevator_step.xml --V 35 --H 609.6 --free de,da,dr,pz "
+           "-o '%s/step_op.xml'",
+           dir);
+  rt_run_result r = rt_fdcrun(dir, args);
+  if (r.status != 0) fprintf(stderr, "%s\n", r.err);
+  assert_int_equal(r.status, 0);
+  rt_run_free(&r);
+  char path[1200];
+  snprintf(path, sizeof path, "%s/step_op.xml", dir);
+  char *op = rt_read_file(path);
+  assert_non_null(op);
+  const char *de = strstr(op, "<input name=\"uaero.y.de\" value=\"");
+  assert_non_null(de);
+  assert_near(strtod(de + strlen("<input name=\"uaero.y.de\" value=\""), NULL),
+              -0.108711003, 1e-6);
+  free(op);
+
+  snprintf(args, sizeof args,
+           "trim diagrams/beaver.xml --V 35 --H 609.6 --free de,da,dr,pz -o '%s/op.xml'",
+           dir);
+  r = rt_fdcrun(dir, args);
+  assert_int_equal(r.status, 0);
+  rt_run_free(&r);
+  snprintf(
+      args, sizeof args,
+      "diagrams/examples/elevator_step.xml --stop 0.5 --init '%s/op.xml' -o '%s/s.csv'",
+      dir, dir);
+  r = rt_fdcrun(dir, args);
+  if (r.status != 0) fprintf(stderr, "%s\n", r.err);
+  assert_int_equal(r.status, 0);
+  rt_run_free(&r);
+  /* By name in the library too: uaero.y.de is an input of elevator_step. */
+  fdc_model *m = rt_load("diagrams/examples/elevator_step.xml", NULL);
+  assert_non_null(m);
+  int sg, el;
+  char err[600];
+  assert_int_equal(fdc_model_find_signal(m, "uaero.y.de", &sg, &el, err, sizeof err), 0);
+  assert_int_equal(el, 0);
+  assert_int_equal(fdc_model_find_signal(m, "de_step.y.de", &sg, &el, err, sizeof err),
+                   0);
+  fdc_model_free(m);
+  rt_rm_rf(dir);
 }
 
 /* ---- names ---------------------------------------------------------------- */
@@ -816,6 +967,9 @@ int main(void) {
       cmocka_unit_test(test_long_names_nested_deep),
       cmocka_unit_test(test_cli_load_applies_init),
       cmocka_unit_test(test_lin_without_outputs),
+      cmocka_unit_test(test_set_elements_and_data),
+      cmocka_unit_test(test_set_element_on_the_command_line),
+      cmocka_unit_test(test_elements_carry_through_sum),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
