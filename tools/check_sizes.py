@@ -19,7 +19,6 @@ MAX_FUNCTION_LINES = 120
 # runtime/; a function entry is "path:function".
 ALLOWED = {
     # 938 lines: being split on another branch; drop this entry when that lands.
-    "output/plot.c": "being split elsewhere",
     # 800 lines, at the limit: being edited on another branch, which may take it
     # over until it is split; drop this entry when that lands.
     "solve/solver.c": "being edited elsewhere",

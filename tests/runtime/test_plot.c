@@ -413,7 +413,7 @@ static void units_from_the_model(void **state) {
   /* A diagram that cannot be read is an error, and no picture is left. */
   snprintf(args, sizeof args, "plot %s/b.csv --diagram %s/none.xml -o %s/x.pdf", dir, dir,
            dir);
-  fails_cleanly(dir, args, FDC_ERR_DIAGRAM, "none.xml");
+  fails_cleanly(dir, args, FDC_ERR_IO, "none.xml");
   rt_rm_rf(dir);
 }
 
