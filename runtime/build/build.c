@@ -20,6 +20,7 @@
 #include "origin.h"
 #include "settings_check.h"
 #include "solver.h"
+#include "units.h"
 #include "value.h"
 
 static char *join_path(const char *a, const char *b) {
@@ -631,6 +632,7 @@ fdc_model *fdc_build(fdc_netlist *nl, const fdc_build_options *opt, fdc_diag *di
   int rc = m->diagram_path ? take_blocks(bd) : builder_out_of_memory(bd);
   if (rc == 0) rc = resolve_widths(bd);
   if (rc == 0) rc = make_aliases(bd);
+  if (rc == 0) rc = fdc_model_units(m, nl, diag);
   if (rc == 0) rc = check_input_widths(bd);
   if (rc == 0) rc = builder_sort_blocks(bd);
   if (rc == 0) rc = allocate(bd);
