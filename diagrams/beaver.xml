@@ -17,7 +17,7 @@
   points and the trim command address them as uaero.y.de, uprop.y.pz, ...
   Another aircraft: change the <data> line (see beaver_heavy.xml).
 -->
-<diagram name="DHC-2 Beaver, FDC 1.4 level trim at 35 m/s, 2000 ft">
+<diagram xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../docs/fdc.xsd" name="DHC-2 Beaver, FDC 1.4 level trim at 35 m/s, 2000 ft">
   <include lib="beaver.xml"/>
   <data lib="aircraft/beaver.xml" as="aircraft"/>
 

@@ -9,7 +9,7 @@
 
     fdcrun diagrams/beaver_heavy.xml -o heavy.csv
 -->
-<diagram name="DHC-2 Beaver, 2600 kg, from the 2288 kg level trim">
+<diagram xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../docs/fdc.xsd" name="DHC-2 Beaver, 2600 kg, from the 2288 kg level trim">
   <include lib="beaver.xml"/>
   <data lib="aircraft/beaver_heavy.xml" as="aircraft"/>
 

@@ -23,7 +23,7 @@
   included, is ref="f16data.GM1_physical" and ref="f16data.GM2_physical"
   below.
 -->
-<diagram name="F-16 (Stevens and Lewis), level trim at 502 ft/s, sea level, xcg 0.35">
+<diagram xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../docs/fdc.xsd" name="F-16 (Stevens and Lewis), level trim at 502 ft/s, sea level, xcg 0.35">
   <include lib="f16.xml"/>
   <data lib="aircraft/f16.xml" as="f16data"/>
 

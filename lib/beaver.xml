@@ -24,7 +24,7 @@
   and the equations of motion), aerodynamics and engine, gravity and wind
   forces, FMsort, the 12 ODEs, xdotcorr, xfix, and the additional outputs.
 -->
-<library name="FDC 1.4 Beaver, Level 1">
+<library xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../docs/fdc.xsd" name="FDC 1.4 Beaver, Level 1">
   <include href="beaver_level2.xml"/>
 
   <subsystem type="Beaver" doc="FDC 1.4 DHC-2 Beaver, nonlinear model (Level 1)">

@@ -21,7 +21,7 @@
   parameters, passed down from the Beaver block, which gets them from a data
   file such as lib/aircraft/beaver.xml.
 -->
-<library name="FDC 1.4 Beaver, Level 2 groups">
+<library xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../docs/fdc.xsd" name="FDC 1.4 Beaver, Level 2 groups">
 
   <subsystem type="AtmosphereAirdata"
              doc="FDC's Airdata Group: ISA atmosphere, then air data 1, 2 and 3">

@@ -33,7 +33,7 @@
 
   In the expressions '<' is written '&lt;'.
 -->
-<library name="Stevens and Lewis F-16">
+<library xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../docs/fdc.xsd" name="Stevens and Lewis F-16">
   <include href="beaver_level2.xml"/>
 
   <!-- ==================================================================== -->

@@ -21,7 +21,7 @@
   MIL8785C (fdcrun help MIL8785C), or use the block Dryden, which takes
   them as inputs.
 -->
-<library name="FDC 1.4 WINDLIB turbulence">
+<library xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../docs/fdc.xsd" name="FDC 1.4 WINDLIB turbulence">
   <subsystem type="DrydenGroup1"
              doc="Dryden gusts at a constant airspeed (FDC's Turbulence Group 1, filters only)">
     <parameter name="V" doc="airspeed the filters are made for" unit="m/s">45</parameter>

@@ -7,7 +7,7 @@
   slowly (spiral mode).
     fdcrun diagrams/examples/aileron_doublet.xml -o aileron_doublet.csv
 -->
-<diagram name="Beaver: aileron doublet of 2 deg">
+<diagram xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" name="Beaver: aileron doublet of 2 deg">
   <include lib="beaver.xml"/>
   <data lib="aircraft/beaver.xml" as="aircraft"/>
 

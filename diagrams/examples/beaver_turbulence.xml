@@ -11,7 +11,7 @@
   Another realisation: -\-seed N (or seed= on the experiment).
     fdcrun diagrams/examples/beaver_turbulence.xml -o turbulence.csv
 -->
-<diagram name="Beaver: level flight in moderate turbulence at 1000 ft">
+<diagram xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" name="Beaver: level flight in moderate turbulence at 1000 ft">
   <include lib="beaver.xml"/>
   <data lib="aircraft/beaver.xml" as="aircraft"/>
 

@@ -12,7 +12,7 @@
   turns the aircraft to the left.
     fdcrun diagrams/examples/boundary_layer_climb.xml -o blclimb.csv
 -->
-<diagram name="Beaver: climb through the boundary-layer wind">
+<diagram xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" name="Beaver: climb through the boundary-layer wind">
   <include lib="beaver.xml"/>
   <data lib="aircraft/beaver.xml" as="aircraft"/>
 

@@ -11,7 +11,7 @@
   (xedot about 30 m/s instead of 35).
     fdcrun diagrams/examples/constant_wind.xml -o constant_wind.csv
 -->
-<diagram name="Beaver: level trim in a 5 m/s headwind">
+<diagram xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" name="Beaver: level trim in a 5 m/s headwind">
   <include lib="beaver.xml"/>
   <data lib="aircraft/beaver.xml" as="aircraft"/>
 

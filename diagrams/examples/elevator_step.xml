@@ -8,7 +8,7 @@
   drifts too (the spiral mode is unstable).
     fdcrun diagrams/examples/elevator_step.xml -o elevator_step.csv
 -->
-<diagram name="Beaver: elevator step of -1 deg">
+<diagram xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" name="Beaver: elevator step of -1 deg">
   <include lib="beaver.xml"/>
   <data lib="aircraft/beaver.xml" as="aircraft"/>
 

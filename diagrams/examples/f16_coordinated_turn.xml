@@ -12,7 +12,7 @@
   radius at constant height.
     fdcrun diagrams/examples/f16_coordinated_turn.xml -o f16_turn.csv
 -->
-<diagram name="F-16: steady coordinated turn at 0.3 rad/s, 502 ft/s">
+<diagram xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" name="F-16: steady coordinated turn at 0.3 rad/s, 502 ft/s">
   <include lib="f16.xml"/>
   <data lib="aircraft/f16.xml" as="f16data"/>
 

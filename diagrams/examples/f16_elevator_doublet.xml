@@ -8,7 +8,7 @@
   diverging real root) take over.
     fdcrun diagrams/examples/f16_elevator_doublet.xml -o f16_doublet.csv
 -->
-<diagram name="F-16: elevator doublet of 2 deg at 502 ft/s">
+<diagram xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" name="F-16: elevator doublet of 2 deg at 502 ft/s">
   <include lib="f16.xml"/>
   <data lib="aircraft/f16.xml" as="f16data"/>
 

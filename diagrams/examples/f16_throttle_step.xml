@@ -10,7 +10,7 @@
   unstable pitch root, T2 = 7 s, so the run stops at 12 s.)
     fdcrun diagrams/examples/f16_throttle_step.xml -o f16_throttle.csv
 -->
-<diagram name="F-16: throttle step at 502 ft/s (the power lag)">
+<diagram xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" name="F-16: throttle step at 502 ft/s (the power lag)">
   <include lib="f16.xml"/>
   <data lib="aircraft/f16.xml" as="f16data"/>
 

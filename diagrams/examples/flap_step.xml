@@ -8,7 +8,7 @@
   unstable, so over half a minute it also banks away to the left.
     fdcrun diagrams/examples/flap_step.xml -o flap_step.csv
 -->
-<diagram name="Beaver: flap step of 5 deg">
+<diagram xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" name="Beaver: flap step of 5 deg">
   <include lib="beaver.xml"/>
   <data lib="aircraft/beaver.xml" as="aircraft"/>
 

@@ -16,7 +16,7 @@
     fdcrun check diagrams/examples/hierarchy.xml   # 5 blocks, 2 states
     fdcrun diagrams/examples/hierarchy.xml         # osc.x and osc.v every 0.1 s
 -->
-<diagram name="damped oscillator, two levels of subsystems">
+<diagram xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" name="damped oscillator, two levels of subsystems">
 
   <subsystem type="SpringDamper" doc="restoring acceleration a = -k x - c v">
     <parameter name="k" unit="1/s^2" doc="stiffness over mass"/>

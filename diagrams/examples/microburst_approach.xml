@@ -16,7 +16,7 @@
   100 s, or on reaching the ground.
     fdcrun diagrams/examples/microburst_approach.xml -o microburst.csv
 -->
-<diagram name="Beaver: approach through a microburst">
+<diagram xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" name="Beaver: approach through a microburst">
   <include lib="beaver.xml"/>
   <data lib="aircraft/beaver.xml" as="aircraft"/>
 

@@ -7,7 +7,7 @@
   the left.
     fdcrun diagrams/examples/power_step.xml -o power_step.csv
 -->
-<diagram name="Beaver: manifold pressure step of +3 inches Hg">
+<diagram xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" name="Beaver: manifold pressure step of +3 inches Hg">
   <include lib="beaver.xml"/>
   <data lib="aircraft/beaver.xml" as="aircraft"/>
 

@@ -7,7 +7,7 @@
   about ten seconds.
     fdcrun diagrams/examples/rudder_doublet.xml -o rudder_doublet.csv
 -->
-<diagram name="Beaver: rudder doublet of 2 deg">
+<diagram xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" name="Beaver: rudder doublet of 2 deg">
   <include lib="beaver.xml"/>
   <data lib="aircraft/beaver.xml" as="aircraft"/>
 

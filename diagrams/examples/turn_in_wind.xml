@@ -12,7 +12,7 @@
   as in still air (Vw = 0: -\-set wind.Vw=0), and xe, ye are the still-air
   track plus (0, 10 t).
 -->
-<diagram name="Beaver: a steady turn in a constant wind">
+<diagram xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" name="Beaver: a steady turn in a constant wind">
   <include lib="beaver.xml"/>
   <data lib="aircraft/beaver.xml" as="aircraft"/>
 

@@ -14,7 +14,7 @@
 
     fdcrun batch diagrams/studies/elevator_step_mc.xml -o mc.csv
 -->
-<batch diagram="../examples/elevator_step.xml" seed="20261216" stop="30" dt-out="0.05"
+<batch xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" diagram="../examples/elevator_step.xml" seed="20261216" stop="30" dt-out="0.05"
        name="Beaver elevator step: mass and c.g. Monte-Carlo">
   <random draws="200">
     <normal name="mass" target="aircraft.GM1[10]" mean="2288.231" sd="100" lo="1900" hi="2650"/>

@@ -5,7 +5,7 @@
   with the elevator, aileron, rudder and manifold pressure it needs.
     fdcrun batch diagrams/studies/level_trims.xml -o level_trims.csv
 -->
-<batch diagram="../beaver.xml" name="Beaver level trims">
+<batch xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" diagram="../beaver.xml" name="Beaver level trims">
   <grid>
     <range name="V" target="trim.V" from="35" to="55" count="5"/>
     <values name="H" target="trim.H" list="0 609.6 1500 3000"/>

@@ -12,7 +12,7 @@
   Use from a diagram:  <data lib="aircraft/beaver.xml" as="aircraft"/>
   then  <param name="GM1" ref="aircraft.GM1"/>  and so on.
 -->
-<parameters name="DHC-2 Beaver (PH-VTH), FDC 1.4">
+<parameters xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" name="DHC-2 Beaver (PH-VTH), FDC 1.4">
 
   <param name="GM1" unit="m, m, m^2, kg m^2, kg m^2, kg m^2, kg m^2, kg m^2, kg m^2, kg"
          doc="geometry and mass: cbar b S Ix Iy Iz Jxy Jxz Jyz m">

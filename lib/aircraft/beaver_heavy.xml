@@ -9,7 +9,7 @@
     Ix = 5368.39 k, Iy = 6928.93 k, Iz = 11158.75 k, Jxz = 117.64 k.
   Only GM1 differs from beaver.xml; diagrams/beaver_heavy.xml flies it.
 -->
-<parameters name="DHC-2 Beaver, heavy variant (m = 2600 kg)">
+<parameters xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" name="DHC-2 Beaver, heavy variant (m = 2600 kg)">
 
   <param name="GM1" unit="m, m, m^2, kg m^2, kg m^2, kg m^2, kg m^2, kg m^2, kg m^2, kg"
          doc="geometry and mass: cbar b S Ix Iy Iz Jxy Jxz Jyz m">

@@ -31,7 +31,7 @@
   Use: <data lib="aircraft/f16.xml" as="f16data"/>, then ref="f16data.CX0" ...
   (lib/f16.xml's F16 block takes them all; diagrams/f16.xml shows how).
 -->
-<parameters name="F-16, Stevens and Lewis (NASA TP-1538 data)">
+<parameters xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" name="F-16, Stevens and Lewis (NASA TP-1538 data)">
 
   <param name="GM1" unit="ft, ft, ft^2, slug ft^2 (x6), slug"
          doc="geometry and mass, rounded set: cbar b S Ix Iy Iz Jxy Jxz Jyz m, m = 1/1.57e-3">
