@@ -30,6 +30,10 @@ foreach(entry IN LISTS keyed)
   string(SUBSTRING "${text}" ${first} ${len} help)
   string(REGEX REPLACE "\n[ ]*\\*[ ]?" "\n" help "${help}")
   string(REGEX REPLACE "^[ \n]+" "" help "${help}")
+  # The ports and parameters are printed from the type's own tables
+  # (fdc_print_block_help); a port or parameter list written in the comment
+  # is left out, so that help has one source for them.
+  string(REGEX REPLACE "\n\n(Ports|Parameters|No parameters)[^\n]*(\n[^\n]+)*" "" help "${help}")
   string(REGEX REPLACE "[ \n]+$" "" help "${help}")
   string(REPLACE "\\" "\\\\" help "${help}")
   string(REPLACE "\"" "\\\"" help "${help}")

@@ -164,6 +164,8 @@ void fdc_print_block_help(const fdc_block_type *type, void *stdio_file) {
       snprintf(shape, sizeof shape, "%s", p->kind == FDC_FILE ? "file" : "text");
     else if (p->rows == 1 && p->cols == 1)
       snprintf(shape, sizeof shape, "scalar");
+    else if (p->rows == FDC_ANY_SIZE && p->cols == FDC_ANY_SIZE)
+      snprintf(shape, sizeof shape, "scalar, vector or matrix");
     else if (p->rows == 1 && p->cols == FDC_ANY_SIZE)
       snprintf(shape, sizeof shape, "vector");
     else if (p->rows == 1)
