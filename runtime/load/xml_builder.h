@@ -1,8 +1,9 @@
 /*
- * xml_builder.h: the diagram reader's own state, shared by its three files
- * (netlist_xml.c: instancing; netlist_params.c: parameter texts;
- * netlist_wire.c: following connections, port names, settings). Not a
- * public interface: netlist_xml.h is.
+ * xml_builder.h: the diagram reader's own state, shared by its four files
+ * (netlist_xml.c: instancing, subsystems and connections within a scope;
+ * netlist_prim.c: a primitive block instance and its parameters;
+ * netlist_params.c: parameter texts; netlist_wire.c: following connections,
+ * port names, settings). Not a public interface: netlist_xml.h is.
  *
  * The graph is kept as endpoints: every primitive input and output and
  * every subsystem inport and outport of every instance. A <connect> gives
@@ -96,6 +97,18 @@ char *nx_join_path(const char *a, const char *b);
 int nx_is_el(const xmlNode *n, const char *name);
 /* Memory ran out: said once, and building stops as at a limit. -1. */
 int nx_out_of_memory(builder *bd);
+/* Counts the parameter text an instance takes in (each use of a subsystem
+   copies what it holds); -1 past the limit, reported once. */
+int nx_take_text(builder *bd, const xmlNode *at, const char *text);
+/* A new endpoint's index, with no source yet; -1 out of memory (said). */
+int nx_new_endpoint(builder *bd, int kind, int owner, int port);
+
+/* A primitive block instance (netlist_prim.c). */
+/* Block `name` of type `type`, element el, in scope s: its parameters read,
+   set up, with its endpoints. Its index, or -1 after reporting. */
+int nx_make_primitive(builder *bd, int s, const xmlNode *el, const fdc_block_type *type,
+                      const char *name);
+/* After an error in block b: which instance of its subsystem it is in. */
 void nx_note_block_instances(builder *bd, int b);
 
 /* Parameter texts (netlist_params.c). */
