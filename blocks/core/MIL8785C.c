@@ -100,6 +100,9 @@ static const double fig7_sigma[NLEVELS][NFIG7] = {
 typedef struct mil_work {
   const double *curve; /* the level's row of Figure 7 */
   double sigma_w_low;  /* 0.1 W20, ft/s */
+  /* the two ends of the 1000-2000 ft blend, fixed by the level: worked
+     out once (their powers cost more than the rest of the block) */
+  double L_low[3], sigma_low[3], L_high[3], sigma_high[3];
 } mil_work;
 
 static int level_index(const char *level) {
@@ -116,6 +119,9 @@ static int setup(fdc_block *b) {
   return param_require_nonnegative(b, P_W20);
 }
 
+static void low_altitude(const mil_work *w, double h, double L[3], double sigma[3]);
+static void high_altitude(const mil_work *w, double h, double L[3], double sigma[3]);
+
 static int init(fdc_block *b, double *x0) {
   (void)x0;
   mil_work *w = malloc(sizeof *w);
@@ -125,6 +131,8 @@ static int init(fdc_block *b, double *x0) {
       b->p[P_W20].v[0] > 0.0 ? b->p[P_W20].v[0] / FT : level_W20_knots[k] * KNOT / FT;
   w->curve = fig7_sigma[k];
   w->sigma_w_low = 0.1 * W20;
+  low_altitude(w, LOW_TOP, w->L_low, w->sigma_low);
+  high_altitude(w, HIGH_FROM, w->L_high, w->sigma_high);
   b->work = w;
   return 0;
 }
@@ -134,10 +142,11 @@ static void release(fdc_block *b) { free(b->work); }
 /* Low-altitude lengths and intensities at h (ft), as [u v w]. */
 static void low_altitude(const mil_work *w, double h, double L[3], double sigma[3]) {
   double d = 0.177 + 0.000823 * h;
-  L[0] = L[1] = h / pow(d, 1.2);
+  double d04 = pow(d, 0.4); /* d^1.2 = (d^0.4)^3: one power, not two */
+  L[0] = L[1] = h / (d04 * d04 * d04);
   L[2] = h;
   sigma[2] = w->sigma_w_low;
-  sigma[0] = sigma[1] = w->sigma_w_low / pow(d, 0.4);
+  sigma[0] = sigma[1] = w->sigma_w_low / d04;
 }
 
 /* Medium/high-altitude ones: Figure 7 interpolated in h (ft). */
@@ -164,12 +173,10 @@ static fdc_block_status output(fdc_block *b, double t) {
   } else if (h >= HIGH_FROM) {
     high_altitude(w, h, L, sigma);
   } else {
-    double L0[3], s0[3], L1[3], s1[3], f = (h - LOW_TOP) / (HIGH_FROM - LOW_TOP);
-    low_altitude(w, LOW_TOP, L0, s0);
-    high_altitude(w, HIGH_FROM, L1, s1);
+    double f = (h - LOW_TOP) / (HIGH_FROM - LOW_TOP);
     for (int k = 0; k < 3; k++) {
-      L[k] = L0[k] + f * (L1[k] - L0[k]);
-      sigma[k] = s0[k] + f * (s1[k] - s0[k]);
+      L[k] = w->L_low[k] + f * (w->L_high[k] - w->L_low[k]);
+      sigma[k] = w->sigma_low[k] + f * (w->sigma_high[k] - w->sigma_low[k]);
     }
   }
   for (int k = 0; k < 3; k++) {

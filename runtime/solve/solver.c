@@ -8,8 +8,6 @@
 #include <string.h>
 
 #include <arkode/arkode_arkstep.h>
-#include <arkode/arkode_butcher_dirk.h>
-#include <arkode/arkode_butcher_erk.h>
 #include <arkode/arkode_erkstep.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -33,15 +31,37 @@ typedef struct run {
   N_Vector y;
   SUNMatrix A;
   SUNLinearSolver LS;
-  int *root_info;   /* nstops flags: which stop condition ARKODE found */
-  int block_failed; /* a block returned FDC_BLOCK_FAIL (m->failed) */
-  int block_retried;
-  int step_carried;
-  /* a sample hit set the first step (carry_step) */ /* the last right-hand side met
-                                                        FDC_BLOCK_RETRY */
-  double block_t;                                    /* when */
-  double retry_t;                                    /* where the last retry restarted */
+  int *root_info;    /* nstops flags: which stop condition ARKODE found */
+  int block_failed;  /* a block returned FDC_BLOCK_FAIL (m->failed) */
+  int block_retried; /* the last right-hand side met FDC_BLOCK_RETRY */
+  int step_carried;  /* a sample hit set the first step (carry_step) */
+  double block_t;    /* when */
+  double retry_t;    /* where the last retry restarted */
+  /* Every signal holds its value at (outputs_t, outputs_x) while
+     outputs_valid: see same_point. */
+  int outputs_valid;
+  double outputs_t;
+  double *outputs_x; /* nx values */
 } run;
+
+/*
+ * After a pass over every output at (t, x) (a sample hit, a root
+ * function) the signals stay valid for that point until a block is
+ * evaluated anywhere else; an evaluation at the same point leaves them as
+ * they are. ARKODE's first root test after a restart asks for the stop
+ * values at the very point the hit has just evaluated: they are read,
+ * not computed again (one pass over the model per sample hit saved).
+ */
+static void outputs_at(run *r, double t, const double *x) {
+  r->outputs_valid = 1;
+  r->outputs_t = t;
+  memcpy(r->outputs_x, x, (size_t)r->m->nx * sizeof *x);
+}
+
+static int same_point(const run *r, double t, const double *x) {
+  return r->outputs_valid && t == r->outputs_t &&
+         memcmp(x, r->outputs_x, (size_t)r->m->nx * sizeof *x) == 0;
+}
 
 /* A block's status other than OK in the right-hand side: a retry asks
    ARKODE for a smaller step (a positive return is a recoverable error),
@@ -60,6 +80,7 @@ static int rhs(realtype t, N_Vector y, N_Vector ydot, void *user) {
   run *r = user;
   fdc_model *m = r->m;
   double *dx = N_VGetArrayPointer(ydot);
+  if (r->outputs_valid && !same_point(r, t, N_VGetArrayPointer(y))) r->outputs_valid = 0;
   int st = fdc_model_derivatives(m, t, N_VGetArrayPointer(y), dx);
   if (st != FDC_BLOCK_OK) return block_status(r, st, t);
   r->block_retried = 0;
@@ -84,10 +105,14 @@ static double stop_value(const fdc_model *m, const fdc_stop_condition *c) {
 static int roots(realtype t, N_Vector y, realtype *g, void *user) {
   run *r = user;
   fdc_model *m = r->m;
-  int st = fdc_model_outputs(m, t, N_VGetArrayPointer(y));
-  if (st != FDC_BLOCK_OK) {
-    block_status(r, FDC_BLOCK_FAIL, t); /* no smaller step for a root search */
-    return -1;
+  const double *x = N_VGetArrayPointer(y);
+  if (!same_point(r, t, x)) {
+    r->outputs_valid = 0;
+    if (fdc_model_outputs(m, t, x) != FDC_BLOCK_OK) {
+      block_status(r, FDC_BLOCK_FAIL, t); /* no smaller step for a root search */
+      return -1;
+    }
+    outputs_at(r, t, x);
   }
   for (int i = 0; i < m->nstops; i++)
     g[i] = stop_value(m, &m->stops[i]) - m->stops[i].threshold;
@@ -129,7 +154,8 @@ static int init_roots(run *r) {
 static int create(run *r, double t0, const fdc_run_config *x) {
   fdc_model *m = r->m;
   r->nonfinite_x = malloc((size_t)m->nx * sizeof *r->nonfinite_x);
-  if (!r->nonfinite_x) return -1;
+  r->outputs_x = malloc((size_t)m->nx * sizeof *r->outputs_x);
+  if (!r->nonfinite_x || !r->outputs_x) return -1;
   if (SUNContext_Create(NULL, &r->ctx) != 0) return -1;
   r->y = N_VNew_Serial(m->nx, r->ctx);
   if (!r->y) return -1;
@@ -382,6 +408,7 @@ static void destroy(run *r) {
   if (r->ctx) SUNContext_Free(&r->ctx);
   free(r->root_info);
   free(r->nonfinite_x);
+  free(r->outputs_x);
 }
 
 /*
@@ -688,17 +715,21 @@ static int simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
     if (t >= next_event || hit) {
       /* Exactly at a discontinuity: the next segment starts here, fresh. */
       m->t_segment = t;
+      r.outputs_valid = 0;
       if (hit && fdc_model_sample(m, t, y) != FDC_BLOCK_OK) {
         counters(&r, res);
         block_failure(m, t, res);
         break;
       }
+      if (hit) outputs_at(&r, t, y);
       restart(&r, t);
       if (x->step <= 0) carry_step(&r, hit);
       next_event = fdc_model_next_event(m, t);
     }
     if (t >= t_out) {
+      r.outputs_valid = 0;
       if (write_row(sink, m, t, y, res) != 0) break;
+      outputs_at(&r, t, y);
       k_out++;
       if (t >= x->stop) break;
     }
@@ -718,83 +749,4 @@ int fdc_simulate(fdc_model *m, const double *x0, const fdc_sink *sink,
   /* The message may quote a block's words about a value from a file. */
   fdc_diag_sanitize(res->message);
   return status;
-}
-
-/* ---- method names -------------------------------------------------------- */
-
-/* The Butcher tables SUNDIALS 6.4 knows, by the names of its own enums (a
-   misspelt entry here does not compile). */
-#define TABLE(id)                                                                        \
-  { #id, id }
-static const struct {
-  const char *name;
-  int id;
-} erk_tables[] =
-    {
-        TABLE(ARKODE_HEUN_EULER_2_1_2),      TABLE(ARKODE_BOGACKI_SHAMPINE_4_2_3),
-        TABLE(ARKODE_ARK324L2SA_ERK_4_2_3),  TABLE(ARKODE_ZONNEVELD_5_3_4),
-        TABLE(ARKODE_ARK436L2SA_ERK_6_3_4),  TABLE(ARKODE_SAYFY_ABURUB_6_3_4),
-        TABLE(ARKODE_CASH_KARP_6_4_5),       TABLE(ARKODE_FEHLBERG_6_4_5),
-        TABLE(ARKODE_DORMAND_PRINCE_7_4_5),  TABLE(ARKODE_ARK548L2SA_ERK_8_4_5),
-        TABLE(ARKODE_VERNER_8_5_6),          TABLE(ARKODE_FEHLBERG_13_7_8),
-        TABLE(ARKODE_KNOTH_WOLKE_3_3),       TABLE(ARKODE_ARK437L2SA_ERK_7_3_4),
-        TABLE(ARKODE_ARK548L2SAb_ERK_8_4_5),
-},
-  dirk_tables[] = {
-      TABLE(ARKODE_SDIRK_2_1_2),
-      TABLE(ARKODE_BILLINGTON_3_3_2),
-      TABLE(ARKODE_TRBDF2_3_3_2),
-      TABLE(ARKODE_KVAERNO_4_2_3),
-      TABLE(ARKODE_ARK324L2SA_DIRK_4_2_3),
-      TABLE(ARKODE_CASH_5_2_4),
-      TABLE(ARKODE_CASH_5_3_4),
-      TABLE(ARKODE_SDIRK_5_3_4),
-      TABLE(ARKODE_KVAERNO_5_3_4),
-      TABLE(ARKODE_ARK436L2SA_DIRK_6_3_4),
-      TABLE(ARKODE_KVAERNO_7_4_5),
-      TABLE(ARKODE_ARK548L2SA_DIRK_8_4_5),
-      TABLE(ARKODE_ARK437L2SA_DIRK_7_3_4),
-      TABLE(ARKODE_ARK548L2SAb_DIRK_8_4_5),
-      TABLE(ARKODE_ESDIRK324L2SA_4_2_3),
-      TABLE(ARKODE_ESDIRK325L2SA_5_2_3),
-      TABLE(ARKODE_ESDIRK32I5L2SA_5_2_3),
-      TABLE(ARKODE_ESDIRK436L2SA_6_3_4),
-      TABLE(ARKODE_ESDIRK43I6L2SA_6_3_4),
-      TABLE(ARKODE_QESDIRK436L2SA_6_3_4),
-      TABLE(ARKODE_ESDIRK437L2SA_7_3_4),
-      TABLE(ARKODE_ESDIRK547L2SA_7_4_5),
-      TABLE(ARKODE_ESDIRK547L2SA2_7_4_5),
-};
-#undef TABLE
-
-int fdc_method_parse(const char *text, fdc_run_config *x, char *err, size_t len) {
-  if (strcmp(text, "erk") == 0 || strcmp(text, "explicit") == 0) {
-    x->method = FDC_METHOD_ERK;
-    x->table[0] = '\0';
-    return 0;
-  }
-  if (strcmp(text, "implicit") == 0 || strcmp(text, "dirk") == 0) {
-    x->method = FDC_METHOD_IMPLICIT;
-    x->table[0] = '\0';
-    return 0;
-  }
-  for (size_t i = 0; i < sizeof erk_tables / sizeof erk_tables[0]; i++) {
-    if (strcmp(text, erk_tables[i].name) == 0) {
-      x->method = FDC_METHOD_ERK;
-      snprintf(x->table, sizeof x->table, "%s", text);
-      return 0;
-    }
-  }
-  for (size_t i = 0; i < sizeof dirk_tables / sizeof dirk_tables[0]; i++) {
-    if (strcmp(text, dirk_tables[i].name) == 0) {
-      x->method = FDC_METHOD_IMPLICIT;
-      snprintf(x->table, sizeof x->table, "%s", text);
-      return 0;
-    }
-  }
-  snprintf(
-      err, len,
-      "use erk, implicit, or an ARKODE table name such as ARKODE_DORMAND_PRINCE_7_4_5 "
-      "(explicit) or ARKODE_SDIRK_5_3_4 (implicit)");
-  return -1;
 }
