@@ -140,4 +140,91 @@ static inline int dryden_zero_init(fdc_block *b, double *x0) {
 #define DRYDEN_V_INPUT                                                                   \
   { .name = "V", .width = 1, .direct = 1, .doc = "airspeed" }
 
+/*
+ * One of FDC's six filter blocks, from its axis's names alone:
+ *   DRYDEN_BLOCK(VDRYD2, VW, 2, "lateral", "vg", "y", "L_v", "sigma_v")
+ * NAME the type, FILTER U (H_u, one state) or VW (H_v, H_w, two), KIND 1
+ * (V a parameter) or 2 (V an input), then the gust's word, its name, the
+ * body axis it acts along and the names of its L and sigma. It defines
+ * the port and parameter tables and fdc_block_NAME, with the help text
+ * `fdcrun help NAME` prints made from the same words.
+ */
+#define DRYDEN_BLOCK(NAME, FILTER, KIND, WHAT, G, AXIS, LNAME, SNAME)                    \
+  static const fdc_port_spec inputs[] = {DRYDEN_INPUTS_##KIND};                          \
+  static const fdc_port_spec outputs[] = {                                               \
+      [DRYDEN_OUT_G] = {.name = G, .width = 1, .doc = WHAT " gust velocity"},            \
+      [DRYDEN_OUT_GDOT] = {.name = G "dot", .width = 1, .doc = "its time derivative"},   \
+  };                                                                                     \
+  static const fdc_param_spec params[] = {DRYDEN_PARAMS_##KIND(LNAME, SNAME)};           \
+  const fdc_block_type fdc_block_##NAME = {                                              \
+      .name = #NAME,                                                                     \
+      .summary =                                                                         \
+          "Dryden " WHAT " gust filter, " DRYDEN_SUMMARY_##KIND " (FDC's " #NAME ")",    \
+      .help =                                                                            \
+          #NAME ": Dryden filter for the " WHAT " gust " G ", " DRYDEN_SUMMARY_##KIND    \
+      "\n(FDC's " #NAME "; MIL-F-8785C's Dryden form).\n\n" DRYDEN_TF_##FILTER(          \
+          G) "\nDriven by white noise of unit two-sided power spectral density (a\n"     \
+             "WhiteNoise with PSD 1); the variance of " G                                \
+             " is then sigma^2" DRYDEN_AT_##KIND ".\n" DRYDEN_REALISED_##FILTER(         \
+                 G) " The gust acts along the body " AXIS                                \
+                    "-axis;\nMIL-F-8785C's scale length and intensity come from "        \
+                    "MIL8785C." DRYDEN_V_NOTE_##KIND(                                    \
+                        G) "\n\nPorts\n  input  w      1  unit white noise "             \
+                           "[-]\n" DRYDEN_V_PORT_##KIND                                  \
+      "  output " G "     1  " WHAT " gust velocity [m/s]\n  output " G                  \
+      "dot  1  its time derivative [m/s^2]\n\nParameters\n" DRYDEN_V_HELP_##KIND         \
+      "  L      scale length " LNAME ", > 0 (default 300)        [m]\n"                  \
+      "  sigma  RMS intensity " SNAME ", >= 0 (default 1)    [m/s]\n",                   \
+      .inputs = inputs,                                                                  \
+      .ninputs = FDC_COUNT(inputs),                                                      \
+      .outputs = outputs,                                                                \
+      .noutputs = FDC_COUNT(outputs),                                                    \
+      .params = params,                                                                  \
+      .nparams = FDC_COUNT(params),                                                      \
+      .nstates = DRYDEN_STATES_##FILTER,                                                 \
+      .setup = dryden_setup,                                                             \
+      .init = dryden_zero_init,                                                          \
+      .output = dryden_output_##FILTER,                                                  \
+      .derivative = dryden_derivative_##FILTER,                                          \
+  }
+
+/* What DRYDEN_BLOCK's FILTER and KIND choose. */
+#define DRYDEN_STATES_U       DRYDEN_U_STATES
+#define DRYDEN_STATES_VW      DRYDEN_VW_STATES
+#define dryden_output_U       dryden_u_output
+#define dryden_output_VW      dryden_vw_output
+#define dryden_derivative_U   dryden_u_derivative
+#define dryden_derivative_VW  dryden_vw_derivative
+#define DRYDEN_INPUTS_1       [DRYDEN_IN_W] = DRYDEN_W_INPUT
+#define DRYDEN_INPUTS_2       [DRYDEN_IN_W] = DRYDEN_W_INPUT, [DRYDEN_IN_V] = DRYDEN_V_INPUT
+#define DRYDEN_PARAMS_1(L, S) DRYDEN_V_PARAM, DRYDEN_L_PARAM(L), DRYDEN_SIGMA_PARAM(S)
+#define DRYDEN_PARAMS_2(L, S) DRYDEN_L_PARAM(L), DRYDEN_SIGMA_PARAM(S)
+#define DRYDEN_SUMMARY_1      "constant airspeed"
+#define DRYDEN_SUMMARY_2      "airspeed as input"
+#define DRYDEN_AT_1           ""
+#define DRYDEN_AT_2           " at constant V"
+#define DRYDEN_V_PORT_1       ""
+#define DRYDEN_V_PORT_2       "  input  V      1  airspeed [m/s]\n"
+#define DRYDEN_V_HELP_1                                                                  \
+  "  V      airspeed the filter is made for, > 0 (default 45)   [m/s]\n"
+#define DRYDEN_V_HELP_2    ""
+#define DRYDEN_V_NOTE_1(G) ""
+#define DRYDEN_V_NOTE_2(G)                                                               \
+  " V is read at\neach instant; " G                                                      \
+  "dot is the rate at the present V (the change of the\n"                                \
+  "coefficients with V is left out, as in FDC); V < 0 is taken as 0."
+#define DRYDEN_TF_U(G)                                                                   \
+  "  H_ug(s) = K / (1 + tau s),   K = sigma sqrt(2 L / V),   tau = L / V\n"
+#define DRYDEN_TF_VW(G)                                                                  \
+  "  H_" G "(s) = (b1 s + b0) / (s^2 + a1 s + a0)\n"                                     \
+  "  a0 = (V/L)^2,  a1 = 2 V/L,\n"                                                       \
+  "  b0 = sigma sqrt(L/V) (V/L)^2,  b1 = sigma sqrt(3 L/V) (V/L)\n"
+#define DRYDEN_REALISED_U(G)                                                             \
+  "Realised with ug as the state, dug/dt = (K w - ug) / tau, so ugdot is\n"              \
+  "the exact rate, with a direct term in w."
+#define DRYDEN_REALISED_VW(G)                                                            \
+  "Two states in controllable canonical form (dx1 = x2,\n"                               \
+  "dx2 = w - a0 x1 - a1 x2, " G " = b0 x1 + b1 x2); " G "dot = b0 x2 + b1 dx2\n"         \
+  "is the exact rate, with a direct term in w."
+
 #endif

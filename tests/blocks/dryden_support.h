@@ -229,4 +229,35 @@ static inline void dryden_check_refusals(const char *type, int V_input) {
                           "parameter 'V' is -3; V must be positive");
 }
 
+/*
+ * The whole test program of one of the six blocks: NAME, its ORDER (1 for
+ * H_u, 2 for H_v and H_w) and V_INPUT (1 for the *DRYD2 blocks). L/V = 1 s
+ * for the statistics (a short correlation time, so 10^4 s is long); 3 s
+ * and another airspeed for the staircase.
+ */
+#define DRYDEN_TEST_PROGRAM(NAME, ORDER, V_INPUT)                                        \
+  static const dryden_case fast = {#NAME, ORDER, V_INPUT, 50.0, 50.0, 1.5};              \
+  static const dryden_case slow = {#NAME, ORDER, V_INPUT, 35.0, 105.0, 2.0};             \
+  static void test_staircase(void **state) {                                             \
+    (void)state;                                                                         \
+    dryden_check_staircase(&fast);                                                       \
+    dryden_check_staircase(&slow);                                                       \
+  }                                                                                      \
+  static void test_variance_and_spectrum(void **state) {                                 \
+    (void)state;                                                                         \
+    dryden_check_statistics(&fast, 20261216);                                            \
+  }                                                                                      \
+  static void test_refusals(void **state) {                                              \
+    (void)state;                                                                         \
+    dryden_check_refusals(#NAME, V_INPUT);                                               \
+  }                                                                                      \
+  int main(void) {                                                                       \
+    const struct CMUnitTest tests[] = {                                                  \
+        cmocka_unit_test(test_staircase),                                                \
+        cmocka_unit_test(test_variance_and_spectrum),                                    \
+        cmocka_unit_test(test_refusals),                                                 \
+    };                                                                                   \
+    return cmocka_run_group_tests(tests, NULL, NULL);                                    \
+  }
+
 #endif

@@ -1,32 +1,5 @@
-/* WDRYD1: the Dryden filter against its transfer function (dryden_support.h). */
+/* WDRYD1: the Dryden filter against its transfer function (dryden_support.h):
+   the staircase, the variance and spectrum, the refusals. */
 #include "dryden_support.h"
 
-/* L/V = 1 s for the statistics (a short correlation time, so 10^4 s is
-   long); 3 s and another airspeed for the staircase. */
-static const dryden_case fast = {"WDRYD1", 2, 0, 50.0, 50.0, 1.5};
-static const dryden_case slow = {"WDRYD1", 2, 0, 35.0, 105.0, 2.0};
-
-static void test_staircase(void **state) {
-  (void)state;
-  dryden_check_staircase(&fast);
-  dryden_check_staircase(&slow);
-}
-
-static void test_variance_and_spectrum(void **state) {
-  (void)state;
-  dryden_check_statistics(&fast, 20261216);
-}
-
-static void test_refusals(void **state) {
-  (void)state;
-  dryden_check_refusals("WDRYD1", 0);
-}
-
-int main(void) {
-  const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_staircase),
-      cmocka_unit_test(test_variance_and_spectrum),
-      cmocka_unit_test(test_refusals),
-  };
-  return cmocka_run_group_tests(tests, NULL, NULL);
-}
+DRYDEN_TEST_PROGRAM(WDRYD1, 2, 0)
