@@ -6,8 +6,11 @@
  * (tests/bench/beaver_1000ft_still.xml), through fdc_simulate with no
  * output sink; and, to separate the two costs, the turbulence diagram with
  * zero noise power (the restarts without the gusts) and with the noise
- * sampled at 10 Hz. Medians of 5 runs, wall and CPU time. A benchmark,
- * not a test.
+ * sampled at 10 Hz; and the same flight with lib/turbulence.xml's
+ * TurbulenceGroup2 (noise included, the intensities of 1000 ft fixed:
+ * diagrams/examples/beaver_turbulence_group.xml). Medians of 5 runs, wall
+ * and CPU time. A benchmark, not a test. Instruction counts, steadier on
+ * a loaded machine: docs/performance.md.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
@@ -22,6 +25,7 @@
 
 #define STILL      FDC_SOURCE_DIR "/tests/bench/beaver_1000ft_still.xml"
 #define TURBULENCE FDC_SOURCE_DIR "/diagrams/examples/beaver_turbulence.xml"
+#define GROUP      FDC_SOURCE_DIR "/diagrams/examples/beaver_turbulence_group.xml"
 #define RUNS       5
 
 static double clock_ms(clockid_t which) {
@@ -97,6 +101,7 @@ int main(void) {
   show("the same, noise power 0 (restarts only)",
        flight(TURBULENCE, (const char *const[]){"noise.PSD", "0 0 0", NULL}, NULL),
        &still);
+  show("FDC's Turbulence Group 2, noise at 100 Hz", flight(GROUP, NULL, NULL), &still);
   show("moderate turbulence, noise at 10 Hz",
        flight(TURBULENCE, (const char *const[]){"noise.Ts", "0.1", NULL}, NULL), &still);
   printf("with other explicit methods (the still-air flight with the same method):\n");
