@@ -55,25 +55,6 @@ foreach(t test_matfile test_batch)
   endif()
 endforeach()
 
-# MAT files load with scipy.io.loadmat: the Python tests, with a python3 that
-# has scipy and pytest (Debian's python3-scipy and python3-pytest).
-find_program(FDC_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
-if(NOT FDC_PYTHON3)
-  find_program(FDC_PYTHON3 python3)
-endif()
-if(FDC_PYTHON3)
-  execute_process(COMMAND ${FDC_PYTHON3} -c "import scipy.io, pytest"
-                  RESULT_VARIABLE FDC_PY_SCIPY OUTPUT_QUIET ERROR_QUIET)
-  if(FDC_PY_SCIPY EQUAL 0)
-    add_test(NAME python/test_mat_scipy
-      COMMAND ${FDC_PYTHON3} -m pytest -q -p no:cacheprovider
-              ${CMAKE_CURRENT_SOURCE_DIR}/python/test_mat_scipy.py
-      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(python/test_mat_scipy PROPERTIES ENVIRONMENT
-      "FDCRUN=$<TARGET_FILE:fdcrun>;FDC_LIB_PATH=${PROJECT_SOURCE_DIR}/lib")
-  endif()
-endif()
-
 # Hardening: fuzz regressions replay and fdcrun under valgrind.
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/tests.cmake)
 
@@ -86,13 +67,22 @@ if(FDC_CLANG_FORMAT)
             -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/tools/check_format.cmake)
 endif()
 
+# Sizes: no runtime/ file over 800 lines and no function over 120, but what
+# tools/check_sizes.py's commented allow-list names.
+if(FDC_PYTHON3)
+  add_test(NAME style/sizes
+    COMMAND ${FDC_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/check_sizes.py ${PROJECT_SOURCE_DIR}/runtime)
+endif()
+
 # Both load libfdc.so into a program that is not instrumented (Python, a
 # program built against the installed library), which an AddressSanitizer
 # build of the library cannot be: they run in the ordinary build only.
 if(NOT FDC_SANITIZE)
-# The Python package: pytest over the build tree's libfdc.so. The Python
-# with numpy and pytest is Debian's (tools/install-deps.sh); another can be
-# named with -DFDC_PYTHON=. pytest exits 5 when it collects no test, which
+# The Python tests, one folder (python/tests): the package over the build
+# tree's libfdc.so, and fdcrun's CSV and MAT files read by numpy and
+# scipy.io.loadmat (skipped without scipy). The Python with numpy, scipy
+# and pytest is Debian's (tools/install-deps.sh); another can be named with
+# -DFDC_PYTHON=. pytest exits 5 when it collects no test, which
 # ctest counts as a failure like any other non-zero exit.
 find_program(FDC_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(FDC_PYTHON NAMES python3)
@@ -100,7 +90,7 @@ add_test(NAME python/pytest
   COMMAND ${FDC_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(python/pytest PROPERTIES ENVIRONMENT
-  "FDC_LIBRARY=$<TARGET_FILE:fdc_shared>;FDC_LIB_PATH=${PROJECT_SOURCE_DIR}/lib")
+  "FDC_LIBRARY=$<TARGET_FILE:fdc_shared>;FDC_LIB_PATH=${PROJECT_SOURCE_DIR}/lib;FDCRUN=$<TARGET_FILE:fdcrun>")
 
 # Installing: a temporary prefix, used by pkg-config, find_package, the
 # installed fdcrun and the installed Python package, then moved

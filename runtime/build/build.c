@@ -17,6 +17,7 @@
 #include "builder.h"
 #include "instance.h"
 #include "names.h"
+#include "origin.h"
 #include "settings_check.h"
 #include "solver.h"
 #include "value.h"
@@ -205,6 +206,17 @@ static void note_width_from_params(builder *bd, const fdc_model_block *mb, int i
               shapes);
 }
 
+/* After a width mismatch: the written value that gave the driver its
+   width, if one did (origin.h). */
+static void note_width_from_value(builder *bd, const fdc_signal *sg) {
+  fdc_width_source src;
+  if (!fdc_width_source_find(bd->m, bd->nl, sg->block, sg->port, sg->width, &src)) return;
+  fdc_note_at(bd->diag, src.origin->at.file, src.origin->at.line,
+              "the width %d of '%s' is that of '%s', written here", sg->width, sg->name,
+              src.origin->name);
+  fdc_net_origin_note_comma(src.origin, bd->diag);
+}
+
 /*
  * Every primitive input against the width of its driver. This runs after
  * the declared subsystem port widths are checked (make_aliases), so that a
@@ -233,6 +245,7 @@ static int check_input_widths(builder *bd) {
                      "width mismatch: '%s' has width %d but '%s' takes width %d",
                      m->signals[s].name, have, name, blk->in_width[i]);
         note_width_from_params(bd, mb, i);
+        note_width_from_value(bd, &m->signals[s]);
         rc = -1;
       }
     }
@@ -290,6 +303,69 @@ static int split_elements(const char *text, char ***out) {
   return n;
 }
 
+static int same_file(const char *a, const char *b) { return a && b && strcmp(a, b) == 0; }
+
+/* A width error whose cause is a written value (origin.h), reported where
+   the value was written, naming it and what it reaches. */
+static void report_width_at_value(builder *bd, const fdc_width_source *src,
+                                  const fdc_signal *sg, const char *taker, int wanted) {
+  const fdc_net_origin *o = src->origin;
+  fdc_error_at(bd->diag, o->at.file, o->at.line,
+               "'%s' has %d values, but '%s' takes width %d (the value sets the width of "
+               "'%s' as parameter '%s' of block '%s')",
+               o->name, sg->width, taker, wanted, sg->name, src->param,
+               bd->m->blocks[src->block].path);
+  fdc_net_origin_note_comma(o, bd->diag);
+}
+
+/* A copy of from's n element names into *to; 0, or -1 out of memory. */
+static int copy_elements(char **from, int n, char ***to) {
+  char **list = calloc((size_t)n + 1, sizeof *list);
+  if (!list) return -1;
+  for (int k = 0; k < n; k++)
+    if (from[k] && !(list[k] = strdup(from[k]))) {
+      free_list(list, k);
+      return -1;
+    }
+  *to = list;
+  return 0;
+}
+
+/*
+ * Element names carry through blocks whose output keeps an input's width
+ * (Sum, Gain, Saturation, Product, ZeroOrderHold, UnitDelay, ...: types
+ * whose output is FDC_SAME_AS_INPUT, at equal widths), both ways: the
+ * trim value and the step summed into beaver.uaero are named de da dr df
+ * as beaver.uaero is, so `--free de` and uaero.y.de mean the same on
+ * every diagram of the aircraft. Repeated until nothing changes.
+ */
+static int carry_elements(builder *bd) {
+  fdc_model *m = bd->m;
+  for (int changed = 1, pass = 0; changed && pass <= m->nsignals; pass++) {
+    changed = 0;
+    for (int b = 0; b < m->nblocks; b++) {
+      const fdc_model_block *mb = &m->blocks[b];
+      const fdc_block_type *t = mb->b.type;
+      for (int o = 0; o < mb->b.nout && o < t->noutputs; o++) {
+        if (!FDC_IS_SAME_AS_INPUT(t->outputs[o].width)) continue;
+        int first = FDC_SAME_AS_INPUT_INDEX(t->outputs[o].width), last = first;
+        if (t->flags & FDC_VARIADIC_INPUTS) first = 0, last = mb->b.nin - 1;
+        fdc_signal *out = &m->signals[mb->signal0 + o];
+        for (int i = first; i <= last && i < mb->b.nin; i++) {
+          if (mb->driver[i] < 0) continue;
+          fdc_signal *in = &m->signals[mb->driver[i]];
+          if (in->width != out->width || !in->elements == !out->elements) continue;
+          fdc_signal *from = in->elements ? in : out, *to = in->elements ? out : in;
+          if (copy_elements(from->elements, from->width, &to->elements) != 0)
+            return builder_out_of_memory(bd);
+          changed = 1;
+        }
+      }
+    }
+  }
+  return 0;
+}
+
 /* Subsystem ports become aliases of the signals they carry. */
 static int make_aliases(builder *bd) {
   fdc_model *m = bd->m;
@@ -310,16 +386,37 @@ static int make_aliases(builder *bd) {
   }
   const fdc_netlist *nl = bd->nl;
   m->aliases = calloc((size_t)nl->naliases + 1, sizeof *m->aliases);
-  if (!m->aliases) return builder_out_of_memory(bd);
+  /* Per signal: a width error already said at the value behind it. */
+  unsigned char *said = calloc((size_t)m->nsignals + 1, 1);
+  if (!m->aliases || !said) {
+    free(said);
+    return builder_out_of_memory(bd);
+  }
   for (int k = 0; k < nl->naliases; k++) {
     const fdc_net_alias *na = &nl->aliases[k];
     int s = m->blocks[na->block].signal0 + na->port;
     fdc_signal *sg = &m->signals[s];
     if (na->width > 0 && na->width != sg->width) {
+      rc = -1;
+      /* One error for one wrong signal, however many ports it passes. */
+      if (said[s]) continue;
+      said[s] = 1;
       /* An inport is given the wrong width by the connection that feeds it
          (where the subsystem is used); an outport by its definition. */
       int at_via = na->inport && na->via.file;
       const fdc_net_place *at = at_via ? &na->via : &na->decl;
+      /* A written value behind the width, in another file than that place
+         (an x0 in the user's diagram, a port in a library): the user's
+         mistake is the value, so that is where it is said. */
+      fdc_width_source src;
+      int valued =
+          fdc_width_source_find(bd->m, bd->nl, na->block, na->port, sg->width, &src);
+      if (valued && !same_file(at->file, src.origin->at.file)) {
+        report_width_at_value(bd, &src, sg, na->name, na->width);
+        fdc_note_at(bd->diag, na->decl.file, na->decl.line, "'%s' is declared here",
+                    na->name);
+        continue;
+      }
       ERR(at,
           "width mismatch: port '%s' is declared with width %d but carries '%s' of "
           "width %d",
@@ -327,13 +424,16 @@ static int make_aliases(builder *bd) {
       if (at_via)
         fdc_note_at(bd->diag, na->decl.file, na->decl.line, "'%s' is declared here",
                     na->name);
-      rc = -1;
+      if (valued) note_width_from_value(bd, sg);
       continue;
     }
     if (na->elements) {
       char **names;
       int n = split_elements(na->elements, &names);
-      if (n < 0) return builder_out_of_memory(bd);
+      if (n < 0) {
+        free(said);
+        return builder_out_of_memory(bd);
+      }
       if (n != sg->width) {
         ERR(&na->decl, "port '%s' names %d elements but carries width %d", na->name, n,
             sg->width);
@@ -346,10 +446,15 @@ static int make_aliases(builder *bd) {
       }
     }
     m->aliases[m->naliases].name = strdup(na->name);
-    if (!m->aliases[m->naliases].name) return builder_out_of_memory(bd);
+    if (!m->aliases[m->naliases].name) {
+      free(said);
+      return builder_out_of_memory(bd);
+    }
     m->aliases[m->naliases].signal = s;
     m->naliases++;
   }
+  free(said);
+  if (rc == 0 && carry_elements(bd) != 0) return -1;
   /* Display name: the top-most alias (fewest dots, then shortest). */
   for (int a = 0; a < m->naliases; a++) {
     fdc_signal *sg = &m->signals[m->aliases[a].signal];

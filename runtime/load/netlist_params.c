@@ -20,15 +20,87 @@ char *nx_node_text(builder *bd, const xmlNode *n) {
   return s;
 }
 
-fdc_override *nx_find_override(builder *bd, const char *path, const char *name) {
-  size_t n = strlen(path);
-  for (int i = 0; i < bd->noverrides; i++) {
-    /* key is path.name: compared in place, whatever the lengths. */
-    const char *key = bd->overrides[i].key;
-    if (strncmp(key, path, n) == 0 && key[n] == '.' && strcmp(key + n + 1, name) == 0)
-      return &bd->overrides[i];
+/* key is "path.name", "path.name[k]" or "path.name[r,c]" (path may be
+   empty: a data entry's "aircraft.GM1"): 1 and the subscript (0, 0 when
+   none) if it names path.name. Compared in place, whatever the lengths. */
+static int override_names(const char *key, const char *path, const char *name, long *r,
+                          long *c) {
+  size_t n = strlen(path), m = strlen(name);
+  if (n) {
+    if (strncmp(key, path, n) != 0 || key[n] != '.') return 0;
+    key += n + 1;
   }
-  return NULL;
+  if (strncmp(key, name, m) != 0) return 0;
+  key += m;
+  *r = *c = 0;
+  if (!*key) return 1;
+  if (*key != '[') return 0;
+  char *end;
+  *r = strtol(key + 1, &end, 10);
+  *c = -1;
+  if (*end == ',') *c = strtol(end + 1, &end, 10);
+  /* A malformed subscript still names it: the caller says what is wrong. */
+  if (end[0] != ']' || end[1] || *r < 1 || *c == 0 || *c < -1) *r = -1;
+  return 1;
+}
+
+/* text with element (r, c) (1-based; c -1: the k-th counting row by row)
+   set to value; NULL with the reason in err. */
+static char *with_element(const char *text, long r, long c, const char *value, char *err,
+                          size_t len) {
+  fdc_value cur, one;
+  if (fdc_value_parse(text ? text : "", FDC_NUMBER, &cur, err, len) != 0) return NULL;
+  long k = c < 0 ? r - 1 : (r - 1) * cur.cols + (c - 1);
+  char *out = NULL;
+  if (r < 1 || (c < 0 && r > cur.count) || (c > 0 && (r > cur.rows || c > cur.cols))) {
+    char shape[64];
+    fdc_shape_text(cur.rows, cur.cols, shape, sizeof shape);
+    if (r < 1)
+      snprintf(err, len, "write NAME[k] or NAME[row,col], counting from 1");
+    else
+      snprintf(err, len, "no such element: the value is %s", shape);
+  } else if (fdc_value_parse(value, FDC_NUMBER, &one, err, len) == 0) {
+    if (one.count != 1) {
+      snprintf(err, len, "an element takes one number");
+    } else {
+      /* Every number with all its digits, rows by ';'. */
+      size_t cap = (size_t)cur.count * 26 + 2, used = 0;
+      out = malloc(cap);
+      for (long i = 0; out && i < cur.count; i++)
+        used += (size_t)snprintf(out + used, cap - used, "%s%.17g",
+                                 i == 0 ? "" : (i % cur.cols == 0 ? "; " : " "),
+                                 i == k ? one.v[0] : cur.v[i]);
+      if (!out) snprintf(err, len, "out of memory");
+    }
+    fdc_value_free(&one);
+  }
+  fdc_value_free(&cur);
+  return out;
+}
+
+fdc_override *nx_apply_overrides(builder *bd, const char *path, const char *name,
+                                 char **text) {
+  fdc_override *last = NULL;
+  for (int i = 0; i < bd->noverrides; i++) {
+    fdc_override *ov = &bd->overrides[i];
+    long r, c;
+    if (!override_names(ov->key, path, name, &r, &c)) continue;
+    ov->used = 1;
+    last = ov;
+    char err[300];
+    char *next = r == 0 ? strdup(ov->value)
+                        : with_element(*text, r, c, ov->value, err, sizeof err);
+    if (!next) {
+      if (r == 0) snprintf(err, sizeof err, "out of memory");
+      fdc_error_at(bd->diag, NULL, 0, "--set %s: %s", ov->key, err);
+      free(*text);
+      *text = NULL;
+      return last;
+    }
+    free(*text);
+    *text = next;
+  }
+  return last;
 }
 
 /*
@@ -53,7 +125,10 @@ static char *resolve_ref(builder *bd, int s, const char *ref, const xmlNode **wh
   xmlNode *d = fdc_loader_find_data(bd->l, ref);
   if (!d) return NULL;
   *where = d;
-  return nx_node_text(bd, d);
+  char *text = nx_node_text(bd, d);
+  /* --set aircraft.GM1=... or aircraft.GM1[3]=...: every reader sees it. */
+  if (text && nx_apply_overrides(bd, "", ref, &text) && !text) bd->set_failed = 1;
+  return text;
 }
 
 typedef struct ref_names {
@@ -117,7 +192,7 @@ char *nx_param_text(builder *bd, int s, const xmlNode *p, const xmlNode **where)
     ERR(p, "%sparameter '%s' has both ref='%s' and a value; give one", owner, name, ref);
   } else {
     out = resolve_ref(bd, s, ref, where);
-    if (!out && !bd->oom) {
+    if (!out && !bd->oom && !bd->set_failed) {
       char near[200] = "";
       const char *best = nearest_ref(bd, s, ref);
       if (best) snprintf(near, sizeof near, " (did you mean '%s'?)", best);
