@@ -123,17 +123,17 @@ static inline int dryden_zero_init(fdc_block *b, double *x0) {
 #define DRYDEN_V_PARAM                                                                   \
   {                                                                                      \
     .name = "V", .kind = FDC_NUMBER, .rows = 1, .cols = 1, .default_value = "45",        \
-    .unit = "m/s", .doc = "airspeed"                                                     \
+    .unit = "m/s", .doc = "airspeed the filter is made for, > 0"                         \
   }
 #define DRYDEN_L_PARAM(what)                                                             \
   {                                                                                      \
     .name = "L", .kind = FDC_NUMBER, .rows = 1, .cols = 1, .default_value = "300",       \
-    .unit = "m", .doc = "scale length " what                                             \
+    .unit = "m", .doc = "scale length " what ", > 0"                                     \
   }
 #define DRYDEN_SIGMA_PARAM(what)                                                         \
   {                                                                                      \
     .name = "sigma", .kind = FDC_NUMBER, .rows = 1, .cols = 1, .default_value = "1",     \
-    .unit = "m/s", .doc = "RMS intensity " what                                          \
+    .unit = "m/s", .doc = "RMS intensity " what ", >= 0"                                 \
   }
 #define DRYDEN_W_INPUT                                                                   \
   { .name = "w", .width = 1, .direct = 1, .doc = "unit white noise" }
@@ -168,13 +168,7 @@ static inline int dryden_zero_init(fdc_block *b, double *x0) {
              " is then sigma^2" DRYDEN_AT_##KIND ".\n" DRYDEN_REALISED_##FILTER(         \
                  G) " The gust acts along the body " AXIS                                \
                     "-axis;\nMIL-F-8785C's scale length and intensity come from "        \
-                    "MIL8785C." DRYDEN_V_NOTE_##KIND(                                    \
-                        G) "\n\nPorts\n  input  w      1  unit white noise "             \
-                           "[-]\n" DRYDEN_V_PORT_##KIND                                  \
-      "  output " G "     1  " WHAT " gust velocity [m/s]\n  output " G                  \
-      "dot  1  its time derivative [m/s^2]\n\nParameters\n" DRYDEN_V_HELP_##KIND         \
-      "  L      scale length " LNAME ", > 0 (default 300)        [m]\n"                  \
-      "  sigma  RMS intensity " SNAME ", >= 0 (default 1)    [m/s]\n",                   \
+                    "MIL8785C." DRYDEN_V_NOTE_##KIND(G) "\n",                            \
       .inputs = inputs,                                                                  \
       .ninputs = FDC_COUNT(inputs),                                                      \
       .outputs = outputs,                                                                \
@@ -203,12 +197,7 @@ static inline int dryden_zero_init(fdc_block *b, double *x0) {
 #define DRYDEN_SUMMARY_2      "airspeed as input"
 #define DRYDEN_AT_1           ""
 #define DRYDEN_AT_2           " at constant V"
-#define DRYDEN_V_PORT_1       ""
-#define DRYDEN_V_PORT_2       "  input  V      1  airspeed [m/s]\n"
-#define DRYDEN_V_HELP_1                                                                  \
-  "  V      airspeed the filter is made for, > 0 (default 45)   [m/s]\n"
-#define DRYDEN_V_HELP_2    ""
-#define DRYDEN_V_NOTE_1(G) ""
+#define DRYDEN_V_NOTE_1(G)    ""
 #define DRYDEN_V_NOTE_2(G)                                                               \
   " V is read at\neach instant; " G                                                      \
   "dot is the rate at the present V (the change of the\n"                                \

@@ -11,7 +11,7 @@
   The noise's stream: the experiment's seed and the path gusts.noise.
     fdcrun diagrams/examples/beaver_turbulence_group.xml -o turbulence.csv
 -->
-<diagram name="Beaver: level flight in turbulence from FDC's Turbulence Group 2">
+<diagram xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="../../docs/fdc.xsd" name="Beaver: level flight in turbulence from FDC's Turbulence Group 2">
   <include lib="beaver.xml"/>
   <include lib="turbulence.xml"/>
   <data lib="aircraft/beaver.xml" as="aircraft"/>

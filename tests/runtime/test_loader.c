@@ -561,6 +561,14 @@ static void test_help_prints_comment(void **state) {
     static const char gain_first[] =
         "Gain: multiplication by a constant scalar, vector or matrix.\n";
     if (i == 0) assert_int_equal(strncmp(comment, gain_first, strlen(gain_first)), 0);
+    /* The comment's own Ports and Parameters paragraphs (at its end in
+       these three files) are not printed: the listing from the type's
+       tables follows the prose instead. */
+    char *lists = strstr(comment, "\n\nPorts\n");
+    assert_non_null(lists);
+    *lists = '\0';
+    assert_null(strstr(r.out, "\nPorts\n"));
+    assert_non_null(strstr(r.out, "\nInputs:\n"));
     size_t len = strlen(comment);
     if (strncmp(r.out, comment, len) != 0 || r.out[len] != '\n')
       fprintf(stderr, "fdcrun help %s printed:\n%s\nexpected it to begin with:\n%s\n",

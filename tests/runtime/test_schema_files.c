@@ -89,11 +89,11 @@ static void test_shipped_files_are_valid(void **state) {
   (void)state;
   xmlSchemaPtr schema = read_schema();
   /* Each shipped directory holds files of its kind: at least the
-     diagrams beaver and f16, the 14 examples, 2 studies, 4 libraries and
+     diagrams beaver and f16, the 15 examples, 2 studies, 4 libraries and
      the 3 aircraft data files as shipped. */
   int diagrams = check_tree(schema, FDC_SOURCE_DIR "/diagrams");
   int lib = check_tree(schema, FDC_SOURCE_DIR "/lib");
-  assert_true(diagrams >= 3 + 14 + 2);
+  assert_true(diagrams >= 3 + 15 + 2);
   assert_true(lib >= 4 + 3);
   xmlSchemaFree(schema);
 }
