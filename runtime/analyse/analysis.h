@@ -12,7 +12,13 @@
 #ifndef FDC_ANALYSIS_H
 #define FDC_ANALYSIS_H
 
+#include "options.h"
+
 int fdc_cmd_trim(int argc, char **argv);
 int fdc_cmd_lin(int argc, char **argv);
+
+/* The commands' own option tables (besides fdc_cli_options). */
+const fdc_option *fdc_trim_options(void);
+const fdc_option *fdc_lin_options(void);
 
 #endif

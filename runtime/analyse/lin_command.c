@@ -139,6 +139,22 @@ static int lin_extra(void *ctx, const char *opt, const char *arg) {
   return 0;
 }
 
+static const fdc_option lin_options[] = {
+    {"input", 0, "NAME=V", "change an input of the operating point first", lin_extra},
+    {"subset", 0, "LIST", "linearise these states only", lin_extra},
+    {"long", 0, NULL, "the longitudinal flight states V alpha q theta", lin_extra},
+    {"lat", 0, NULL, "the lateral flight states beta p r phi", lin_extra},
+    {"states", 0, "PREFIX", "the signal of the flight states", lin_extra},
+    {"inputs", 0, "LIST", "the inputs u", lin_extra},
+    {"outputs", 0, "LIST", "the outputs y (states, signals, or log)", lin_extra},
+    {"perturb", 0, "REL", "relative difference step", lin_extra},
+    {"plot", 0, "FILE", "the poles in the s-plane (PDF, SVG or PNG)", lin_extra},
+    {"txt", 0, "PREFIX", "write PREFIX_A.txt .. PREFIX_D.txt", lin_extra},
+    {NULL, 0, NULL, NULL, NULL},
+};
+
+const fdc_option *fdc_lin_options(void) { return lin_options; }
+
 static void print_modes(const fdc_mode *md, int n) {
   printf("modes of A:\n");
   printf("  %-32s %11s %9s %10s %10s  %s\n", "eigenvalue [1/s]", "wn [rad/s]", "damping",
@@ -317,7 +333,8 @@ int fdc_cmd_lin(int argc, char **argv) {
   o.rel = fdc_lin_default_step();
   fdc_cli cli;
   memset(&cli, 0, sizeof cli);
-  cli.extra = lin_extra;
+  cli.extra = lin_options;
+  cli.command = "lin";
   cli.extra_ctx = &o;
   int status = FDC_ERR_USAGE;
   fdc_model *m = NULL;

@@ -234,6 +234,33 @@ static int trim_extra(void *ctx, const char *opt, const char *arg) {
   return 0;
 }
 
+static const fdc_option trim_options[] = {
+    {"kind", 0, "K", "level (default), climb, turn, pullup, roll, or steady", trim_extra},
+    {"V", 0, "V", "airspeed (in the model's units)", trim_extra},
+    {"H", 0, "H", "altitude (in the model's units)", trim_extra},
+    {"psi", 0, "DEG", "heading", trim_extra},
+    {"gamma", 0, "DEG", "flight-path angle", trim_extra},
+    {"phi", 0, "DEG", "bank angle", trim_extra},
+    {"climb-rate", 0, "VZ", "rate of climb", trim_extra},
+    {"turn-rate", 0, "DEG/S", "steady turn (psidot), coordinated", trim_extra},
+    {"pitch-rate", 0, "DEG/S", "steady pull-up (thetadot)", trim_extra},
+    {"roll-rate", 0, "DEG/S", "steady roll (phidot)", trim_extra},
+    {"roll-axis", 0, "AXIS", "stability or body", trim_extra},
+    {"states", 0, "PREFIX", "the signal of the flight states", trim_extra},
+    {"free", 0, "LIST", "inputs to solve for", trim_extra},
+    {"fix", 0, "LIST", "states held at their values, at rest", trim_extra},
+    {"drift", 0, "LIST", "states held at their values that may move", trim_extra},
+    {"input", 0, "NAME=V", "set an input first", trim_extra},
+    {"range", 0, "NAME=LO:HI", "accepted range of a trim variable", trim_extra},
+    {"tol", 0, "F", "max |residual| accepted (default 1e-12)", trim_extra},
+    {"max-iter", 0, "N", "Newton iterations (default 200)", trim_extra},
+    {"g0", 0, "G", "gravity of the turn coordination", trim_extra},
+    {"quiet", 'q', NULL, "no progress line", trim_extra},
+    {NULL, 0, NULL, NULL, NULL},
+};
+
+const fdc_option *fdc_trim_options(void) { return trim_options; }
+
 /* Checks the kind against the rates given; 0 or -1 after a message. */
 static int resolve_kind(trim_opts *o) {
   fdc_trim_spec *s = &o->spec;
@@ -361,7 +388,8 @@ int fdc_cmd_trim(int argc, char **argv) {
   fdc_trim_spec_init(&o.spec);
   fdc_cli cli;
   memset(&cli, 0, sizeof cli);
-  cli.extra = trim_extra;
+  cli.extra = trim_options;
+  cli.command = "trim";
   cli.extra_ctx = &o;
   int status = FDC_OK;
   fdc_model *m = NULL;

@@ -6,15 +6,9 @@
 #define FDC_CLI_H
 
 #include "build.h"
+#include "options.h"
 
 typedef struct fdc_cli fdc_cli;
-
-/*
- * A command's own options: returns how many arguments it took (1 for a
- * flag, 2 for an option with a value), 0 if opt is not its own, or -1
- * after printing an error.
- */
-typedef int (*fdc_cli_extra)(void *ctx, const char *opt, const char *arg);
 
 struct fdc_cli {
   const char *diagram;
@@ -27,14 +21,18 @@ struct fdc_cli {
   const char **lib_dirs;
   int nlib_dirs;
   int verbose;
-  fdc_plan_kind plan; /* --plan */
-  fdc_cli_extra extra;
-  void *extra_ctx;
+  fdc_plan_kind plan;      /* --plan */
+  const char *command;     /* in messages: "trim"; NULL for the plain run */
+  const fdc_option *extra; /* the command's own options, or NULL */
+  void *extra_ctx;         /* what their handlers get */
 };
+
+/* The shared options (the table behind fdc_cli_parse). */
+extern const fdc_option fdc_cli_options[];
 
 /* argv[0] is the command's name. 0: go on; 1: --help was asked for;
    -1: error (printed). fdc_cli_parse clears cli first; fdc_cli_parse_more
-   keeps what the caller set (extra, extra_ctx). */
+   keeps what the caller set (command, extra, extra_ctx). */
 int fdc_cli_parse(fdc_cli *cli, int argc, char **argv);
 int fdc_cli_parse_more(fdc_cli *cli, int argc, char **argv);
 

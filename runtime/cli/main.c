@@ -214,7 +214,8 @@ int main(int argc, char **argv) {
   fdc_run_outputs extras;
   memset(&extras, 0, sizeof extras);
   memset(&cli, 0, sizeof cli);
-  cli.extra = check ? NULL : fdc_run_outputs_option;
+  cli.extra = check ? NULL : fdc_run_outputs_options;
+  cli.command = check ? "check" : NULL;
   cli.extra_ctx = &extras;
   int rc = fdc_cli_parse_more(&cli, check ? argc - 1 : argc, check ? argv + 1 : argv);
   if (rc != 0) {

@@ -448,11 +448,22 @@ static int draw_extra(void *ctx, const char *opt, const char *arg) {
   return 0;
 }
 
+static const fdc_option draw_options[] = {
+    {"depth", 0, "N", "open subsystems N levels deep (0: the top level only)",
+     draw_extra},
+    {"focus", 0, "PATH", "draw the inside of one subsystem (e.g. beaver.aero)",
+     draw_extra},
+    {NULL, 0, NULL, NULL, NULL},
+};
+
+const fdc_option *fdc_draw_options(void) { return draw_options; }
+
 int fdc_cmd_draw(int argc, char **argv) {
   draw_args a = {-1, NULL};
   fdc_cli cli;
   memset(&cli, 0, sizeof cli);
-  cli.extra = draw_extra;
+  cli.extra = draw_options;
+  cli.command = "draw";
   cli.extra_ctx = &a;
   int rc = fdc_cli_parse_more(&cli, argc, argv);
   if (rc != 0) {

@@ -20,6 +20,7 @@
 #include <stddef.h>
 
 #include "loader.h"
+#include "options.h"
 
 typedef struct fdc_draw_opts {
   int depth;         /* subsystem levels to open; < 0: all */
@@ -36,5 +37,8 @@ int fdc_draw(const fdc_loader *l, fdc_draw_opts *o, const char *path, char *err,
 
 /* `fdcrun draw ...`; argv[0] is "draw". Returns the exit code. */
 int fdc_cmd_draw(int argc, char **argv);
+
+/* draw's own options (besides fdc_cli_options). */
+const fdc_option *fdc_draw_options(void);
 
 #endif

@@ -9,7 +9,7 @@
 #include "outfile.h"
 #include "results.h"
 
-int fdc_run_outputs_option(void *ctx, const char *opt, const char *arg) {
+static int run_outputs_option(void *ctx, const char *opt, const char *arg) {
   fdc_run_outputs *r = ctx;
   if (strcmp(opt, "--quiet") == 0 || strcmp(opt, "-q") == 0) {
     r->quiet = 1;
@@ -36,6 +36,16 @@ int fdc_run_outputs_option(void *ctx, const char *opt, const char *arg) {
   }
   return 0;
 }
+
+const fdc_option fdc_run_outputs_options[] = {
+    {"plot", 0, "FILE", "plot the run (FDC's standard panels) as PDF, SVG or PNG",
+     run_outputs_option},
+    {"quiet", 'q', NULL, "no progress line (shown on a terminal for runs over 1 s)",
+     run_outputs_option},
+    {"mat73", 0, NULL, "the MAT file as MAT 7.3 (HDF5), written as the run goes",
+     run_outputs_option},
+    {NULL, 0, NULL, NULL, NULL},
+};
 
 int fdc_run_outputs_claims(const char *output) {
   char ext[8];

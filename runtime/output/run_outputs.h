@@ -9,6 +9,7 @@
 #define FDC_RUN_OUTPUTS_H
 
 #include "matfile.h"
+#include "options.h"
 #include "plot.h"
 #include "progress.h"
 #include "solver.h"
@@ -29,8 +30,9 @@ typedef struct fdc_run_outputs {
   const char *diagram;
 } fdc_run_outputs;
 
-/* The run's own options, as an fdc_cli_extra: --plot FILE, --quiet. */
-int fdc_run_outputs_option(void *ctx, const char *opt, const char *arg);
+/* The run's own options (--plot FILE, --quiet, --mat73), for fdc_cli's
+   extra; their handlers take an fdc_run_outputs. */
+extern const fdc_option fdc_run_outputs_options[];
 
 /* Does -o output go to a MAT file (not the CSV)? */
 int fdc_run_outputs_claims(const char *output);
