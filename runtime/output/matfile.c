@@ -237,8 +237,10 @@ static int write_column_names(mat_t *f, const fdc_model *m, int i, const char *v
      <variable>_units, when it declares any. */
   const fdc_signal *sg = &m->signals[it->signal];
   if (ok && sg->units) {
-    for (long k = 0; k < w; k++)
+    for (long k = 0; k < w; k++) {
+      free(cols[k]); /* the names are written: the slots now point at units */
       cols[k] = sg->units[it->element >= 0 ? it->element : (int)k];
+    }
     snprintf(cellname, sizeof cellname, "%s_units", var);
     ok = write_cell(f, cellname, cols, (int)w) == 0;
     memset(cols, 0, (size_t)w * sizeof *cols);
